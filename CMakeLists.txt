@@ -20,6 +20,11 @@ option(ROTORWAKE_BUILD_TESTS "Build the GoogleTest suite and benchmarks" ON)
 add_compile_options(-Wall -Wextra)
 if(ROTORWAKE_WERROR)
   add_compile_options(-Werror)
+  # GCC 12's -Wrestrict fires on std::string copies inlined at -O3 (GCC bug 105329, a false
+  # positive seen in std::variant and std::to_string of our tests): kept a warning, not an error.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    add_compile_options(-Wno-error=restrict)
+  endif()
 endif()
 if(ROTORWAKE_NATIVE)
   add_compile_options(-march=native)

@@ -10,3 +10,9 @@ target_link_libraries(rotorwake_solver PUBLIC Eigen3::Eigen PRIVATE OpenMP::Open
 # sqrt without errno lets the Biot–Savart inner loop vectorise (docs/PERFORMANCE.md); the solver
 # checks its results for finiteness itself and never reads errno.
 target_compile_options(rotorwake_solver PRIVATE -fno-math-errno)
+# MPI target distribution (distributed.cc; docs/PERFORMANCE.md "MPI"): MPI stays private to the
+# solver, no public header includes mpi.h.
+if(ROTORWAKE_WITH_MPI)
+  target_compile_definitions(rotorwake_solver PRIVATE ROTORWAKE_WITH_MPI)
+  target_link_libraries(rotorwake_solver PRIVATE MPI::MPI_CXX)
+endif()

@@ -2,12 +2,16 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+
+#include "bench_command.h"
 #include "check_command.h"
 #include "command.h"
 #include "identify_command.h"
 #include "logging.h"
 #include "render_command.h"
 #include "run_command.h"
+#include "rotorwake/solver/distributed.h"
 #include "rotorwake/cli/version.h"
 
 namespace rotorwake::cli {
@@ -33,6 +37,7 @@ int RunApp(int argc, char** argv) {
   RegisterRunCommand(app, &command, argc, argv);
   RegisterRenderCommand(app, &command);
   RegisterIdentifyCommand(app, &command);
+  RegisterBenchCommand(app, &command);
   app.require_subcommand(1);
   try {
     app.parse(argc, argv);
@@ -40,7 +45,10 @@ int RunApp(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? kExitOk : kExitBadInput;
   }
-  SetUpLogging(LogLevelForFlags(global.verbose_count, global.quiet));
+  // Under mpirun every rank runs the same command: only rank 0 logs progress, the others only
+  // warnings and errors (docs/PERFORMANCE.md "MPI").
+  const spdlog::level::level_enum level = LogLevelForFlags(global.verbose_count, global.quiet);
+  SetUpLogging(solver::Rank() == 0 ? level : std::max(level, spdlog::level::warn));
   return command ? command() : kExitOk;
 }
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "segment_block.h"
 #include "segment_kernel.h"
 
 namespace rotorwake::solver {
@@ -56,19 +57,10 @@ void PointArrays::push_back(const Eigen::Vector3d& p) {
 
 namespace internal {
 
-// Segment constants, SoA, prepared once per AddInducedVelocity call.
-struct PreparedSegments {
-  std::vector<double> ax, ay, az, lx, ly, lz, l2, inv_l2, gamma, p0, p1;
-};
-
 template <CoreModel M>
-PreparedSegments Prepare(const SegmentArrays& s) {
+void PrepareT(const SegmentArrays& s, PreparedSegments& p) {
   const std::size_t n = s.size();
-  PreparedSegments p;
-  for (auto* v :
-       {&p.ax, &p.ay, &p.az, &p.lx, &p.ly, &p.lz, &p.l2, &p.inv_l2, &p.gamma, &p.p0, &p.p1}) {
-    v->resize(n);
-  }
+  p.resize(n);
   for (std::size_t j = 0; j < n; ++j) {
     p.ax[j] = s.ax[j];
     p.ay[j] = s.ay[j];
@@ -83,75 +75,112 @@ PreparedSegments Prepare(const SegmentArrays& s) {
     const double rc = s.core_radius_m[j];
     Core<M>::Prepare(l2, rc * rc, p.p0[j], p.p1[j]);
   }
+}
+
+PreparedSegments PrepareSegments(const SegmentArrays& s, CoreModel model) {
+  PreparedSegments p;
+  switch (model) {
+    case CoreModel::kVatistas2:
+      PrepareT<CoreModel::kVatistas2>(s, p);
+      break;
+    case CoreModel::kScully:
+      PrepareT<CoreModel::kScully>(s, p);
+      break;
+    case CoreModel::kLambOseen:
+      PrepareT<CoreModel::kLambOseen>(s, p);
+      break;
+    case CoreModel::kRankine:
+      PrepareT<CoreModel::kRankine>(s, p);
+      break;
+  }
   return p;
 }
 
 // Sources are processed in chunks that stay in the L1/L2 cache while a block of targets sweeps
 // them; per target the chunks are summed in order, so the sum order is fixed (deterministic).
 constexpr std::size_t kSourceChunk = 512;
-constexpr std::size_t kTargetBlock = 32;
 
-// The block kernel is compiled for the SSE2 baseline and, on x86-64 with GCC, also for AVX2+FMA
-// (x86-64-v3) and AVX-512 (x86-64-v4); the loader picks the best the CPU runs (ifunc), so the
-// default build (no -march=native) uses the wide units. Same machine → same clone → same bits.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
-#define ROTORWAKE_KERNEL_CLONES \
-  __attribute__((target_clones("default", "arch=x86-64-v3", "arch=x86-64-v4")))
-#else
-#define ROTORWAKE_KERNEL_CLONES
-#endif
-
-// Σ over sources [0, ns) of the unscaled (no 1/4π) velocity at targets [i0, i1), added to
-// (u, v, w)[i − i0].
-template <CoreModel M>
-ROTORWAKE_KERNEL_CLONES void SumBlock(const PreparedSegments& p, std::size_t ns,
-                                      const PointArrays& t, std::size_t i0, std::size_t i1,
-                                      double* su, double* sv, double* sw) {
-  const double* __restrict ax = p.ax.data();
-  const double* __restrict ay = p.ay.data();
-  const double* __restrict az = p.az.data();
-  const double* __restrict lx = p.lx.data();
-  const double* __restrict ly = p.ly.data();
-  const double* __restrict lz = p.lz.data();
-  const double* __restrict l2v = p.l2.data();
-  const double* __restrict il2 = p.inv_l2.data();
-  const double* __restrict g = p.gamma.data();
-  const double* __restrict p0 = p.p0.data();
-  const double* __restrict p1 = p.p1.data();
-  for (std::size_t j0 = 0; j0 < ns; j0 += kSourceChunk) {
-    const std::size_t j1 = std::min(ns, j0 + kSourceChunk);
-    for (std::size_t i = i0; i < i1; ++i) {
-      const double px = t.x[i], py = t.y[i], pz = t.z[i];
-      double u = 0.0, v = 0.0, w = 0.0;
+template <CoreModel M, typename T>
+ROTORWAKE_KERNEL_CLONES void SumBlockT(const PreparedSegmentsT<T>& p, std::size_t js,
+                                       std::size_t je, const T* tx, const T* ty, const T* tz,
+                                       std::size_t nt, double* su, double* sv, double* sw) {
+  const T* __restrict ax = p.ax.data();
+  const T* __restrict ay = p.ay.data();
+  const T* __restrict az = p.az.data();
+  const T* __restrict lx = p.lx.data();
+  const T* __restrict ly = p.ly.data();
+  const T* __restrict lz = p.lz.data();
+  const T* __restrict l2v = p.l2.data();
+  const T* __restrict il2 = p.inv_l2.data();
+  const T* __restrict g = p.gamma.data();
+  const T* __restrict p0 = p.p0.data();
+  const T* __restrict p1 = p.p1.data();
+  for (std::size_t j0 = js; j0 < je; j0 += kSourceChunk) {
+    const std::size_t j1 = std::min(je, j0 + kSourceChunk);
+    for (std::size_t i = 0; i < nt; ++i) {
+      const T px = tx[i], py = ty[i], pz = tz[i];
+      T u = 0, v = 0, w = 0;
 #pragma omp simd reduction(+ : u, v, w)
       for (std::size_t j = j0; j < j1; ++j) {
-        AccumulateSegment<M>(px - ax[j], py - ay[j], pz - az[j], lx[j], ly[j], lz[j], l2v[j],
-                             il2[j], g[j], p0[j], p1[j], u, v, w);
+        AccumulateSegment<M, T>(px - ax[j], py - ay[j], pz - az[j], lx[j], ly[j], lz[j], l2v[j],
+                                il2[j], g[j], p0[j], p1[j], u, v, w);
       }
-      su[i - i0] += u;
-      sv[i - i0] += v;
-      sw[i - i0] += w;
+      su[i] += u;
+      sv[i] += v;
+      sw[i] += w;
     }
   }
 }
 
-template <CoreModel M>
-void AddInducedVelocityT(const SegmentArrays& s, const PointArrays& t, VelocityArrays* out) {
+template <typename T>
+void SumBlockAny(CoreModel model, const PreparedSegmentsT<T>& p, std::size_t j0, std::size_t j1,
+                 const T* tx, const T* ty, const T* tz, std::size_t nt, double* su, double* sv,
+                 double* sw) {
+  switch (model) {
+    case CoreModel::kVatistas2:
+      return SumBlockT<CoreModel::kVatistas2, T>(p, j0, j1, tx, ty, tz, nt, su, sv, sw);
+    case CoreModel::kScully:
+      return SumBlockT<CoreModel::kScully, T>(p, j0, j1, tx, ty, tz, nt, su, sv, sw);
+    case CoreModel::kLambOseen:
+      return SumBlockT<CoreModel::kLambOseen, T>(p, j0, j1, tx, ty, tz, nt, su, sv, sw);
+    case CoreModel::kRankine:
+      return SumBlockT<CoreModel::kRankine, T>(p, j0, j1, tx, ty, tz, nt, su, sv, sw);
+  }
+}
+
+void SumBlock(CoreModel model, const PreparedSegments& p, std::size_t j0, std::size_t j1,
+              const double* tx, const double* ty, const double* tz, std::size_t nt, double* su,
+              double* sv, double* sw) {
+  SumBlockAny<double>(model, p, j0, j1, tx, ty, tz, nt, su, sv, sw);
+}
+
+void SumBlock(CoreModel model, const PreparedSegmentsT<float>& p, std::size_t j0, std::size_t j1,
+              const float* tx, const float* ty, const float* tz, std::size_t nt, double* su,
+              double* sv, double* sw) {
+  SumBlockAny<float>(model, p, j0, j1, tx, ty, tz, nt, su, sv, sw);
+}
+
+namespace {
+
+void AddInducedVelocityDirect(const SegmentArrays& s, const PointArrays& t, CoreModel model,
+                              VelocityArrays* out) {
   const std::size_t ns = s.size();
   const std::size_t nt = t.size();
   if (ns == 0 || nt == 0) return;
-  const PreparedSegments p = Prepare<M>(s);
-  const std::size_t nblocks = (nt + kTargetBlock - 1) / kTargetBlock;
+  const PreparedSegments p = PrepareSegments(s, model);
+  constexpr std::size_t kBlock = kDirectTargetBlock;
+  const std::size_t nblocks = (nt + kBlock - 1) / kBlock;
   // Below ~10⁵ interactions (≈ 0.2 ms) waking a thread team costs more than it saves. Blocks
   // are handed out dynamically so that a thread the OS delays (shared machine) does not hold the
   // others up; each block is summed by one thread in a fixed order, so results stay identical.
   const bool parallel = static_cast<double>(ns) * static_cast<double>(nt) > 1e5;
 #pragma omp parallel for schedule(dynamic, 1) if (parallel)
   for (std::size_t blk = 0; blk < nblocks; ++blk) {
-    const std::size_t i0 = blk * kTargetBlock;
-    const std::size_t i1 = std::min(nt, i0 + kTargetBlock);
-    double su[kTargetBlock] = {}, sv[kTargetBlock] = {}, sw[kTargetBlock] = {};
-    SumBlock<M>(p, ns, t, i0, i1, su, sv, sw);
+    const std::size_t i0 = blk * kBlock;
+    const std::size_t i1 = std::min(nt, i0 + kBlock);
+    double su[kBlock] = {}, sv[kBlock] = {}, sw[kBlock] = {};
+    SumBlock(model, p, 0, ns, t.x.data() + i0, t.y.data() + i0, t.z.data() + i0, i1 - i0, su, sv,
+             sw);
     for (std::size_t i = i0; i < i1; ++i) {
       out->x[i] += kInv4Pi * su[i - i0];
       out->y[i] += kInv4Pi * sv[i - i0];
@@ -160,6 +189,7 @@ void AddInducedVelocityT(const SegmentArrays& s, const PointArrays& t, VelocityA
   }
 }
 
+}  // namespace
 }  // namespace internal
 
 double CoreSwirlFactor(CoreModel model, double radius_m, double core_radius_m) {
@@ -227,16 +257,7 @@ Eigen::Vector3d SegmentInducedVelocity(const Eigen::Vector3d& a, const Eigen::Ve
 
 void AddInducedVelocity(const SegmentArrays& sources, const PointArrays& targets, CoreModel model,
                         VelocityArrays* out) {
-  switch (model) {
-    case CoreModel::kVatistas2:
-      return internal::AddInducedVelocityT<CoreModel::kVatistas2>(sources, targets, out);
-    case CoreModel::kScully:
-      return internal::AddInducedVelocityT<CoreModel::kScully>(sources, targets, out);
-    case CoreModel::kLambOseen:
-      return internal::AddInducedVelocityT<CoreModel::kLambOseen>(sources, targets, out);
-    case CoreModel::kRankine:
-      return internal::AddInducedVelocityT<CoreModel::kRankine>(sources, targets, out);
-  }
+  internal::AddInducedVelocityDirect(sources, targets, model, out);
 }
 
 }  // namespace rotorwake::solver

@@ -26,7 +26,10 @@ struct Core<CoreModel::kVatistas2> {
     p0 = l2 * rc2;
     p1 = 0.0;
   }
-  static double Den(double c2, double p0, double /*p1*/) { return std::sqrt(c2 * c2 + p0 * p0); }
+  template <typename T>
+  static T Den(T c2, T p0, T /*p1*/) {
+    return std::sqrt(c2 * c2 + p0 * p0);
+  }
   static double Swirl(double r2, double rc2) { return r2 / std::sqrt(r2 * r2 + rc2 * rc2); }
 };
 
@@ -37,7 +40,10 @@ struct Core<CoreModel::kScully> {
     p0 = l2 * rc2;
     p1 = 0.0;
   }
-  static double Den(double c2, double p0, double /*p1*/) { return c2 + p0; }
+  template <typename T>
+  static T Den(T c2, T p0, T /*p1*/) {
+    return c2 + p0;
+  }
   static double Swirl(double r2, double rc2) { return r2 / (r2 + rc2); }
 };
 
@@ -48,7 +54,10 @@ struct Core<CoreModel::kRankine> {
     p0 = l2 * rc2;
     p1 = 0.0;
   }
-  static double Den(double c2, double p0, double /*p1*/) { return std::max(c2, p0); }
+  template <typename T>
+  static T Den(T c2, T p0, T /*p1*/) {
+    return std::max(c2, p0);
+  }
   static double Swirl(double r2, double rc2) { return r2 < rc2 ? r2 / rc2 : 1.0; }
 };
 
@@ -62,10 +71,11 @@ struct Core<CoreModel::kLambOseen> {
     p0 = q > 0.0 ? kLambOseenAlpha / q : 0.0;  // x = α h²/r_c² = c² p0; 0: no core
     p1 = q / kLambOseenAlpha;                  // den on the axis
   }
-  static double Den(double c2, double p0, double p1) {
-    const double x = c2 * p0;
-    if (p0 == 0.0) return c2;
-    return x < 1e-8 ? p1 + 0.5 * c2 : c2 / -std::expm1(-x);  // series: c²/x (1 + x/2)
+  template <typename T>
+  static T Den(T c2, T p0, T p1) {
+    const T x = c2 * p0;
+    if (p0 == T(0)) return c2;
+    return x < T(1e-8) ? p1 + T(0.5) * c2 : c2 / -std::expm1(-x);  // series: c²/x (1 + x/2)
   }
   static double Swirl(double r2, double rc2) {
     return rc2 > 0.0 ? -std::expm1(-kLambOseenAlpha * r2 / rc2) : 1.0;
@@ -76,32 +86,31 @@ struct Core<CoreModel::kLambOseen> {
 // vector form, r1 = p − A, r2 = p − B, l = B − A:
 //   v = Γ/(4π) (r1 × r2) (l·r1/|r1| − l·r2/|r2|) / |r1 × r2|²,
 // with |r|² → |r|² + σ and |r1 × r2|² → den = |r1 × r2|² + l²σ (Core<M>). `il2` = 1/l² (0 for a
-// zero-length segment), p0, p1 from Core<M>::Prepare. Branch-free so that it vectorises.
-template <CoreModel M>
-[[gnu::always_inline]] inline void AccumulateSegment(double r1x, double r1y, double r1z, double lx,
-                                                     double ly, double lz, double l2, double il2,
-                                                     double gamma, double p0, double p1, double& u,
-                                                     double& v, double& w) {
+// zero-length segment), p0, p1 from Core<M>::Prepare. Branch-free so that it vectorises. T is
+// double, or float for the single-precision path (velocity_field.h); the arithmetic is the same.
+template <CoreModel M, typename T>
+[[gnu::always_inline]] inline void AccumulateSegment(T r1x, T r1y, T r1z, T lx, T ly, T lz, T l2,
+                                                     T il2, T gamma, T p0, T p1, T& u, T& v, T& w) {
   // A point closer to a segment's line than 1e-12 segment lengths (with no core) is on the line:
   // the segment induces nothing there (and nothing at all if it has zero length).
-  constexpr double kOnLine = 1e-24;
-  const double cx = ly * r1z - lz * r1y;  // r1 × r2 = r1 × (r1 − l) = l × r1
-  const double cy = lz * r1x - lx * r1z;
-  const double cz = lx * r1y - ly * r1x;
-  const double c2 = cx * cx + cy * cy + cz * cz;
-  const double t1 = r1x * lx + r1y * ly + r1z * lz;  // l·r1
-  const double t2 = t1 - l2;                         // l·r2, r2 = r1 − l
-  const double r1s = r1x * r1x + r1y * r1y + r1z * r1z;
-  const double r2s = r1s - 2.0 * t1 + l2;
-  const double den = Core<M>::Den(c2, p0, p1);
+  constexpr T kOnLine = T(1e-24);
+  const T cx = ly * r1z - lz * r1y;  // r1 × r2 = r1 × (r1 − l) = l × r1
+  const T cy = lz * r1x - lx * r1z;
+  const T cz = lx * r1y - ly * r1x;
+  const T c2 = cx * cx + cy * cy + cz * cz;
+  const T t1 = r1x * lx + r1y * ly + r1z * lz;  // l·r1
+  const T t2 = t1 - l2;                         // l·r2, r2 = r1 − l
+  const T r1s = r1x * r1x + r1y * r1y + r1z * r1z;
+  const T r2s = r1s - T(2) * t1 + l2;
+  const T den = Core<M>::Den(c2, p0, p1);
   // σ = (den − c²)/l²: its absolute error (≈ ε·den/l²) is ε-relative to |r|² + σ.
-  const double sigma = (den - c2) * il2;
-  const double s1 = std::sqrt(r1s + sigma);
-  const double s2 = std::sqrt(r2s + sigma);
+  const T sigma = (den - c2) * il2;
+  const T s1 = std::sqrt(r1s + sigma);
+  const T s2 = std::sqrt(r2s + sigma);
   // Under -ftrapping-math only constants may be selected in a vectorised loop: an irregular pair
   // divides a finite number by ≈ 1 and is then multiplied by 0.
-  const double m = den > kOnLine * l2 * l2 ? 1.0 : 0.0;
-  const double f = gamma * (t1 * s2 - t2 * s1) / (s1 * s2 * den + (1.0 - m)) * m;
+  const T m = den > kOnLine * l2 * l2 ? T(1) : T(0);
+  const T f = gamma * (t1 * s2 - t2 * s1) / (s1 * s2 * den + (T(1) - m)) * m;
   u += f * cx;
   v += f * cy;
   w += f * cz;

@@ -1,0 +1,507 @@
+// Barnes–Hut tree code over straight vortex segments (docs/wake-core.md "Tree code"). The far
+// field of a cell is the Taylor expansion of seed eq. 2.3's integral form,
+//   v(x) = 1/(4π) Σ Γ ∫ dl × (x − y)/|x − y|³,
+// about the cell centre c, with r = x − c, y = c + s and G(r) = r/|r|³:
+//   G(r − s) = G − s_l ∂_l G + ½ s_l s_m ∂_l∂_m G − …,
+// so that v = 1/(4π) ε_ijk [M_j G_k − D_jl ∂_l G_k + ½ Q_jlm ∂_l∂_m G_k] with the moments
+//   M_j = Σ Γ ∫ dl_j,  D_jl = Σ Γ ∫ dl_j s_l,  Q_jlm = Σ Γ ∫ dl_j s_l s_m.
+// For a straight segment (midpoint m, vector l, s = m + t l, t ∈ [−½, ½]): M = Γ l,
+// D_jl = Γ l_j m_l, Q_jlm = Γ l_j (m_l m_m + l_l l_m / 12), and at third order
+// O_jlmn = Σ Γ ∫ dl_j s_l s_m s_n = Γ l_j (m_l m_m m_n + (l_l l_m m_n + l_l m_m l_n + m_l l_m
+// l_n)/12) with the term −(1/6) ε_ijk O_jlmn ∂_l∂_m∂_n G_k.
+#include "rotorwake/solver/segment_tree.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "segment_block.h"
+#include "segment_kernel.h"
+
+namespace rotorwake::solver {
+namespace {
+
+using internal::PreparedSegments;
+using internal::PreparedSegmentsT;
+
+// Index of the symmetric pair (l, m) in a 6-vector: xx xy xz yy yz zz.
+constexpr int Sym(int l, int m) {
+  constexpr int kIdx[3][3] = {{0, 1, 2}, {1, 3, 4}, {2, 4, 5}};
+  return kIdx[l][m];
+}
+
+// Index of the symmetric triple (l, m, n) in a 10-vector: xxx xxy xxz xyy xyz xzz yyy yyz yzz zzz.
+constexpr int Sym3(int l, int m, int n) {
+  constexpr int kIdx[3][3][3] = {{{0, 1, 2}, {1, 3, 4}, {2, 4, 5}},
+                                 {{1, 3, 4}, {3, 6, 7}, {4, 7, 8}},
+                                 {{2, 4, 5}, {4, 7, 8}, {5, 8, 9}}};
+  return kIdx[l][m][n];
+}
+
+// Moments of one cell about its centre (see the file comment), plus the contractions the
+// evaluation needs: w_i = ε_ijk D_jk, T_j = Q_jll, U_jk = O_jkll and u_i = ε_ijk U_jk.
+struct Moments {
+  std::array<double, 3> m{};
+  std::array<double, 9> d{};   // d[3 j + l]
+  std::array<double, 18> q{};  // q[6 j + Sym(l, m)]
+  std::array<double, 30> o{};  // o[10 j + Sym3(l, m, n)]
+  std::array<double, 3> w{};
+  std::array<double, 3> t{};
+  std::array<double, 9> u3{};  // U_jk, u3[3 j + k]
+  std::array<double, 3> u{};
+
+  void AddSegment(double gamma, const double mid[3], const double l[3]) {
+    for (int j = 0; j < 3; ++j) {
+      const double gl = gamma * l[j];
+      m[j] += gl;
+      for (int a = 0; a < 3; ++a) {
+        d[3 * j + a] += gl * mid[a];
+        for (int b = a; b < 3; ++b) {
+          q[6 * j + Sym(a, b)] += gl * (mid[a] * mid[b] + l[a] * l[b] / 12.0);
+          for (int c = b; c < 3; ++c) {
+            o[10 * j + Sym3(a, b, c)] +=
+                gl * (mid[a] * mid[b] * mid[c] +
+                      (l[a] * l[b] * mid[c] + l[a] * mid[b] * l[c] + mid[a] * l[b] * l[c]) / 12.0);
+          }
+        }
+      }
+    }
+  }
+
+  // Adds `child`, taken about a centre offset by δ = c_child − c from this one's:
+  // s' = s + δ ⇒ D' = D + M δ, Q'_jlm = Q_jlm + D_jl δ_m + D_jm δ_l + M_j δ_l δ_m,
+  // O'_jlmn = O_jlmn + (Q_jlm δ_n + Q_jln δ_m + Q_jmn δ_l) + (D_jl δ_m δ_n + D_jm δ_l δ_n
+  //           + D_jn δ_l δ_m) + M_j δ_l δ_m δ_n.
+  void AddShifted(const Moments& child, const double delta[3]) {
+    for (int j = 0; j < 3; ++j) {
+      m[j] += child.m[j];
+      for (int a = 0; a < 3; ++a) {
+        d[3 * j + a] += child.d[3 * j + a] + child.m[j] * delta[a];
+        for (int b = a; b < 3; ++b) {
+          q[6 * j + Sym(a, b)] += child.q[6 * j + Sym(a, b)] + child.d[3 * j + a] * delta[b] +
+                                  child.d[3 * j + b] * delta[a] + child.m[j] * delta[a] * delta[b];
+          for (int c = b; c < 3; ++c) {
+            const double* cq = child.q.data() + 6 * j;
+            const double* cd = child.d.data() + 3 * j;
+            o[10 * j + Sym3(a, b, c)] += child.o[10 * j + Sym3(a, b, c)] +
+                                         cq[Sym(a, b)] * delta[c] + cq[Sym(a, c)] * delta[b] +
+                                         cq[Sym(b, c)] * delta[a] + cd[a] * delta[b] * delta[c] +
+                                         cd[b] * delta[a] * delta[c] + cd[c] * delta[a] * delta[b] +
+                                         child.m[j] * delta[a] * delta[b] * delta[c];
+          }
+        }
+      }
+    }
+  }
+
+  void Finish() {
+    w = {d[3 * 1 + 2] - d[3 * 2 + 1], d[3 * 2 + 0] - d[3 * 0 + 2], d[3 * 0 + 1] - d[3 * 1 + 0]};
+    for (int j = 0; j < 3; ++j) {
+      t[j] = q[6 * j + Sym(0, 0)] + q[6 * j + Sym(1, 1)] + q[6 * j + Sym(2, 2)];
+      for (int k = 0; k < 3; ++k) {
+        u3[3 * j + k] =
+            o[10 * j + Sym3(k, 0, 0)] + o[10 * j + Sym3(k, 1, 1)] + o[10 * j + Sym3(k, 2, 2)];
+      }
+    }
+    u = {u3[3 * 1 + 2] - u3[3 * 2 + 1], u3[3 * 2 + 0] - u3[3 * 0 + 2],
+         u3[3 * 0 + 1] - u3[3 * 1 + 0]};
+  }
+};
+
+struct Node {
+  std::size_t begin = 0, end = 0;  // item range in tree order
+  int left = -1, right = -1;       // children (both or neither)
+  double c[3] = {0, 0, 0};         // centre
+  double radius = 0;               // every item (segment endpoint / target) within this of c
+  bool leaf() const { return left < 0; }
+};
+
+// k-d tree on the keys (x, y, z)[perm[k]]: median split along the longest extent of the keys'
+// box until a node holds ≤ leaf items. Nodes are numbered in depth-first pre-order (a child
+// after its parent), and a left-to-right walk visits the leaves in increasing `begin`.
+// nth_element with the index as tie-break: deterministic for given input. Depth ≈ log2(n/leaf).
+class KdBuilder {
+ public:
+  KdBuilder(const std::vector<double>& x, const std::vector<double>& y,
+            const std::vector<double>& z, std::size_t leaf, std::vector<std::size_t>* perm,
+            std::vector<Node>* nodes)
+      : keys_{&x, &y, &z}, leaf_(std::max<std::size_t>(leaf, 1)), perm_(*perm), nodes_(*nodes) {
+    const std::size_t n = x.size();
+    perm_.resize(n);
+    for (std::size_t k = 0; k < n; ++k) perm_[k] = k;
+    nodes_.clear();
+    nodes_.reserve(4 * (n / leaf_ + 1));
+    if (n > 0) Build(0, n);
+  }
+
+ private:
+  int Build(std::size_t begin, std::size_t end) {
+    const int id = static_cast<int>(nodes_.size());
+    nodes_.push_back(Node{begin, end});
+    if (end - begin <= leaf_) return id;
+    double lo[3], hi[3];
+    for (int a = 0; a < 3; ++a) lo[a] = hi[a] = (*keys_[a])[perm_[begin]];
+    for (std::size_t k = begin; k < end; ++k) {
+      for (int a = 0; a < 3; ++a) {
+        const double v = (*keys_[a])[perm_[k]];
+        lo[a] = std::min(lo[a], v);
+        hi[a] = std::max(hi[a], v);
+      }
+    }
+    int axis = 0;
+    for (int a = 1; a < 3; ++a) {
+      if (hi[a] - lo[a] > hi[axis] - lo[axis]) axis = a;
+    }
+    if (!(hi[axis] > lo[axis])) return id;  // all keys coincide: one leaf
+    const std::vector<double>& key = *keys_[axis];
+    const std::size_t mid = begin + (end - begin) / 2;
+    std::nth_element(perm_.begin() + static_cast<std::ptrdiff_t>(begin),
+                     perm_.begin() + static_cast<std::ptrdiff_t>(mid),
+                     perm_.begin() + static_cast<std::ptrdiff_t>(end),
+                     [&key](std::size_t a, std::size_t b) {
+                       return key[a] < key[b] || (key[a] == key[b] && a < b);
+                     });
+    const int left = Build(begin, mid);
+    const int right = Build(mid, end);
+    nodes_[id].left = left;
+    nodes_[id].right = right;
+    return id;
+  }
+
+  const std::vector<double>* keys_[3];
+  std::size_t leaf_;
+  std::vector<std::size_t>& perm_;
+  std::vector<Node>& nodes_;
+};
+
+// Centre of the box of points [begin, end) of (x, y, z) and the largest distance from it.
+void BoundingSphere(const double* x, const double* y, const double* z, std::size_t begin,
+                    std::size_t end, Node* node) {
+  double lo[3] = {x[begin], y[begin], z[begin]}, hi[3] = {x[begin], y[begin], z[begin]};
+  for (std::size_t k = begin; k < end; ++k) {
+    lo[0] = std::min(lo[0], x[k]), hi[0] = std::max(hi[0], x[k]);
+    lo[1] = std::min(lo[1], y[k]), hi[1] = std::max(hi[1], y[k]);
+    lo[2] = std::min(lo[2], z[k]), hi[2] = std::max(hi[2], z[k]);
+  }
+  for (int a = 0; a < 3; ++a) node->c[a] = 0.5 * (lo[a] + hi[a]);
+  double r2 = 0;
+  for (std::size_t k = begin; k < end; ++k) {
+    const double dx = x[k] - node->c[0], dy = y[k] - node->c[1], dz = z[k] - node->c[2];
+    r2 = std::max(r2, dx * dx + dy * dy + dz * dz);
+  }
+  node->radius = std::sqrt(r2);
+}
+
+// Contractions used by the far field (always inlined so that the target loop vectorises).
+// P_jk = Q_jkm r_m.
+[[gnu::always_inline]] inline double Pjk(const double* q, int j, int k, double rx, double ry,
+                                         double rz) {
+  return q[6 * j + Sym(k, 0)] * rx + q[6 * j + Sym(k, 1)] * ry + q[6 * j + Sym(k, 2)] * rz;
+}
+// The quadratic monomials (x², 2xy, 2xz, y², 2yz, z²) of r (scalars, not an array, so that
+// the vectoriser keeps them in registers).
+struct Quad {
+  double xx, xy, xz, yy, yz, zz;
+};
+// Σ_lm S_(lm) r_l r_m for a symmetric 6-vector S.
+[[gnu::always_inline]] inline double Contract2(const double* s, const Quad& r) {
+  return s[0] * r.xx + s[1] * r.xy + s[2] * r.xz + s[3] * r.yy + s[4] * r.yz + s[5] * r.zz;
+}
+// V_jk = O_jkmn r_m r_n.
+[[gnu::always_inline]] inline double Vjk(const double* o, int j, int k, const Quad& r) {
+  const double* s = o + 10 * j;
+  return s[Sym3(k, 0, 0)] * r.xx + s[Sym3(k, 0, 1)] * r.xy + s[Sym3(k, 0, 2)] * r.xz +
+         s[Sym3(k, 1, 1)] * r.yy + s[Sym3(k, 1, 2)] * r.yz + s[Sym3(k, 2, 2)] * r.zz;
+}
+// Σ_lmn S_(lmn) r_l r_m r_n for a symmetric 10-vector S (multiplicities 1, 3, 6).
+[[gnu::always_inline]] inline double Contract3(const double* s, double rx, double ry, double rz,
+                                               const Quad& r) {
+  return s[0] * rx * r.xx + s[6] * ry * r.yy + s[9] * rz * r.zz +
+         3.0 * (s[1] * r.xx * ry + s[2] * r.xx * rz + s[3] * rx * r.yy + s[5] * rx * r.zz +
+                s[7] * r.yy * rz + s[8] * ry * r.zz) +
+         3.0 * s[4] * rx * r.yz;
+}
+
+// Unscaled (no 1/4π) far-field velocity of `cells` at the block's nt targets (tx, ty, tz),
+// vectorised over the targets; per target the cells are added in list order (deterministic).
+//   order 0:  M × r / r³
+//   order 1:  − w / r³ + 3 (D r) × r / r⁵
+//   order 2:  − 3 z / r⁵ − 3/2 (T × r) / r⁵ + 15/2 (q × r) / r⁷,
+//   order 3:  3/2 u / r⁵ − 15/2 y / r⁷ − 15/2 ((U r) × r) / r⁷ + 35/2 (o × r) / r⁹,
+// with z_i = ε_ijk Q_jkm r_m, q_j = Q_jlm r_l r_m, y_i = ε_ijk O_jkmn r_m r_n,
+// o_j = O_jlmn r_l r_m r_n (docs/wake-core.md "Tree code").
+template <int P>
+ROTORWAKE_KERNEL_CLONES void AddFarField(const std::vector<Node>& nodes,
+                                         const std::vector<Moments>& moments,
+                                         const std::vector<int>& cells, const double* tx,
+                                         const double* ty, const double* tz, std::size_t nt,
+                                         double* su, double* sv, double* sw) {
+  for (const int id : cells) {
+    const Node& n = nodes[id];
+    const Moments& mo = moments[id];
+    const double cx = n.c[0], cy = n.c[1], cz = n.c[2];
+    const double mx = mo.m[0], my = mo.m[1], mz = mo.m[2];
+    const double* d = mo.d.data();
+    const double* q = mo.q.data();
+    const double wx = mo.w[0], wy = mo.w[1], wz = mo.w[2];
+    const double tqx = mo.t[0], tqy = mo.t[1], tqz = mo.t[2];
+    const double* oc = mo.o.data();
+    const double* u3 = mo.u3.data();
+    const double ux = mo.u[0], uy = mo.u[1], uz = mo.u[2];
+#pragma omp simd
+    for (std::size_t i = 0; i < nt; ++i) {
+      const double rx = tx[i] - cx, ry = ty[i] - cy, rz = tz[i] - cz;
+      const double r2 = rx * rx + ry * ry + rz * rz;
+      const double ir2 = 1.0 / r2;
+      const double ir3 = ir2 / std::sqrt(r2);
+      // order 0
+      double ax = (my * rz - mz * ry) * ir3;
+      double ay = (mz * rx - mx * rz) * ir3;
+      double az = (mx * ry - my * rx) * ir3;
+      if constexpr (P >= 1) {
+        const double ir5 = ir3 * ir2;
+        const double drx = d[0] * rx + d[1] * ry + d[2] * rz;
+        const double dry = d[3] * rx + d[4] * ry + d[5] * rz;
+        const double drz = d[6] * rx + d[7] * ry + d[8] * rz;
+        ax += -wx * ir3 + 3.0 * (dry * rz - drz * ry) * ir5;
+        ay += -wy * ir3 + 3.0 * (drz * rx - drx * rz) * ir5;
+        az += -wz * ir3 + 3.0 * (drx * ry - dry * rx) * ir5;
+        if constexpr (P >= 2) {
+          const double ir7 = ir5 * ir2;
+          // P_jk = Q_jkm r_m, only the off-diagonal entries enter z = ε_ijk P_jk.
+          const double zx = Pjk(q, 1, 2, rx, ry, rz) - Pjk(q, 2, 1, rx, ry, rz);
+          const double zy = Pjk(q, 2, 0, rx, ry, rz) - Pjk(q, 0, 2, rx, ry, rz);
+          const double zz = Pjk(q, 0, 1, rx, ry, rz) - Pjk(q, 1, 0, rx, ry, rz);
+          const Quad rr{rx * rx, 2.0 * rx * ry, 2.0 * rx * rz, ry * ry, 2.0 * ry * rz, rz * rz};
+          const double qx = Contract2(q, rr), qy = Contract2(q + 6, rr), qz = Contract2(q + 12, rr);
+          ax +=
+              -3.0 * zx * ir5 - 1.5 * (tqy * rz - tqz * ry) * ir5 + 7.5 * (qy * rz - qz * ry) * ir7;
+          ay +=
+              -3.0 * zy * ir5 - 1.5 * (tqz * rx - tqx * rz) * ir5 + 7.5 * (qz * rx - qx * rz) * ir7;
+          az +=
+              -3.0 * zz * ir5 - 1.5 * (tqx * ry - tqy * rx) * ir5 + 7.5 * (qx * ry - qy * rx) * ir7;
+          if constexpr (P >= 3) {
+            const double ir9 = ir7 * ir2;
+            // V_jk = O_jkmn r_m r_n (off-diagonal entries only), o_j = O_jlmn r_l r_m r_n.
+            const double yx = Vjk(oc, 1, 2, rr) - Vjk(oc, 2, 1, rr);
+            const double yy3 = Vjk(oc, 2, 0, rr) - Vjk(oc, 0, 2, rr);
+            const double yz3 = Vjk(oc, 0, 1, rr) - Vjk(oc, 1, 0, rr);
+            const double ox = Contract3(oc, rx, ry, rz, rr),
+                         oy = Contract3(oc + 10, rx, ry, rz, rr),
+                         oz = Contract3(oc + 20, rx, ry, rz, rr);
+            const double urx = u3[0] * rx + u3[1] * ry + u3[2] * rz;
+            const double ury = u3[3] * rx + u3[4] * ry + u3[5] * rz;
+            const double urz = u3[6] * rx + u3[7] * ry + u3[8] * rz;
+            ax += 1.5 * ux * ir5 - 7.5 * yx * ir7 - 7.5 * (ury * rz - urz * ry) * ir7 +
+                  17.5 * (oy * rz - oz * ry) * ir9;
+            ay += 1.5 * uy * ir5 - 7.5 * yy3 * ir7 - 7.5 * (urz * rx - urx * rz) * ir7 +
+                  17.5 * (oz * rx - ox * rz) * ir9;
+            az += 1.5 * uz * ir5 - 7.5 * yz3 * ir7 - 7.5 * (urx * ry - ury * rx) * ir7 +
+                  17.5 * (ox * ry - oy * rx) * ir9;
+          }
+        }
+      }
+      su[i] += ax;
+      sv[i] += ay;
+      sw[i] += az;
+    }
+  }
+}
+
+void AddFarFieldOrder(int order, const std::vector<Node>& nodes,
+                      const std::vector<Moments>& moments, const std::vector<int>& cells,
+                      const double* tx, const double* ty, const double* tz, std::size_t nt,
+                      double* su, double* sv, double* sw) {
+  switch (order) {
+    case 0:
+      return AddFarField<0>(nodes, moments, cells, tx, ty, tz, nt, su, sv, sw);
+    case 1:
+      return AddFarField<1>(nodes, moments, cells, tx, ty, tz, nt, su, sv, sw);
+    case 2:
+      return AddFarField<2>(nodes, moments, cells, tx, ty, tz, nt, su, sv, sw);
+    default:
+      return AddFarField<3>(nodes, moments, cells, tx, ty, tz, nt, su, sv, sw);
+  }
+}
+
+}  // namespace
+
+struct SegmentTree::Impl {
+  CoreModel model = CoreModel::kVatistas2;
+  SegmentTreeOptions options;
+  PreparedSegments segments;  // tree order, absolute coordinates
+  std::vector<Node> nodes;
+  std::vector<Moments> moments;
+
+  template <typename T>
+  void Evaluate(const PointArrays& targets, VelocityArrays* out, SegmentTreeStats* stats) const;
+};
+
+SegmentTree::SegmentTree(const SegmentArrays& s, CoreModel model, const SegmentTreeOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& t = *impl_;
+  t.model = model;
+  t.options = options;
+  const std::size_t n = s.size();
+  std::vector<double> mx(n), my(n), mz(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    mx[j] = 0.5 * (s.ax[j] + s.bx[j]);
+    my[j] = 0.5 * (s.ay[j] + s.by[j]);
+    mz[j] = 0.5 * (s.az[j] + s.bz[j]);
+  }
+  std::vector<std::size_t> perm;
+  KdBuilder(mx, my, mz, options.leaf_segments, &perm, &t.nodes);
+  SegmentArrays sorted;
+  sorted.reserve(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t j = perm[k];
+    sorted.push_back({s.ax[j], s.ay[j], s.az[j]}, {s.bx[j], s.by[j], s.bz[j]}, s.gamma_m2_s[j],
+                     s.core_radius_m[j]);
+  }
+  t.segments = internal::PrepareSegments(sorted, model);
+  // Both endpoints of every segment, so that a cell's sphere holds its segments entirely.
+  std::vector<double> ex(2 * n), ey(2 * n), ez(2 * n);
+  for (std::size_t k = 0; k < n; ++k) {
+    ex[2 * k] = sorted.ax[k], ey[2 * k] = sorted.ay[k], ez[2 * k] = sorted.az[k];
+    ex[2 * k + 1] = sorted.bx[k], ey[2 * k + 1] = sorted.by[k], ez[2 * k + 1] = sorted.bz[k];
+  }
+  // Children are numbered after their parents: a reverse sweep finishes them first.
+  t.moments.assign(t.nodes.size(), Moments{});
+  for (std::size_t id = t.nodes.size(); id-- > 0;) {
+    Node& node = t.nodes[id];
+    BoundingSphere(ex.data(), ey.data(), ez.data(), 2 * node.begin, 2 * node.end, &node);
+    Moments& mo = t.moments[id];
+    if (node.leaf()) {
+      for (std::size_t k = node.begin; k < node.end; ++k) {
+        const double l[3] = {sorted.bx[k] - sorted.ax[k], sorted.by[k] - sorted.ay[k],
+                             sorted.bz[k] - sorted.az[k]};
+        const double mid[3] = {0.5 * (sorted.ax[k] + sorted.bx[k]) - node.c[0],
+                               0.5 * (sorted.ay[k] + sorted.by[k]) - node.c[1],
+                               0.5 * (sorted.az[k] + sorted.bz[k]) - node.c[2]};
+        mo.AddSegment(sorted.gamma_m2_s[k], mid, l);
+      }
+    } else {
+      for (const int child : {node.left, node.right}) {
+        const Node& c = t.nodes[child];
+        const double delta[3] = {c.c[0] - node.c[0], c.c[1] - node.c[1], c.c[2] - node.c[2]};
+        mo.AddShifted(t.moments[child], delta);
+      }
+    }
+    mo.Finish();
+  }
+}
+
+SegmentTree::~SegmentTree() = default;
+
+std::size_t SegmentTree::num_cells() const { return impl_->nodes.size(); }
+
+void SegmentTree::AddInducedVelocity(const PointArrays& targets, VelocityArrays* out,
+                                     SegmentTreeStats* stats) const {
+  if (impl_->options.single_precision_near) {
+    impl_->Evaluate<float>(targets, out, stats);
+  } else {
+    impl_->Evaluate<double>(targets, out, stats);
+  }
+}
+
+template <typename T>
+void SegmentTree::Impl::Evaluate(const PointArrays& targets, VelocityArrays* out,
+                                 SegmentTreeStats* stats) const {
+  const std::size_t nt = targets.size();
+  if (stats) *stats = SegmentTreeStats{};
+  if (nt == 0 || segments.size() == 0) return;
+  // Target blocks: leaves of a k-d tree on the targets, copied contiguously in block order.
+  std::vector<std::size_t> perm;
+  std::vector<Node> tnodes;
+  KdBuilder(targets.x, targets.y, targets.z, options.target_block, &perm, &tnodes);
+  PointArrays sorted;
+  sorted.resize(nt);
+  for (std::size_t k = 0; k < nt; ++k) {
+    sorted.x[k] = targets.x[perm[k]];
+    sorted.y[k] = targets.y[perm[k]];
+    sorted.z[k] = targets.z[perm[k]];
+  }
+  std::vector<Node> blocks;
+  for (Node& n : tnodes) {
+    if (!n.leaf()) continue;
+    BoundingSphere(sorted.x.data(), sorted.y.data(), sorted.z.data(), n.begin, n.end, &n);
+    blocks.push_back(n);
+  }
+  const double inv_theta = 1.0 / options.opening_angle;
+  const int order = options.multipole_order;
+  const std::size_t nblocks = blocks.size();
+  double near_count = 0, far_count = 0;
+  const bool parallel = static_cast<double>(segments.size()) * static_cast<double>(nt) > 1e5;
+#pragma omp parallel if (parallel) reduction(+ : near_count, far_count)
+  {
+    std::vector<int> stack, far;
+    std::vector<std::pair<std::size_t, std::size_t>> near;
+    PreparedSegmentsT<T> local;  // the block's near sources, relative to its centre
+    std::vector<double> su, sv, sw;
+    std::vector<T> lx, ly, lz;
+#pragma omp for schedule(dynamic, 1)
+    for (std::size_t b = 0; b < nblocks; ++b) {
+      const Node& blk = blocks[b];
+      // Interaction list, depth first, left before right: near ranges come in tree order.
+      far.clear();
+      near.clear();
+      stack.assign(1, 0);
+      while (!stack.empty()) {
+        const int id = stack.back();
+        stack.pop_back();
+        const Node& c = nodes[id];
+        const double dx = c.c[0] - blk.c[0], dy = c.c[1] - blk.c[1], dz = c.c[2] - blk.c[2];
+        const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
+        if (dist > c.radius * inv_theta + blk.radius) {
+          far.push_back(id);  // every target of the block sees the cell within θ
+        } else if (c.leaf()) {
+          if (!near.empty() && near.back().second == c.begin) {
+            near.back().second = c.end;
+          } else {
+            near.emplace_back(c.begin, c.end);
+          }
+        } else {
+          stack.push_back(c.right);
+          stack.push_back(c.left);
+        }
+      }
+      std::size_t nn = 0;
+      for (const auto& r : near) nn += r.second - r.first;
+      local.resize(nn);
+      std::size_t k = 0;
+      for (const auto& r : near) {
+        internal::CopyRelative<T>(segments, r.first, r.second, blk.c, k, &local);
+        k += r.second - r.first;
+      }
+      const std::size_t i0 = blk.begin, m = blk.end - blk.begin;
+      lx.resize(m), ly.resize(m), lz.resize(m);
+      for (std::size_t i = 0; i < m; ++i) {
+        lx[i] = static_cast<T>(sorted.x[i0 + i] - blk.c[0]);
+        ly[i] = static_cast<T>(sorted.y[i0 + i] - blk.c[1]);
+        lz[i] = static_cast<T>(sorted.z[i0 + i] - blk.c[2]);
+      }
+      su.assign(m, 0.0), sv.assign(m, 0.0), sw.assign(m, 0.0);
+      internal::SumBlock(model, local, 0, nn, lx.data(), ly.data(), lz.data(), m, su.data(),
+                         sv.data(), sw.data());
+      AddFarFieldOrder(order, nodes, moments, far, sorted.x.data() + i0, sorted.y.data() + i0,
+                       sorted.z.data() + i0, m, su.data(), sv.data(), sw.data());
+      for (std::size_t i = 0; i < m; ++i) {
+        const std::size_t j = perm[i0 + i];
+        out->x[j] += internal::kInv4Pi * su[i];
+        out->y[j] += internal::kInv4Pi * sv[i];
+        out->z[j] += internal::kInv4Pi * sw[i];
+      }
+      near_count += static_cast<double>(nn) * static_cast<double>(m);
+      far_count += static_cast<double>(far.size()) * static_cast<double>(m);
+    }
+  }
+  if (stats) {
+    stats->cells = nodes.size();
+    stats->target_blocks = nblocks;
+    stats->near_interactions = near_count;
+    stats->far_interactions = far_count;
+  }
+}
+
+}  // namespace rotorwake::solver

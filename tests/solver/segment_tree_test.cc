@@ -1,0 +1,188 @@
+// Tests of the Barnes–Hut tree code over vortex segments (docs/wake-core.md "Tree code"): the
+// multipole expansion of seed eq. 2.3 against the direct sum, its convergence with order and θ,
+// the near field's reuse of the direct kernel with the core, and determinism.
+#include "rotorwake/solver/segment_tree.h"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <random>
+
+#include "helical_wake.h"
+#include "rotorwake/solver/biot_savart.h"
+
+namespace rotorwake::solver {
+namespace {
+
+using testing::MakeHelicalWake;
+using testing::RandomSubset;
+using testing::RmsRelativeError;
+
+VelocityArrays Direct(const SegmentArrays& s, const PointArrays& t, CoreModel model) {
+  VelocityArrays v;
+  v.resize(t.size());
+  AddInducedVelocity(s, t, model, &v);
+  return v;
+}
+
+VelocityArrays Tree(const SegmentArrays& s, const PointArrays& t, CoreModel model,
+                    const SegmentTreeOptions& o, SegmentTreeStats* stats = nullptr) {
+  VelocityArrays v;
+  v.resize(t.size());
+  SegmentTree(s, model, o).AddInducedVelocity(t, &v, stats);
+  return v;
+}
+
+// 40 random segments (Γ of both signs) inside the unit ball.
+SegmentArrays Cluster() {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-0.55, 0.55), g(-1.0, 1.0);
+  SegmentArrays s;
+  for (int k = 0; k < 40; ++k) {
+    const Eigen::Vector3d a(u(rng), u(rng), u(rng)), b(u(rng), u(rng), u(rng));
+    s.push_back(a, b, g(rng), 0.0);
+  }
+  return s;
+}
+
+TEST(SegmentTree, ExpansionErrorFallsWithTheExpectedPower) {
+  // Analytic: truncating the Taylor series of G(r − s) after order p leaves a relative error
+  // ∝ (ρ/d)^(p+1) (ρ ≤ 1 the cluster radius, d the distance). One cell (leaf holds all 40
+  // segments), θ = 1 so a single target at d ≥ 8 sees the expansion only. Measured over
+  // d = 8 → 16 → 32 along an oblique direction, the log2 of the error ratio must lie within ±0.4
+  // of p + 1 (the next term's coefficient varies with d only at higher order), which fails for
+  // any wrong sign or index in a term of order ≤ p.
+  const SegmentArrays s = Cluster();
+  const Eigen::Vector3d dir = Eigen::Vector3d(0.3, -0.8, 0.52).normalized();
+  for (int order = 0; order <= 3; ++order) {
+    SegmentTreeOptions o;
+    o.opening_angle = 1.0;
+    o.multipole_order = order;
+    o.leaf_segments = 64;
+    double previous = 0;
+    for (double d : {8.0, 16.0, 32.0}) {
+      PointArrays t;
+      t.push_back(d * dir);
+      const VelocityArrays ref = Direct(s, t, CoreModel::kVatistas2);
+      SegmentTreeStats st;
+      const VelocityArrays v = Tree(s, t, CoreModel::kVatistas2, o, &st);
+      ASSERT_EQ(st.far_interactions, 1.0);
+      const double err = (v.at(0) - ref.at(0)).norm() / ref.at(0).norm();
+      if (previous > 0) {
+        EXPECT_NEAR(std::log2(previous / err), order + 1, 0.4) << "order " << order << " d " << d;
+      }
+      previous = err;
+    }
+  }
+}
+
+TEST(SegmentTree, ShiftedMomentsEqualDirectMoments) {
+  // The upward pass (moments of children shifted to the parent centre, exact polynomial
+  // identities) must give the moments computed from the segments directly: a root of 2-segment
+  // leaves against a single 40-segment leaf, both with the same box centre, far target (θ = 1).
+  // Tolerance 1e-12 relative: round-off of the shifts.
+  const SegmentArrays s = Cluster();
+  PointArrays t;
+  t.push_back({6.0, 5.0, -4.0});
+  SegmentTreeOptions one, many;
+  one.opening_angle = many.opening_angle = 1.0;
+  one.leaf_segments = 64;
+  many.leaf_segments = 2;
+  SegmentTreeStats st;
+  const VelocityArrays a = Tree(s, t, CoreModel::kScully, one, &st);
+  const VelocityArrays b = Tree(s, t, CoreModel::kScully, many, &st);
+  EXPECT_EQ(st.far_interactions, 1.0);  // the root was taken whole
+  EXPECT_GT(st.cells, 30u);
+  EXPECT_LT((a.at(0) - b.at(0)).norm(), 1e-12 * a.at(0).norm());
+}
+
+TEST(SegmentTree, AllNearEqualsDirectForEveryCore) {
+  // θ so small that no cell is far: the tree sums every segment with the direct kernel (same
+  // core model), only in another order and about block centres. Targets on and inside the cores
+  // (r_c = 0.01, markers jittered by 0.003). Tolerance 1e-12 relative RMS: round-off only.
+  SegmentArrays s;
+  PointArrays markers;
+  MakeHelicalWake(2000, &s, &markers);
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> j(-0.003, 0.003);
+  PointArrays t = RandomSubset(markers, 300);
+  for (std::size_t i = 0; i < t.size(); ++i) t.x[i] += j(rng), t.y[i] += j(rng);
+  SegmentTreeOptions o;
+  o.opening_angle = 1e-6;
+  for (CoreModel m :
+       {CoreModel::kVatistas2, CoreModel::kScully, CoreModel::kLambOseen, CoreModel::kRankine}) {
+    SegmentTreeStats st;
+    const VelocityArrays v = Tree(s, t, m, o, &st);
+    EXPECT_EQ(st.far_interactions, 0.0);
+    EXPECT_EQ(st.near_interactions, static_cast<double>(s.size() * t.size()));
+    EXPECT_LT(RmsRelativeError(v, Direct(s, t, m)), 1e-12) << static_cast<int>(m);
+  }
+}
+
+TEST(SegmentTree, ErrorFallsWithThetaAndMeetsTheTargetAtTheDefault) {
+  // Issue #9: RMS relative error ≤ 1e-4 at the default θ = 0.22, order 3, on a 4-bladed helical
+  // wake of 2e4 segments (2 trailers per blade, 8 turns), 3000 of its markers as targets; the
+  // error must fall monotonically as θ decreases (truncation ∝ θ^4). Measured on all 2e4
+  // markers: θ = 0.3: 2.5e-4, 0.25: 1.2e-4, 0.22: 7.8e-5.
+  SegmentArrays s;
+  PointArrays markers;
+  MakeHelicalWake(20000, &s, &markers);
+  const PointArrays t = RandomSubset(markers, 3000);
+  const VelocityArrays ref = Direct(s, t, CoreModel::kVatistas2);
+  double previous = 1.0;
+  for (double theta : {0.6, 0.4, 0.22}) {
+    SegmentTreeOptions o;
+    o.opening_angle = theta;
+    SegmentTreeStats st;
+    const double err = RmsRelativeError(Tree(s, t, CoreModel::kVatistas2, o, &st), ref);
+    EXPECT_LT(err, previous) << "theta " << theta;
+    EXPECT_GT(st.far_interactions, 0.0);
+    previous = err;
+  }
+  EXPECT_LE(previous, 1e-4);
+  EXPECT_EQ(SegmentTreeOptions{}.opening_angle, 0.22);
+}
+
+TEST(SegmentTree, SameBitsForOneAndTwoThreads) {
+  // Determinism: every target's near ranges and far cells are summed in a fixed order by one
+  // thread, so 1 and 2 OpenMP threads give identical bits (double and float near field).
+  SegmentArrays s;
+  PointArrays t;
+  MakeHelicalWake(8000, &s, &t);
+  for (bool single : {false, true}) {
+    SegmentTreeOptions o;
+    o.single_precision_near = single;
+    const int saved = omp_get_max_threads();
+    omp_set_num_threads(1);
+    const VelocityArrays one = Tree(s, t, CoreModel::kVatistas2, o);
+    omp_set_num_threads(2);
+    const VelocityArrays two = Tree(s, t, CoreModel::kVatistas2, o);
+    omp_set_num_threads(saved);
+    EXPECT_EQ(one.x, two.x);
+    EXPECT_EQ(one.y, two.y);
+    EXPECT_EQ(one.z, two.z);
+  }
+}
+
+TEST(SegmentTree, EmptyInputsAddNothing) {
+  // No sources: out unchanged; no targets: nothing to do.
+  SegmentArrays none;
+  PointArrays t;
+  t.push_back({1, 2, 3});
+  VelocityArrays v;
+  v.resize(1);
+  v.x[0] = 5.0;
+  SegmentTree(none, CoreModel::kVatistas2, {}).AddInducedVelocity(t, &v);
+  EXPECT_EQ(v.x[0], 5.0);
+  EXPECT_EQ(v.y[0], 0.0);
+  SegmentArrays s;
+  s.push_back({0, 0, 0}, {1, 0, 0}, 1.0, 0.1);
+  PointArrays no_targets;
+  VelocityArrays empty;
+  SegmentTree(s, CoreModel::kVatistas2, {}).AddInducedVelocity(no_targets, &empty);
+  EXPECT_EQ(empty.size(), 0u);
+}
+
+}  // namespace
+}  // namespace rotorwake::solver
