@@ -24,8 +24,12 @@ struct EnumNames;
 
 ROTORWAKE_ENUM_NAMES(solver::Rotation, "ccw", "cw");
 ROTORWAKE_ENUM_NAMES(solver::TrimMode, "none", "thrust", "torque_balance");
+ROTORWAKE_ENUM_NAMES(solver::ManeuverTrim, "prescribed", "vertical_balance");
+ROTORWAKE_ENUM_NAMES(solver::RollSequence, "starboard", "port", "sps", "psp");
 ROTORWAKE_ENUM_NAMES(solver::SpanwiseSpacing, "uniform", "cosine", "cosine_tip");
 ROTORWAKE_ENUM_NAMES(solver::CoreModel, "vatistas2", "scully", "lamb_oseen", "rankine");
+ROTORWAKE_ENUM_NAMES(solver::FieldMethod, "auto", "direct", "tree");
+ROTORWAKE_ENUM_NAMES(solver::FieldPrecision, "double", "single");
 ROTORWAKE_ENUM_NAMES(solver::FrameWhat, "wake", "lift", "directivity", "flow", "history");
 ROTORWAKE_ENUM_NAMES(solver::FrameView, "top", "side", "rear", "iso");
 ROTORWAKE_ENUM_NAMES(solver::ProbeType, "point", "line", "plane");

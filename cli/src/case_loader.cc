@@ -264,6 +264,8 @@ void ReadTrim(MapReader& top, Context& ctx) {
   m.Read("flapping_tolerance_deg", &t.flapping_tolerance_deg, NumberRange::Positive());
   m.Read("max_iterations", &t.max_iterations, IntRange{1, 1000});
   m.Read("revolutions_per_iteration", &t.revolutions_per_iteration, IntRange{1, 100});
+  m.ReadEnumKey("during_maneuver", &t.during_maneuver);
+  m.Read("retrim_every_deg", &t.retrim_every_deg, NumberRange::AboveUpTo(0.0, 3600.0));
   const std::vector<solver::RotorCase>& rotors = ctx.result->rotors;
   if (mode_ok && t.mode == solver::TrimMode::kTorqueBalance && !rotors.empty()) {
     if (rotors.size() != 2) {
@@ -298,6 +300,13 @@ void ReadNumerics(MapReader& top, Context& ctx) {
             NumberRange::AboveUpTo(0.0, 1.0));
   core.Read("a1", &n.core.a1, NumberRange::NonNegative());
   core.Finish();
+  MapReader field(m.Find("biot_savart"), m.KeyPath("biot_savart"), ctx.diagnostics);
+  field.ReadEnumKey("method", &n.biot_savart.method);
+  field.ReadEnumKey("precision", &n.biot_savart.precision);
+  field.Read("tree_opening_angle", &n.biot_savart.tree_opening_angle,
+             NumberRange::AboveUpTo(0.0, 1.0));
+  field.Read("multipole_order", &n.biot_savart.multipole_order, IntRange{0, 3});
+  field.Finish();
   // The wake grid (seed §2.5.1): whole steps per revolution, Δζ a whole number of Δψ so the wake
   // ages line up with time levels, and a whole number of Δζ segments along the wake.
   if (dpsi_ok && !IsWholeMultiple(360.0, n.dpsi_deg)) {
@@ -468,9 +477,24 @@ void ReadManeuver(MapReader& top, Context& ctx) {
       r.Read("max_bank_deg", &roll.max_bank_deg, NumberRange::Open(0.0, 90.0));
       r.Read("duration_revs", &roll.duration_revs, NumberRange::Positive());
       r.Read("start_s", &roll.start_s);
+      r.ReadEnumKey("sequence", &roll.sequence);
       r.Finish();
       m.Finish();
       ctx.result->maneuver.emplace_back(roll);
+      return;
+    }
+    if (m.Has("vertical_dynamics")) {
+      // Helicopter vertical dynamics, seed eqs. 4.2–4.3 (popup/popdown).
+      if (m.Has("channel"))
+        m.Error("channel", "a vertical_dynamics entry drives the body itself; drop `channel`");
+      MapReader r(m.Find("vertical_dynamics"), m.KeyPath("vertical_dynamics"), ctx.diagnostics);
+      solver::VerticalDynamicsCase vd;
+      r.Read("vertical_drag_area_m2", &vd.vertical_drag_area_m2, NumberRange::NonNegative());
+      r.Read("weight_n", &vd.weight_n, NumberRange::NonNegative());
+      r.Read("gravity_m_s2", &vd.gravity_m_s2, NumberRange::Positive());
+      r.Finish();
+      m.Finish();
+      ctx.result->maneuver.emplace_back(vd);
       return;
     }
     solver::ChannelScheduleCase entry;

@@ -139,7 +139,14 @@ Json ManeuverJson(const solver::ManeuverEntry& entry) {
              {{"max_rate_deg_s", roll->max_rate_deg_s},
               {"max_bank_deg", roll->max_bank_deg},
               {"duration_revs", roll->duration_revs},
-              {"start_s", roll->start_s}}}};
+              {"start_s", roll->start_s},
+              {"sequence", Name<Json>(roll->sequence)}}}};
+  }
+  if (const auto* vd = std::get_if<solver::VerticalDynamicsCase>(&entry)) {
+    return {{"vertical_dynamics",
+             {{"vertical_drag_area_m2", vd->vertical_drag_area_m2},
+              {"weight_n", vd->weight_n},
+              {"gravity_m_s2", vd->gravity_m_s2}}}};
   }
   const auto& scheduled = std::get<solver::ChannelScheduleCase>(entry);
   Json json = {{"channel", scheduled.channel.name}};
@@ -228,7 +235,9 @@ Json BuildCaseJson(const solver::Case& c) {
         {"tolerance", t.tolerance},
         {"flapping_tolerance_deg", t.flapping_tolerance_deg},
         {"max_iterations", t.max_iterations},
-        {"revolutions_per_iteration", t.revolutions_per_iteration}}},
+        {"revolutions_per_iteration", t.revolutions_per_iteration},
+        {"during_maneuver", Name<Json>(t.during_maneuver)},
+        {"retrim_every_deg", t.retrim_every_deg}}},
       {"maneuver", std::move(maneuver)},
       {"numerics",
        {{"dpsi_deg", n.dpsi_deg},
@@ -241,7 +250,12 @@ Json BuildCaseJson(const solver::Case& c) {
         {"core",
          {{"model", Name<Json>(n.core.model)},
           {"initial_radius_chords", n.core.initial_radius_chords},
-          {"a1", n.core.a1}}}}},
+          {"a1", n.core.a1}}},
+        {"biot_savart",
+         {{"method", Name<Json>(n.biot_savart.method)},
+          {"precision", Name<Json>(n.biot_savart.precision)},
+          {"tree_opening_angle", n.biot_savart.tree_opening_angle},
+          {"multipole_order", n.biot_savart.multipole_order}}}}},
       {"run", {{"revolutions", c.run.revolutions}}},
       {"output",
        {{"every_deg", c.output.every_deg},

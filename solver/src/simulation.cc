@@ -1,5 +1,7 @@
 #include "rotorwake/solver/simulation.h"
 
+#include "rotorwake/solver/ground_images.h"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -12,23 +14,6 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kDegToRad = kPi / 180.0;
 constexpr double kLiftSlope = 2.0 * kPi;  // a of the Lock number and of the linear Γ–α link
-
-Eigen::Vector3d AirVelocityBody(const FlightCase& flight) {
-  // flight.velocity_m_s is the body's flight velocity (forward, side, climb +up); the air moves
-  // the other way relative to the body. Body axes: x forward, y starboard, z down.
-  const double forward = Evaluate(flight.velocity_m_s[0], 0.0, 0, 0.0);
-  const double side = Evaluate(flight.velocity_m_s[1], 0.0, 0, 0.0);
-  const double climb = Evaluate(flight.velocity_m_s[2], 0.0, 0, 0.0);
-  return {-forward, -side, climb};
-}
-
-EulerAngles321 AttitudeAt(const FlightCase& flight) {
-  EulerAngles321 a;
-  a.roll_rad = Evaluate(flight.attitude_deg[0], 0.0, 0, 0.0) * kDegToRad;
-  a.pitch_rad = Evaluate(flight.attitude_deg[1], 0.0, 0, 0.0) * kDegToRad;
-  a.yaw_rad = Evaluate(flight.attitude_deg[2], 0.0, 0, 0.0) * kDegToRad;
-  return a;
-}
 
 // Signed bound circulation of largest magnitude: the tip vortex takes the peak bound circulation
 // (seed §2.3, METHOD-NOTES step 7), and a negatively loaded blade sheds a negative one.
@@ -86,6 +71,35 @@ void Simulation::set_base_controls(int rotor, const PitchControls& controls) {
 void Simulation::StartManeuver() {
   maneuver_start_s_ = time_s_;
   maneuver_started_ = true;
+  // Level-flight thrust of each rotor for the collective re-trim, and the weight the vertical
+  // dynamics balance (the trimmed thrust less the fuselage download, seed eq. 4.3 at rest).
+  retrim_.level_ct.clear();
+  for (const RotorOutput& o : outputs_) retrim_.level_ct.push_back(o.loads.ct);
+  retrim_.ct_sum.assign(outputs_.size(), 0.0);
+  retrim_.steps = 0;
+  if (case_.trim.mode != TrimMode::kNone && case_.trim.thrust_coefficient > 0.0) {
+    const double per_rotor = case_.trim.mode == TrimMode::kTorqueBalance
+                                 ? case_.trim.thrust_coefficient / outputs_.size()
+                                 : case_.trim.thrust_coefficient;
+    retrim_.level_ct.assign(outputs_.size(), per_rotor);
+  }
+  if (vertical_.enabled) {
+    vertical_.weight_n = vertical_.def.weight_n;
+    if (vertical_.weight_n <= 0.0) {
+      const double rho = case_.atmosphere.density_kg_m3;
+      double thrust = 0.0, downwash = 0.0;
+      for (std::size_t r = 0; r < rotors_.size(); ++r) {
+        const RotorCase& d = rotors_[r].def;
+        thrust += outputs_[r].loads.ct * rho * kPi * std::pow(d.omega_rad_s, 2) *
+                  std::pow(d.radius_m, 4);
+        downwash += outputs_[r].loads.lambda0 * d.omega_rad_s * d.radius_m / rotors_.size();
+      }
+      vertical_.weight_n =
+          thrust - 0.5 * rho * downwash * std::abs(downwash) * vertical_.def.vertical_drag_area_m2;
+    }
+    vertical_.climb_now_m_s = vertical_.climb_next_m_s = 0.0;
+    vertical_.altitude_m = 0.0;
+  }
 }
 
 namespace {
@@ -127,8 +141,7 @@ PitchControls ScheduledControls(const Case& c, int r, const PitchControls& base,
 
 Simulation::Transforms Simulation::BladeGeometry(double t_s, const PerBlade& flap_rad) const {
   Transforms out(rotors_.size());
-  BodyPose pose;
-  pose.attitude = AttitudeAt(case_.flight);
+  const BodyPose pose = PoseAt(t_s);
   for (std::size_t r = 0; r < rotors_.size(); ++r) {
     const RotorState& rs = rotors_[r];
     const double psi = rs.def.omega_rad_s * t_s;
@@ -180,12 +193,16 @@ void Simulation::SolveBlades(double t_s, const PerBlade& flap_rad, const PerBlad
                              const FarField& far_field, bool final_solve) {
   const double rho = case_.atmosphere.density_kg_m3;
   const double sound = case_.atmosphere.speed_of_sound_m_s;
-  const BodyMotionState body = motion_->At(t_s);
+  const BodyMotionState body = MotionAt(t_s);
   const double tau = t_s - maneuver_start_s_;
   const CoreModel core = case_.numerics.core.model;
   const Transforms transforms = BladeGeometry(t_s, flap_rad);
-  BodyPose pose;
-  pose.attitude = AttitudeAt(case_.flight);
+  const BodyPose pose = PoseAt(t_s);
+  const FlightState flight = FlightAt(t_s);
+  // Velocities of blade points by a central difference of their transforms in time (h ≪ Δt):
+  // rotor rotation, flapping and the body's rotation (V_man = ω × r, seed eq. 2.68) together.
+  const double h = 1e-3 * dt_s_;
+  const BodyPose pose_plus = PoseAt(t_s + h), pose_minus = PoseAt(t_s - h);
 
   // Control points of all blades in the wake frame, and the far-field velocity at them.
   PointArrays cps;
@@ -228,14 +245,13 @@ void Simulation::SolveBlades(double t_s, const PerBlade& flap_rad, const PerBlad
       const Eigen::Affine3d& tb = transforms[r][k];
       const Eigen::Matrix3d to_blade = tb.linear().transpose();
       const double psi_k = BladeAzimuthRad(omega * t_s, static_cast<int>(k), rs.def.blades);
-      // Velocity of the blade's own points: d(T(t) x)/dt by a central difference of the
-      // transform in time, the flap moving at its rate (error O(h²), h ≪ Δt).
-      const double h = 1e-3 * dt_s_;
+      // Velocity of the blade's own points: d(T(t) x)/dt, the flap moving at its rate and the
+      // body turning (error O(h²)).
       const double beta = flap_rad[r][k];
       const Eigen::Affine3d t_plus = InertialFromBladeTransform(
-          rs.mount, pose, psi_k + omega * h, beta + flap_rate[r][k] * h);
+          rs.mount, pose_plus, psi_k + omega * h, beta + flap_rate[r][k] * h);
       const Eigen::Affine3d t_minus = InertialFromBladeTransform(
-          rs.mount, pose, psi_k - omega * h, beta - flap_rate[r][k] * h);
+          rs.mount, pose_minus, psi_k - omega * h, beta - flap_rate[r][k] * h);
 
       PointArrays own_cps;
       for (int i = 0; i < ns; ++i) own_cps.push_back(cps.at(offset + i));
@@ -356,7 +372,12 @@ void Simulation::SolveBlades(double t_s, const PerBlade& flap_rad, const PerBlad
         so.normal_force_n_m = f_lift.z() + f_drag.z();
         rs.inflow_window.Add(psi_k, so.r_over_radius, so.inflow_m_s / (omega * radius));
       }
-      bs.flap_moment_normalised = flap_moment / (rs.flap_inertia_kg_m2 * omega * omega);
+      // M̄_A + M'_I: the aerodynamic moment and the inertial moments of the hub's roll and
+      // pitch motion (seed eq. 2.57), at this blade's azimuth.
+      const HubAngularMotion hub_motion =
+          HubAngularMotionFromBody(rs.mount, flight.body_rates_rad_s, flight.body_accel_rad_s2);
+      bs.flap_moment_normalised = flap_moment / (rs.flap_inertia_kg_m2 * omega * omega) +
+                                  ManeuverFlapMoment(psi_k, omega, hub_motion);
     }
     if (!final_solve) continue;
     forces.torque_n_m = forces.induced_torque_n_m + forces.profile_torque_n_m;
@@ -404,39 +425,37 @@ std::optional<Simulation> Simulation::Create(const Case& c, std::string* error) 
                   "' has no model; allowed: naca0012 (Beddoes fits, seed eq. 2.16)");
     }
   }
-  if (c.ground) {
-    return fail("ground: ground effect (method of images) is not implemented yet; remove `ground`");
-  }
-  for (int i = 0; i < 3; ++i) {
-    if (Evaluate(c.flight.rates_deg_s[i], 0.0, 0, 0.0) != 0.0 || c.flight.rates_deg_s[i].schedule ||
-        c.flight.attitude_deg[i].schedule || c.flight.velocity_m_s[i].schedule) {
-      return fail("flight: body rates and scheduled flight states need the maneuver model, which "
-                  "is not implemented yet; give constant velocity and attitude, zero rates");
-    }
-  }
-  for (const ManeuverEntry& e : c.maneuver) {
-    const auto* cs = std::get_if<ChannelScheduleCase>(&e);
-    if (!cs || cs->channel.rotor_index < 0) {
-      return fail("maneuver: only rotor control channels (<rotor>.collective_deg, "
-                  ".cyclic_c_deg, .cyclic_s_deg) are simulated so far");
-    }
-  }
-
   Simulation sim;
   sim.case_ = c;
   sim.dpsi_rad_ = c.numerics.dpsi_deg * kDegToRad;
   sim.dt_s_ = sim.dpsi_rad_ / omega;
   sim.steps_per_rev_ = static_cast<int>(std::lround(360.0 / c.numerics.dpsi_deg));
 
-  // Onset flow: the air relative to the body, in the wake (inertial) frame; no body rotation.
-  const EulerAngles321 attitude = AttitudeAt(c.flight);
-  BodyMotionState motion;
-  motion.freestream_m_s = InertialFromBody(attitude) * AirVelocityBody(c.flight);
-  sim.motion_ = std::make_shared<ConstantBodyMotion>(motion);
+  // Body kinematics over the march (the grid a quarter step, for the RK4 attitude).
+  const double march_s = (c.run.revolutions + 1.0) * 2.0 * kPi / omega;
+  std::string why_path;
+  sim.flight_path_ = FlightPath::Create(c, march_s, 0.25 * sim.dt_s_, &why_path);
+  if (!sim.flight_path_) return fail(why_path);
+  for (const ManeuverEntry& e : c.maneuver) {
+    if (const auto* vd = std::get_if<VerticalDynamicsCase>(&e)) {
+      sim.vertical_.enabled = true;
+      sim.vertical_.def = *vd;
+    }
+  }
+  const BodyPose pose = sim.PoseAt(0.0);
+  if (c.ground) {
+    // Level ground at height_m below the first rotor's hub (seed §3.2), whatever the attitude.
+    const Eigen::Affine3d hub = InertialFromBodyTransform(pose) * [&] {
+      RotorMount m;
+      m.hub_position_body_m = c.rotors.front().hub_m;
+      m.shaft_tilt_forward_rad = c.rotors.front().shaft_tilt_deg * kDegToRad;
+      return BodyFromHubTransform(m);
+    }();
+    sim.ground_z0_m_ = hub.translation().z() + c.ground->height_m;
+  }
+  const BodyMotionState motion = sim.MotionAt(0.0);
 
   const double rho = c.atmosphere.density_kg_m3;
-  BodyPose pose;
-  pose.attitude = attitude;
   std::vector<double> inflow_guess_m_s;  // momentum-theory λ_i ΩR per rotor
   for (std::size_t r = 0; r < c.rotors.size(); ++r) {
     const RotorCase& def = c.rotors[r];
@@ -462,7 +481,9 @@ std::optional<Simulation> Simulation::Create(const Case& c, std::string* error) 
     if (trimmed) {
       ct = c.trim.mode == TrimMode::kTorqueBalance ? c.trim.thrust_coefficient / 2.0
                                                    : c.trim.thrust_coefficient;
-      lambda_i = MomentumInflow(ct, mu, lambda_climb);
+      // Coaxial rotors share one slipstream: each sees about the inflow of the system thrust
+      // (the upper's wake passes through the lower), not that of its own half.
+      lambda_i = MomentumInflow(c.trim.thrust_coefficient, mu, lambda_climb);
       if (Evaluate(c.controls[r].collective_deg, 0.0, 0, 0.0) == 0.0) {
         // Uniform-inflow blade element theory (Leishman eq. 3.77 form) for the initial θ0.
         theta75 = 6.0 * ct / sigma_a + 1.5 * (lambda_i + lambda_climb);
@@ -495,6 +516,10 @@ std::optional<Simulation> Simulation::Create(const Case& c, std::string* error) 
     wo.near_wake_segment_deg = std::min(5.0, c.numerics.near_wake_deg);
     wo.reference_pitch_rad = base.collective_rad;
     wo.core_model = c.numerics.core.model;
+    // The lattice's own core is the wake's r_c0. Known defect (docs/rotor-coupling.md): with the
+    // thick cores a coarse wake needs (0.2 c) it spikes the tip panel's Γ, which the tip vortex
+    // carries; a thin lattice core (≤ 0.05 c) removes the spike but lifts the young tip vortex
+    // above the tip-path plane before the next blade passes (Landgrebe band exceeded).
     wo.core_radius_m = c.numerics.core.initial_radius_chords * def.chord_m;
     auto blade = WeissingerBlade::Create(MakeRotorBladePlanform(po), wo, &why);
     if (!blade) return fail("rotors." + def.name + ": " + why);
@@ -572,6 +597,7 @@ std::optional<Simulation> Simulation::Create(const Case& c, std::string* error) 
       c.numerics.dpsi_deg *
       std::floor(std::min(90.0, 0.25 * wopt.wake_length_deg) / c.numerics.dpsi_deg + 1e-9);
   wopt.core_model = c.numerics.core.model;
+  wopt.field = c.numerics.biot_savart;
   wopt.core.initial_core_radius_m =
       c.numerics.core.initial_radius_chords * c.rotors.front().chord_m;
   wopt.core.kinematic_viscosity_m2_s = c.atmosphere.kinematic_viscosity_m2_s;
@@ -597,7 +623,14 @@ std::optional<Simulation> Simulation::Create(const Case& c, std::string* error) 
           const double psi_k = BladeAzimuthRad(-age_rad, k, rs.def.blades);
           const Eigen::Affine3d t =
               InertialFromBladeTransform(rs.mount, pose, psi_k, rs.blades[k].flap.beta_rad());
-          fi.position_m.push_back(t * anchor + convection * (age_rad / omega));
+          Eigen::Vector3d p = t * anchor + convection * (age_rad / omega);
+          if (sim.ground_z0_m_) {
+            // The prescribed helix must not pass through the ground (its image would then sit
+            // above the ground, near the rotor): it stops a tenth of a radius above it and the
+            // free wake spreads it from there.
+            p.z() = std::min(p.z(), *sim.ground_z0_m_ - 0.1 * rs.def.radius_m);
+          }
+          fi.position_m.push_back(p);
         }
         const double sign = InertialFromBladeTransform(rs.mount, pose, 0.0, 0.0)
                                         .linear()
@@ -609,15 +642,19 @@ std::optional<Simulation> Simulation::Create(const Case& c, std::string* error) 
       }
     }
   }
-  sim.wake_ = WakeMarcher(wopt, sim.motion_);
+  // Every step passes the simulation's own motion (WakeStepInput::motion); the provider here
+  // only serves Initialize.
+  sim.wake_ = WakeMarcher(wopt, std::make_shared<ConstantBodyMotion>(motion));
   const WakeStatus ws = sim.wake_.Initialize(init, 0.0);
   if (!ws.ok()) return fail("initial wake: " + ws.message);
 
   // The state at t = 0 with the real wake: loads, flap moments, indicial states from rest.
   const double near_wake_age_s = c.numerics.near_wake_deg * kDegToRad / omega;
   SegmentArrays wake_segments = FarWakeSegments(sim.wake_, near_wake_age_s);
+  sim.AppendBladeFieldImages(0.0, sim.BoundVortices(sim.BladeGeometry(0.0, flap)),
+                             &wake_segments);
   auto wake_field = [&](const PointArrays& pts, VelocityArrays* v) {
-    AddInducedVelocity(wake_segments, pts, c.numerics.core.model, v);
+    EvaluateInducedVelocity(wake_segments, pts, c.numerics.core.model, c.numerics.biot_savart, v);
   };
   sim.SolveBlades(0.0, flap, rate, wake_field, true);
   for (RotorState& rs : sim.rotors_) {
@@ -650,6 +687,14 @@ void Simulation::RecordFlap() {
 SimulationStatus Simulation::Step() {
   const double t1 = time_s_ + dt_s_;
   const CoreModel core = case_.numerics.core.model;
+  if (vertical_.enabled && maneuver_started_ && vertical_.weight_n <= 0.0) {
+    return {false, "maneuver.vertical_dynamics: the weight is not positive (" +
+                       std::to_string(vertical_.weight_n) +
+                       " N): the fuselage download ½ρ(λ0ΩR)² f_v exceeds the thrust at the "
+                       "maneuver start; give weight_n or a smaller vertical_drag_area_m2"};
+  }
+  AdvanceVerticalDynamics();
+  RetrimCollective();
 
   // Flap predictor (PC2B, seed eq. 2.58) from the moment of the last accepted step.
   PerBlade beta_pred(rotors_.size()), rate_pred(rotors_.size());
@@ -668,12 +713,17 @@ SimulationStatus Simulation::Step() {
   const double near_wake_age_s = case_.numerics.near_wake_deg * kDegToRad /
                                  rotors_.front().def.omega_rad_s;
   SegmentArrays wake_segments = FarWakeSegments(wake_, near_wake_age_s);
+  AppendBladeFieldImages(time_s_, bound_now_, &wake_segments);
   auto wake_field = [&](const PointArrays& pts, VelocityArrays* v) {
-    AddInducedVelocity(wake_segments, pts, core, v);
+    EvaluateInducedVelocity(wake_segments, pts, core, case_.numerics.biot_savart, v);
   };
   SolveBlades(t1, beta_pred, rate_pred, wake_field, false);
   const Transforms next = BladeGeometry(t1, beta_pred);
   const SegmentArrays bound_next = BoundVortices(next);
+  // What the wake feels of the blades at either level: bound vortices and their images.
+  SegmentArrays blades_now = bound_now_, blades_next = bound_next;
+  AppendImages(time_s_, bound_now_, &blades_now);
+  AppendImages(t1, bound_next, &blades_next);
 
   WakeStepInput input;
   for (std::size_t r = 0; r < rotors_.size(); ++r) {
@@ -689,14 +739,16 @@ SimulationStatus Simulation::Step() {
   }
   const double t0 = time_s_;
   input.external = [&](double time_s, const PointArrays& pts, VelocityArrays* v) {
-    const SegmentArrays& bound = std::abs(time_s - t0) < 0.5 * dt_s_ ? bound_now_ : bound_next;
-    AddInducedVelocity(bound, pts, core, v);
+    const SegmentArrays& bound = std::abs(time_s - t0) < 0.5 * dt_s_ ? blades_now : blades_next;
+    EvaluateInducedVelocity(bound, pts, core, case_.numerics.biot_savart, v);
   };
+  input.motion = [this](double time_s) { return MotionAt(time_s); };
   const WakeStatus ws = wake_.Step(input);
   if (!ws.ok()) return {false, "wake: " + ws.message};
 
   // Final blade solution in the new wake: loads, flap moments, indicial states.
   wake_segments = FarWakeSegments(wake_, near_wake_age_s);
+  AppendBladeFieldImages(t1, bound_next, &wake_segments);
   SolveBlades(t1, beta_pred, rate_pred, wake_field, true);
 
   // Flap corrector with the new aerodynamic moment.
@@ -716,15 +768,123 @@ SimulationStatus Simulation::Step() {
   }
   time_s_ = t1;
   ++step_;
+  if (vertical_.enabled && maneuver_started_) {
+    vertical_.altitude_m += 0.5 * (vertical_.climb_now_m_s + vertical_.climb_next_m_s) * dt_s_;
+    vertical_.climb_now_m_s = vertical_.climb_next_m_s;
+  }
   RecordFlap();
   bound_now_ = BoundVortices(BladeGeometry(t1, FlapAngles()));
   return {};
 }
 
 Eigen::Affine3d Simulation::WakeFromHub(int rotor) const {
+  return InertialFromBodyTransform(PoseAt(time_s_)) * BodyFromHubTransform(rotors_[rotor].mount);
+}
+
+FlightState Simulation::FlightAt(double t_s) const {
+  FlightState f = flight_path_->At(ManeuverTime(t_s));
+  if (vertical_.enabled && maneuver_started_) {
+    // The climb of the vertical dynamics on top of the path, linear over the current step.
+    const double w = std::clamp((t_s - time_s_) / dt_s_, 0.0, 1.0);
+    const double climb = (1.0 - w) * vertical_.climb_now_m_s + w * vertical_.climb_next_m_s;
+    f.velocity_m_s.z() -= climb;
+    f.displacement_m.z() -= vertical_.altitude_m + 0.5 * (vertical_.climb_now_m_s + climb) *
+                                                       std::clamp(t_s - time_s_, 0.0, dt_s_);
+  }
+  return f;
+}
+
+BodyPose Simulation::PoseAt(double t_s) const {
   BodyPose pose;
-  pose.attitude = AttitudeAt(case_.flight);
-  return InertialFromBodyTransform(pose) * BodyFromHubTransform(rotors_[rotor].mount);
+  pose.attitude = FlightAt(t_s).attitude;
+  return pose;
+}
+
+BodyMotionState Simulation::MotionAt(double t_s) const {
+  const FlightState f = FlightAt(t_s);
+  BodyMotionState m;
+  // The wake frame rides on the CG without turning: the air comes at minus the CG velocity, and
+  // the ground, fixed in space, moves by minus the CG displacement.
+  m.freestream_m_s = -f.velocity_m_s;
+  if (ground_z0_m_) m.ground_z_m = *ground_z0_m_ - f.displacement_m.z();
+  return m;
+}
+
+std::optional<double> Simulation::hub_height_m() const {
+  const std::optional<double> ground = MotionAt(time_s_).ground_z_m;
+  if (!ground) return std::nullopt;
+  return *ground - WakeFromHub(0).translation().z();
+}
+
+std::size_t Simulation::image_segments() const {
+  if (!ground_z0_m_) return 0;
+  SegmentArrays all;
+  AppendAllSegments(&all);
+  return all.size();
+}
+
+void Simulation::AppendImages(double t_s, const SegmentArrays& real, SegmentArrays* out) const {
+  if (const std::optional<double> z = MotionAt(t_s).ground_z_m) AppendGroundImages(real, *z, out);
+}
+
+void Simulation::AppendBladeFieldImages(double t_s, const SegmentArrays& bound,
+                                        SegmentArrays* out) const {
+  if (!ground_z0_m_) return;
+  SegmentArrays real;
+  wake_.AppendSegments(&real);
+  real.append(bound);
+  AppendImages(t_s, real, out);
+}
+
+void Simulation::AdvanceVerticalDynamics() {
+  if (!vertical_.enabled || !maneuver_started_ || vertical_.weight_n <= 0.0) return;
+  // Seed eqs. 4.2–4.3: a_z = (T − D_v − W)/m, D_v = ½ ρ V_z |V_z| f_v with V_z the climb speed plus
+  // the mean downwash λ0 ΩR through the rotor (the air the fuselage sits in); explicit Euler
+  // with the thrust of the last step.
+  const double rho = case_.atmosphere.density_kg_m3;
+  double thrust_up = 0.0, downwash = 0.0;
+  for (std::size_t r = 0; r < rotors_.size(); ++r) {
+    const RotorCase& d = rotors_[r].def;
+    const double thrust = outputs_[r].loads.ct * rho * kPi * std::pow(d.omega_rad_s, 2) *
+                          std::pow(d.radius_m, 4);
+    thrust_up += -thrust * WakeFromHub(static_cast<int>(r)).linear().col(2).z();
+    downwash += outputs_[r].loads.lambda0 * d.omega_rad_s * d.radius_m / rotors_.size();
+  }
+  const double vz = vertical_.climb_now_m_s + downwash;
+  const double drag = 0.5 * rho * vz * std::abs(vz) * vertical_.def.vertical_drag_area_m2;
+  const double g = vertical_.def.gravity_m_s2;
+  const double accel = g * (thrust_up - drag - vertical_.weight_n) / vertical_.weight_n;
+  vertical_.climb_next_m_s = vertical_.climb_now_m_s + accel * dt_s_;
+}
+
+void Simulation::RetrimCollective() {
+  if (case_.trim.during_maneuver != ManeuverTrim::kVerticalBalance || !maneuver_started_) return;
+  for (std::size_t r = 0; r < rotors_.size(); ++r) retrim_.ct_sum[r] += outputs_[r].loads.ct;
+  const int every = std::max(1, static_cast<int>(std::lround(case_.trim.retrim_every_deg /
+                                                             case_.numerics.dpsi_deg)));
+  if (++retrim_.steps < every) return;
+  // Thrust for vertical balance in the bank, T = W/(cos φ cos θ) (seed §4.2.2), reached with the
+  // quasi-steady collective gain of uniform-inflow blade-element/momentum theory:
+  // ∂C_T/∂θ0 = (σa/6)(1 + 3μ²/2) / (1 + (σa/4)/F'(λ)), F(λ) = 2λ√(μ² + λ²) − C_T.
+  const FlightState f = FlightAt(time_s_);
+  const double tilt = std::cos(f.attitude.roll_rad) * std::cos(f.attitude.pitch_rad);
+  for (std::size_t r = 0; r < rotors_.size(); ++r) {
+    const RotorCase& d = rotors_[r].def;
+    const double mean_ct = retrim_.ct_sum[r] / retrim_.steps;
+    const double target = retrim_.level_ct[r] / std::max(0.1, tilt);
+    const Eigen::Vector3d air_h =
+        WakeFromHub(static_cast<int>(r)).linear().transpose() * MotionAt(time_s_).freestream_m_s;
+    const double mu = std::hypot(air_h.x(), air_h.y()) / (d.omega_rad_s * d.radius_m);
+    const double lambda = std::max(1e-3, outputs_[r].loads.lambda0 - air_h.z() /
+                                                                         (d.omega_rad_s * d.radius_m));
+    const double root = std::sqrt(mu * mu + lambda * lambda);
+    const double sigma_a = d.solidity * kLiftSlope;
+    const double gain = sigma_a / 6.0 * (1.0 + 1.5 * mu * mu) /
+                        (1.0 + 0.25 * sigma_a / (2.0 * root + 2.0 * lambda * lambda / root));
+    rotors_[r].base_controls.collective_rad += (target - mean_ct) / gain;
+    retrim_.ct_sum[r] = 0.0;
+  }
+  retrim_.steps = 0;
 }
 
 void Simulation::AppendAllSegments(SegmentArrays* out) const {
@@ -739,8 +899,10 @@ void Simulation::AppendAllSegments(SegmentArrays* out) const {
 void Simulation::FlowVelocity(const PointArrays& points, VelocityArrays* out) const {
   SegmentArrays all;
   AppendAllSegments(&all);
-  AddInducedVelocity(all, points, case_.numerics.core.model, out);
-  const BodyMotionState body = motion_->At(time_s_);
+  const SegmentArrays real = all;
+  AppendImages(time_s_, real, &all);
+  EvaluateInducedVelocity(all, points, case_.numerics.core.model, case_.numerics.biot_savart, out);
+  const BodyMotionState body = MotionAt(time_s_);
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Eigen::Vector3d v = OnsetVelocity(body, points.at(i));
     out->x[i] += v.x();

@@ -1,5 +1,7 @@
 #include "rotorwake/solver/wake_marcher.h"
 
+#include "rotorwake/solver/ground_images.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -174,7 +176,7 @@ WakeStatus WakeMarcher::Check(const WakeStepInput& in) const {
 }
 
 void WakeMarcher::Velocities(const std::vector<VortexFilament>& wake, double time_s,
-                             const ExternalVelocity& external, Field* v) const {
+                             const WakeStepInput& input, Field* v) const {
   const long k = WholeMultiple(options_.collocation_step_deg, options_.time_step_deg);
   const long tail = WholeMultiple(options_.frozen_tail_deg, options_.time_step_deg);
   // Free collocation points (seed §4.1): every k-th trailing marker from the attachment up to the
@@ -193,14 +195,18 @@ void WakeMarcher::Velocities(const std::vector<VortexFilament>& wake, double tim
     }
     for (std::size_t j : free[f]) targets.push_back(fil.position_m[j]);
   }
+  const BodyMotionState body = input.motion ? input.motion(time_s) : motion_->At(time_s);
   SegmentArrays sources;
   solver::AppendSegments(wake, &sources);
+  if (body.ground_z_m) {
+    const SegmentArrays real = sources;
+    AppendGroundImages(real, *body.ground_z_m, &sources);
+  }
   VelocityArrays induced;
   induced.resize(targets.size());
-  AddInducedVelocity(sources, targets, options_.core_model, &induced);
-  if (external) external(time_s, targets, &induced);
+  EvaluateInducedVelocity(sources, targets, options_.core_model, options_.field, &induced);
+  if (input.external) input.external(time_s, targets, &induced);
 
-  const BodyMotionState body = motion_->At(time_s);
   v->resize(wake.size());
   std::size_t offset = 0;
   for (std::size_t f = 0; f < wake.size(); ++f) {
@@ -379,21 +385,38 @@ WakeStatus WakeMarcher::DetectBlowUp(const std::vector<VortexFilament>& next) co
   return st;
 }
 
+// The ground plane is a stream surface of the image system (seed §3.2), but a finite step can
+// still carry a marker across it, where its image would then sit on the wrong side and drive it
+// further: markers are held one core radius above the plane (z down: z ≤ z_g − r_c).
+void WakeMarcher::KeepAboveGround(double time_s, const WakeStepInput& input,
+                                  std::vector<VortexFilament>* next) const {
+  const BodyMotionState body = input.motion ? input.motion(time_s) : motion_->At(time_s);
+  if (!body.ground_z_m) return;
+  for (VortexFilament& f : *next) {
+    for (std::size_t j = 0; j < f.markers(); ++j) {
+      const double rc = f.core_radius_m[std::min(j, f.segments() - 1)];
+      f.position_m[j].z() = std::min(f.position_m[j].z(), *body.ground_z_m - rc);
+    }
+  }
+}
+
 WakeStatus WakeMarcher::Step(const WakeStepInput& input) {
   WakeStatus st = Check(input);
   if (!st.ok()) return st;
   const double dt = options_.time_step_deg * kDegToRad / options_.rotor_speed_rad_s;
   Field v_old, v_new;
-  Velocities(filaments_, time_s_, input.external, &v_old);
+  Velocities(filaments_, time_s_, input, &v_old);
   std::vector<VortexFilament> next = filaments_;
   // Predictor: sub-steps 1–3 with the level-n velocities. A runaway shows here first.
   Convect(v_old, nullptr, input, &next);
+  KeepAboveGround(time_s_ + dt, input, &next);
   st = DetectBlowUp(next);
   if (!st.ok()) return st;
   ViscousSubsteps(input, &next);
   // Corrector: velocities at the predicted level, four-corner average, sub-steps 1–3 again.
-  Velocities(next, time_s_ + dt, input.external, &v_new);
+  Velocities(next, time_s_ + dt, input, &v_new);
   Convect(v_old, &v_new, input, &next);
+  KeepAboveGround(time_s_ + dt, input, &next);
   ViscousSubsteps(input, &next);
   st = DetectBlowUp(next);
   if (!st.ok()) return st;

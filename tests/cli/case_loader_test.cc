@@ -558,5 +558,28 @@ TEST(CaseLoader, NullGroundMeansNoGround) {
   EXPECT_EQ(ErrorAt(loaded, "ground.height_m").message, "expected a number > 0, got 0");
 }
 
+TEST(CaseLoader, BiotSavartOptionsAreReadAndChecked) {
+  // numerics.biot_savart (docs/case-files.md): enums by name, θ in (0, 1], order 0…3.
+  LoadedCase loaded = Load(Replace(
+      kValid, "  dzeta_deg: 10\n",
+      "  dzeta_deg: 10\n  biot_savart: {method: tree, precision: single, tree_opening_angle: 0.4, "
+      "multipole_order: 2}\n"));
+  ASSERT_TRUE(loaded.ok()) << AllErrors(loaded);
+  const solver::FieldOptions& f = loaded.resolved.numerics.biot_savart;
+  EXPECT_EQ(f.method, solver::FieldMethod::kTree);
+  EXPECT_EQ(f.precision, solver::FieldPrecision::kSingle);
+  EXPECT_EQ(f.tree_opening_angle, 0.4);
+  EXPECT_EQ(f.multipole_order, 2);
+  loaded = Load(kValid);
+  ASSERT_TRUE(loaded.ok()) << AllErrors(loaded);
+  EXPECT_EQ(loaded.resolved.numerics.biot_savart.method, solver::FieldMethod::kAuto);
+  loaded = Load(Replace(kValid, "  dzeta_deg: 10\n",
+                        "  dzeta_deg: 10\n  biot_savart: {method: fmm, tree_opening_angle: 0}\n"));
+  EXPECT_EQ(ErrorAt(loaded, "numerics.biot_savart.method").message,
+            "expected one of auto, direct, tree, got `fmm`");
+  EXPECT_EQ(ErrorAt(loaded, "numerics.biot_savart.tree_opening_angle").message,
+            "expected a number in (0, 1], got 0");
+}
+
 }  // namespace
 }  // namespace rotorwake::cli

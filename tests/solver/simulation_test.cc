@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <tuple>
 
 #include "rotor_cases.h"
 #include "rotorwake/solver/trim.h"
@@ -110,17 +111,15 @@ TEST(Simulation, PowerSplitsIntoInducedAndProfile) {
   EXPECT_GT(l.lambda0, 0.0);  // induced inflow is down through the disk
 }
 
-// What is not modelled yet is refused with the key named, never run wrongly.
-TEST(Simulation, RefusesWhatIsNotModelledYet) {
+// What cannot be simulated is refused with the key named, never run wrongly.
+TEST(Simulation, RefusesWhatCannotBeSimulated) {
   std::string error;
-  Case ground = SmallRotor();
-  ground.ground = GroundCase{1.0};
-  EXPECT_FALSE(Simulation::Create(ground, &error));
-  EXPECT_NE(error.find("ground"), std::string::npos);
-  Case rates = SmallRotor();
-  rates.flight.rates_deg_s[0].base = 10.0;
-  EXPECT_FALSE(Simulation::Create(rates, &error));
-  EXPECT_NE(error.find("rates"), std::string::npos);
+  Case roll = SmallRotor();
+  RollManeuverCase too_short;
+  too_short.duration_revs = 1.0;  // 0.13 s at Ω = 50 rad/s, less than φ_max/p_max = 1.33 s
+  roll.maneuver.push_back(too_short);
+  EXPECT_FALSE(Simulation::Create(roll, &error));
+  EXPECT_NE(error.find("roll.duration_revs"), std::string::npos);
   Case foil = SmallRotor();
   foil.rotors[0].airfoil = "naca23015";
   EXPECT_FALSE(Simulation::Create(foil, &error));
@@ -132,6 +131,95 @@ TEST(Simulation, RefusesWhatIsNotModelledYet) {
   two.controls.push_back(two.controls[0]);
   EXPECT_FALSE(Simulation::Create(two, &error));
   EXPECT_NE(error.find("omega_rad_s"), std::string::npos);
+}
+
+// A hovering rotor in ground effect at fixed collective makes more thrust than out of it (seed
+// §3.2: the ground's images reduce the inflow). h = 0.6 R, 3 wake turns; means over the third
+// revolution; at least 10 % more thrust and less inflow (Cheeseman–Bennett's image estimate gives
+// about 1/(1 − (R/4h)²) = 1.21 at constant power).
+TEST(Simulation, GroundRaisesThrustAtFixedCollective) {
+  auto third_revolution = [](Case c) {
+    c.numerics.wake_turns = 3.0;
+    Simulation sim = March(c, 48);
+    double ct = 0.0, lambda = 0.0;
+    for (int s = 0; s < 24; ++s) {
+      EXPECT_TRUE(sim.Step().ok);
+      ct += sim.rotors()[0].loads.ct / 24.0;
+      lambda += sim.rotors()[0].loads.lambda0 / 24.0;
+    }
+    return std::make_tuple(ct, lambda, sim.hub_height_m());
+  };
+  Case ige = SmallRotor();
+  ige.ground = GroundCase{0.6};
+  const auto [ct_in, lambda_in, height_in] = third_revolution(ige);
+  const auto [ct_out, lambda_out, height_out] = third_revolution(SmallRotor());
+  EXPECT_GT(ct_in, 1.1 * ct_out);
+  EXPECT_LT(lambda_in, lambda_out);
+  ASSERT_TRUE(height_in);
+  EXPECT_NEAR(*height_in, 0.6, 1e-12);
+  EXPECT_FALSE(height_out);
+}
+
+// Vertical dynamics (seed eqs. 4.2–4.3): the weight is taken from the state at the maneuver
+// start, so without a control input the helicopter stays nearly put (only the coarse wake's
+// thrust fluctuations, ±15 % here, move it), and a collective increase makes it climb: a climb
+// speed above 5 % of the downwash after one revolution and at least 5× the drift at rest.
+TEST(Simulation, VerticalDynamicsBalanceAtRestAndClimbWithCollective) {
+  auto climb_after = [](double collective_step_deg) {
+    Case c = SmallRotor();
+    c.numerics.wake_turns = 3.0;
+    VerticalDynamicsCase vd;
+    vd.vertical_drag_area_m2 = 0.04;  // the UH-60's 30 ft² per disk area (1.3 %) on this 1 m rotor
+    c.maneuver.push_back(vd);
+    if (collective_step_deg != 0.0) {
+      ChannelScheduleCase step;
+      step.channel = {"main.collective_deg", ChannelQuantity::kCollectiveDeg, 0, -1};
+      step.schedule = PulsesSchedule{collective_step_deg, 10.0, 10.0, 0.0, 1};
+      c.maneuver.push_back(step);
+    }
+    Simulation sim = March(c, 48);
+    sim.StartManeuver();
+    const double downwash = sim.rotors()[0].loads.lambda0 * 50.0;
+    for (int s = 0; s < 24; ++s) {
+      const SimulationStatus st = sim.Step();
+      EXPECT_TRUE(st.ok) << st.message;
+    }
+    const FlightState f = sim.flight_state();
+    return std::make_tuple(-f.velocity_m_s.z(), -f.displacement_m.z(), downwash);
+  };
+  const auto [rest_climb, rest_altitude, downwash] = climb_after(0.0);
+  const auto [climb, altitude, unused] = climb_after(3.0);
+  EXPECT_GT(climb, 0.05 * downwash);
+  EXPECT_GT(climb, 5.0 * std::abs(rest_climb));
+  EXPECT_GT(altitude, 5.0 * std::abs(rest_altitude));
+}
+
+// A body roll rate turns the hub: after the maneuver starts, the rotor's hub frame rolls by
+// ∫p dt (seed eqs. 4.4–4.7), and the blades see the inertial flap moment of eq. 2.57, so the
+// disk tilts relative to the shaft (β1s or β1c changes) even in hover.
+TEST(Simulation, BodyRollTiltsTheHubAndTheDisk) {
+  Case c = SmallRotor();
+  RollManeuverCase roll;
+  roll.max_rate_deg_s = 30.0;
+  roll.max_bank_deg = 10.0;
+  roll.duration_revs = 10.0;  // 1.26 s at Ω = 50 rad/s
+  c.maneuver.push_back(roll);
+  std::string error;
+  auto sim = Simulation::Create(c, &error);
+  ASSERT_TRUE(sim) << error;
+  for (int s = 0; s < 48; ++s) ASSERT_TRUE(sim->Step().ok);
+  const FlapHarmonics steady = sim->rotors()[0].flap;
+  sim->StartManeuver();
+  for (int s = 0; s < 24 * 3; ++s) ASSERT_TRUE(sim->Step().ok);  // 3 revolutions into the roll
+  const double bank = sim->flight_state().attitude.roll_rad;
+  EXPECT_GT(bank, 0.0);
+  // The hub's y axis (starboard) dips by the bank: z component sin φ (z down).
+  EXPECT_NEAR(sim->WakeFromHub(0).linear().col(1).z(), std::sin(bank), 1e-9);
+  const FlapHarmonics rolling = sim->rotors()[0].flap;
+  ASSERT_TRUE(steady.valid && rolling.valid);
+  const double tilt_change = std::hypot(rolling.beta1c_rad - steady.beta1c_rad,
+                                        rolling.beta1s_rad - steady.beta1s_rad);
+  EXPECT_GT(tilt_change, 0.1 * std::numbers::pi / 180.0);
 }
 
 }  // namespace

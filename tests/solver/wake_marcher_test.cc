@@ -76,7 +76,7 @@ TEST(WakeMarcher, CirculationIsCarriedUnchangedFromTheBlade) {
   ASSERT_TRUE(m.Initialize({StraightTrailing(o, 0.0, 2.0, 0.5)}, 0.0).ok());
   const int steps = 12;
   for (int n = 1; n <= steps; ++n) {
-    ASSERT_TRUE(m.Step({{Vector3d::Zero()}, {static_cast<double>(n)}, nullptr}).ok());
+    ASSERT_TRUE(m.Step({{Vector3d::Zero()}, {static_cast<double>(n)}, nullptr, {}}).ok());
   }
   const VortexFilament& f = m.filaments()[0];
   for (std::size_t s = 0; s < f.segments(); ++s) {
@@ -95,7 +95,7 @@ TEST(WakeMarcher, UnstrainedCoresFollowTheAgeLaw) {
   const double u = 3.0, dt = o.time_step_deg * kDeg / o.rotor_speed_rad_s;
   WakeMarcher m(o, Stream(u));
   ASSERT_TRUE(m.Initialize({StraightTrailing(o, 0.0, u, 0.0)}, 0.0).ok());
-  for (int n = 0; n < 50; ++n) ASSERT_TRUE(m.Step({{Vector3d::Zero()}, {0.0}, nullptr}).ok());
+  for (int n = 0; n < 50; ++n) ASSERT_TRUE(m.Step({{Vector3d::Zero()}, {0.0}, nullptr, {}}).ok());
   const VortexFilament& f = m.filaments()[0];
   for (std::size_t s = 0; s < f.segments(); ++s) {
     const double age = (s + 0.5) * dt;
@@ -125,7 +125,7 @@ TEST(WakeMarcher, StretchingShrinksTheCoreAtConstantCoreVolume) {
   WakeStepInput in{
       {Vector3d(1, 0, 0)}, {gamma}, [a](double, const PointArrays& p, VelocityArrays* v) {
         for (std::size_t i = 0; i < p.size(); ++i) v->x[i] += a * p.x[i];
-      }};
+      }, {}};
   for (int n = 0; n < 40; ++n) ASSERT_TRUE(m.Step(in).ok());
   const VortexFilament& f = m.filaments()[0];
   const double k = 4.0 * o.core.lamb_oseen_alpha * EddyViscosityFactor(o.core, gamma) *
@@ -156,7 +156,7 @@ TEST(WakeMarcher, FrozenTailMovesRigidlyWithTheLastFreeTurnsMeanInduction) {
   ASSERT_TRUE(m.Initialize({StraightTrailing(o, 0.0, u, 0.0)}, 0.0).ok());
   WakeStepInput in{{Vector3d::Zero()}, {0.0}, [c](double, const PointArrays& p, VelocityArrays* v) {
                      for (std::size_t i = 0; i < p.size(); ++i) v->z[i] -= c * p.x[i];
-                   }};
+                   }, {}};
   ASSERT_TRUE(m.Step(in).ok());
   const VortexFilament& f = m.filaments()[0];
   const std::size_t n = f.markers(), tail = 6, last_free = n - 1 - tail;
@@ -252,7 +252,7 @@ TEST(WakeMarcher, SameInputsGiveTheSameBits) {
     FilamentInit f = StraightTrailing(o, 0, 1, 1.0);
     for (std::size_t j = 0; j < f.position_m.size(); ++j) f.position_m[j].y() = 0.1 * std::sin(j);
     EXPECT_TRUE(m.Initialize({f}, 0.0).ok());
-    for (int n = 0; n < 20; ++n) EXPECT_TRUE(m.Step({{Vector3d::Zero()}, {1.0}, nullptr}).ok());
+    for (int n = 0; n < 20; ++n) EXPECT_TRUE(m.Step({{Vector3d::Zero()}, {1.0}, nullptr, {}}).ok());
     return m.filaments()[0].position_m;
   };
   EXPECT_EQ(run(), run());

@@ -3,6 +3,7 @@
 // velocity of the undisturbed air in the convection equation (seed eqs. 2.66–2.68).
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <optional>
 
 namespace rotorwake::solver {
 
@@ -13,6 +14,9 @@ struct BodyMotionState {
   Eigen::Vector3d angular_velocity_rad_s = Eigen::Vector3d::Zero();
   // Centre of mass in the wake frame [m]; r of eq. 2.68 is measured from it.
   Eigen::Vector3d cg_position_m = Eigen::Vector3d::Zero();
+  // Level ground plane z = ground_z_m of the wake frame (z down), when there is ground: the wake
+  // then also feels its mirror image (ground_images.h, seed §3.2).
+  std::optional<double> ground_z_m;
 };
 
 // Provider of the body motion at a time. Implementations must be deterministic and cheap: the

@@ -12,6 +12,7 @@
 
 #include "rotorwake/solver/biot_savart.h"
 #include "rotorwake/solver/schedule.h"
+#include "rotorwake/solver/velocity_field.h"
 
 namespace rotorwake::solver {
 
@@ -72,6 +73,7 @@ struct GroundCase {
 };
 
 enum class TrimMode { kNone, kThrust, kTorqueBalance };
+enum class ManeuverTrim { kPrescribed, kVerticalBalance };
 
 // Wind-tunnel trim (seed §2.6): θ0, θ1c, θ1s per rotor by Newton iteration so that C_T reaches
 // its target and β1c = β1s = 0. kThrust trims every rotor to thrust_coefficient; kTorqueBalance
@@ -83,6 +85,11 @@ struct TrimCase {
   double flapping_tolerance_deg = 0.01;
   int max_iterations = 20;
   int revolutions_per_iteration = 2;
+  // During the maneuver: kPrescribed keeps the trimmed controls (plus the schedules);
+  // kVerticalBalance re-trims the collective every retrim_every_deg so that the thrust balances
+  // the weight in the bank, T = W / (cos φ cos θ) (seed §4.2.2: "continuously trimmed").
+  ManeuverTrim during_maneuver = ManeuverTrim::kPrescribed;
+  double retrim_every_deg = 90.0;
 };
 
 // What a maneuver entry drives. kTailCollectiveDeg is recorded only (no tail rotor is modelled).
@@ -108,16 +115,33 @@ struct ChannelScheduleCase {
   Schedule schedule;
 };
 
-// Idealised roll (seed §4.2.2, eqs. 4.4–4.7): a step of lateral cyclic through the first-order
-// roll dynamics, sized so that the rate reaches max_rate_deg_s and the bank max_bank_deg.
+// Which idealised roll (seed §4.2.2–4.2.3): a roll to one side, or a roll reversal that banks to
+// one side, rolls to the other at twice the rate and returns (SPS: starboard–port–starboard).
+enum class RollSequence { kStarboard, kPort, kSps, kPsp };
+
+// Idealised roll (seed §4.2.2, eqs. 4.4–4.7): rectangular steps of lateral cyclic through the
+// first-order roll dynamics ṗ + L_p p = L_δ δ_lat, sized so that the rate reaches max_rate_deg_s
+// and the bank max_bank_deg; each leg (one step and its settling) takes duration_revs
+// (solver/include/rotorwake/solver/flight_path.h says how the time constant follows).
 struct RollManeuverCase {
   double max_rate_deg_s = 45.0;
   double max_bank_deg = 60.0;
   double duration_revs = 10.0;
   double start_s = 0.0;
+  RollSequence sequence = RollSequence::kStarboard;
 };
 
-using ManeuverEntry = std::variant<ChannelScheduleCase, RollManeuverCase>;
+// Vertical dynamics of the helicopter as a system (seed §4.2.1, eqs. 4.2–4.3): the climb speed
+// is integrated from a_z = (T − D_v − W)/m with the fuselage vertical drag D_v = ½ ρ V_z² f_v, V_z
+// the climb speed plus the mean rotor downwash. weight_n = 0 takes the weight that balances the
+// trimmed state (T − D_v at the maneuver start), so the helicopter starts in equilibrium.
+struct VerticalDynamicsCase {
+  double vertical_drag_area_m2 = 2.787;  // f_v = 30 ft² (seed §4.2.1)
+  double weight_n = 0.0;
+  double gravity_m_s2 = 9.80665;
+};
+
+using ManeuverEntry = std::variant<ChannelScheduleCase, RollManeuverCase, VerticalDynamicsCase>;
 
 enum class SpanwiseSpacing { kUniform, kCosine, kCosineTip };  // seed eqs. 2.5, 2.6
 
@@ -136,6 +160,7 @@ struct NumericsCase {
   double near_wake_deg = 30.0;
   bool root_vortex = false;  // trail −Γ_max from the blade root as well as Γ_max from the tip
   CoreCase core;
+  FieldOptions biot_savart;  // induced-velocity method: direct / tree, double / single
 };
 
 struct RunCase {

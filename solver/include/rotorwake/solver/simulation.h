@@ -4,8 +4,11 @@
 // with PC2B, all advanced together by Δt = Δψ/Ω. docs/rotor-coupling.md says how the parts are
 // coupled inside one step and why.
 //
-// The wake frame is the inertial (gravity) frame of frames.h, z down, with its origin at the CG
-// at t = 0; the air moves through it with the free stream of the flight case.
+// The wake frame has the axes of the inertial (gravity) frame of frames.h, z down, and its origin
+// on the CG: it translates with the helicopter but does not turn with it. The air moves through
+// it with minus the flight velocity; the body's attitude and rates (flight_path.h) turn the hubs
+// and blades inside it, so the rotor moves into its own wake and the blades feel V_man = ω × r
+// (seed eq. 2.68) through their own motion (docs/maneuvers.md §1).
 #include <functional>
 #include <memory>
 #include <optional>
@@ -17,6 +20,7 @@
 #include "rotorwake/solver/blade_geometry.h"
 #include "rotorwake/solver/case.h"
 #include "rotorwake/solver/flapping.h"
+#include "rotorwake/solver/flight_path.h"
 #include "rotorwake/solver/frames.h"
 #include "rotorwake/solver/rotor_loads.h"
 #include "rotorwake/solver/unsteady_airfoil.h"
@@ -88,7 +92,14 @@ class Simulation {
   const RotorMount& mount(int rotor) const { return rotors_[rotor].mount; }
   Eigen::Affine3d WakeFromHub(int rotor) const;
   // The undisturbed air's velocity in the wake frame at the current time.
-  Eigen::Vector3d Freestream() const { return motion_->At(time_s_).freestream_m_s; }
+  Eigen::Vector3d Freestream() const { return MotionAt(time_s_).freestream_m_s; }
+  // Body state at the current time: attitude, rates, CG velocity (with the climb of the vertical
+  // dynamics), displacement since the maneuver started.
+  FlightState flight_state() const { return FlightAt(time_s_); }
+  // Hub height of the first rotor above the ground plane [m]; nullopt without ground.
+  std::optional<double> hub_height_m() const;
+  // Source segments of the ground images (0 without ground), for cost reports.
+  std::size_t image_segments() const;
 
   // Wake segments and blade bound vortices at the current time (probes, BVI, rendering).
   void AppendAllSegments(SegmentArrays* out) const;
@@ -137,11 +148,43 @@ class Simulation {
   PerBlade FlapAngles() const;
   PerBlade FlapRates() const;
 
+  // The maneuver clock τ = t − start (0 before the maneuver).
+  double ManeuverTime(double t_s) const { return maneuver_started_ ? t_s - maneuver_start_s_ : 0.0; }
+  FlightState FlightAt(double t_s) const;
+  BodyPose PoseAt(double t_s) const;
+  BodyMotionState MotionAt(double t_s) const;
+  // Appends the ground images of `real` at time t to *out (no-op without ground).
+  void AppendImages(double t_s, const SegmentArrays& real, SegmentArrays* out) const;
+  // What the blades feel of the ground: the images of the whole wake and of every blade's bound
+  // vortices `bound` (image blades), appended to *out.
+  void AppendBladeFieldImages(double t_s, const SegmentArrays& bound, SegmentArrays* out) const;
+  // Vertical dynamics (seed eqs. 4.2–4.3) and the collective re-trim (seed §4.2.2), once per step.
+  void AdvanceVerticalDynamics();
+  void RetrimCollective();
+
+  // Vertical dynamics state: climb speed added to the prescribed path [m/s, +up], altitude gain.
+  struct VerticalState {
+    bool enabled = false;
+    VerticalDynamicsCase def;
+    double weight_n = 0.0;
+    double climb_now_m_s = 0.0, climb_next_m_s = 0.0;
+    double altitude_m = 0.0;
+  };
+  // Collective re-trim to vertical force balance during the maneuver.
+  struct RetrimState {
+    std::vector<double> level_ct;  // C_T of each rotor in level flight (at the maneuver start)
+    std::vector<double> ct_sum;
+    int steps = 0;
+  };
+
   Case case_;
+  std::optional<FlightPath> flight_path_;
+  VerticalState vertical_;
+  RetrimState retrim_;
+  std::optional<double> ground_z0_m_;  // ground plane in the wake frame at τ = 0
   std::vector<RotorState> rotors_;
   std::vector<RotorOutput> outputs_;
   WakeMarcher wake_{WakeOptions{}, nullptr};
-  std::shared_ptr<const BodyMotion> motion_;
   double dt_s_ = 0.0;
   double dpsi_rad_ = 0.0;
   int steps_per_rev_ = 0;

@@ -13,6 +13,7 @@
 #include "rotorwake/solver/biot_savart.h"
 #include "rotorwake/solver/body_motion.h"
 #include "rotorwake/solver/core_growth.h"
+#include "rotorwake/solver/velocity_field.h"
 #include "rotorwake/solver/vortex_filament.h"
 
 namespace rotorwake::solver {
@@ -24,6 +25,7 @@ struct WakeOptions {
   double wake_length_deg = 4 * 360.0;  // age of the last trailing marker
   double frozen_tail_deg = 90.0;  // oldest part: moves with the last free turn's mean induction
   CoreModel core_model = CoreModel::kVatistas2;
+  FieldOptions field;  // how the wake's self-induction is summed (direct / tree, precision)
   CoreGrowthOptions core;
   // Local self-induction with the core's thin-ring constant (docs/wake-core.md §2).
   bool self_induction_correction = true;
@@ -65,6 +67,9 @@ struct WakeStepInput {
   std::vector<Eigen::Vector3d> attachment_m;
   std::vector<double> shed_gamma_m2_s;
   ExternalVelocity external;  // may be empty
+  // The body motion at a time, overriding the marcher's provider for this step (may be empty):
+  // lets a simulation that owns its flight state by value pass it without shared mutable state.
+  std::function<BodyMotionState(double time_s)> motion;
 };
 
 class WakeMarcher {
@@ -87,11 +92,14 @@ class WakeMarcher {
   using Field = std::vector<std::vector<Eigen::Vector3d>>;  // per filament, per marker
   WakeStatus Check(const WakeStepInput& input) const;
   void Velocities(const std::vector<VortexFilament>& wake, double time_s,
-                  const ExternalVelocity& external, Field* v) const;
+                  const WakeStepInput& input, Field* v) const;
   void Convect(const Field& v_old, const Field* v_new, const WakeStepInput& input,
                std::vector<VortexFilament>* next) const;
   void ViscousSubsteps(const WakeStepInput& input, std::vector<VortexFilament>* next) const;
   WakeStatus DetectBlowUp(const std::vector<VortexFilament>& next) const;
+  // Holds markers at least one core radius above a ground plane (no-op without ground).
+  void KeepAboveGround(double time_s, const WakeStepInput& input,
+                       std::vector<VortexFilament>* next) const;
 
   WakeOptions options_;
   std::shared_ptr<const BodyMotion> motion_;

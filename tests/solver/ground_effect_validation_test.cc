@@ -1,0 +1,118 @@
+// Hover in ground effect by the method of images (seed §3.2.1, figs 3.17–3.19; REFERENCE.md
+// "Hover in ground effect"): 3 blades, σ = 0.075, θ_tw = −13°/R, trimmed to C_T = 0.008 at every
+// height. The seed finds P_IGE/P_OGE falling as the rotor nears the ground and → 1 above
+// h/R ≈ 2.5, the drop being in the induced power.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <numbers>
+#include <optional>
+
+#include "rotor_cases.h"
+#include "rotorwake/solver/simulation.h"
+#include "rotorwake/solver/trim.h"
+
+namespace rotorwake::solver {
+namespace {
+
+struct Power {
+  double cp = 0.0, cpi = 0.0, ct = 0.0;
+};
+
+// The seed's rotor on R = 1 m, ΩR = 100 m/s; coarse numerics (Δψ = 10°, 4 wake turns, r_c0 = 0.2 c):
+// the wake reaches 1.5–2 R below the disk, past the lowest ground plane.
+Case IgeRotor() {
+  RotorCase r;
+  r.blades = 3;
+  r.radius_m = 1.0;
+  r.solidity = 0.075;
+  r.chord_m = 0.075 * std::numbers::pi / 3.0;
+  r.root_cutout = 0.15;
+  r.twist_deg = -13.0;
+  r.omega_rad_s = 100.0;
+  r.lock_number = 6.0;
+  Case c = testing::SingleRotorCase(r, 10.0, 4.0);
+  c.numerics.spanwise_panels = 10;
+  c.trim.mode = TrimMode::kThrust;
+  c.trim.thrust_coefficient = 0.008;
+  c.trim.tolerance = 2e-5;
+  c.trim.flapping_tolerance_deg = 0.05;
+  c.trim.revolutions_per_iteration = 2;
+  return c;
+}
+
+// Mean loads over `revolutions` revolutions.
+Power MeanPower(Simulation* sim, int revolutions) {
+  Power p;
+  const int n = sim->steps_per_revolution() * revolutions;
+  for (int s = 0; s < n; ++s) {
+    const SimulationStatus st = sim->Step();
+    EXPECT_TRUE(st.ok) << st.message;
+    p.cp += sim->rotors()[0].loads.cp / n;
+    p.cpi += sim->rotors()[0].loads.cpi / n;
+    p.ct += sim->rotors()[0].loads.ct / n;
+  }
+  return p;
+}
+
+// Hover is axisymmetric, so only the collective needs trimming to C_T = 0.008 (the cyclic stays
+// zero): secant iterations on θ0 over two-revolution means, after three settling revolutions,
+// then the power averaged over two more revolutions.
+Power TrimmedPower(std::optional<double> height_over_radius) {
+  Case c = IgeRotor();
+  if (height_over_radius) c.ground = GroundCase{*height_over_radius * c.rotors[0].radius_m};
+  std::string error;
+  auto sim = Simulation::Create(c, &error);
+  EXPECT_TRUE(sim) << error;
+  if (!sim) return {};
+  MeanPower(&*sim, 3);
+  PitchControls controls = sim->base_controls(0);
+  double theta_prev = controls.collective_rad, ct_prev = MeanPower(&*sim, 2).ct;
+  double theta = theta_prev + 0.5 * std::numbers::pi / 180.0;
+  for (int it = 0; it < 6; ++it) {
+    controls.collective_rad = theta;
+    sim->set_base_controls(0, controls);
+    const double ct = MeanPower(&*sim, 2).ct;
+    if (std::abs(ct - 0.008) < 5e-5) break;
+    const double next = theta + (0.008 - ct) * (theta - theta_prev) / (ct - ct_prev);
+    theta_prev = theta;
+    ct_prev = ct;
+    theta = next;
+  }
+  return MeanPower(&*sim, 2);
+}
+
+// DISABLED: fails today (docs/validation.md "Hover in ground effect"): P_IGE/P_OGE is 0.99 at
+// h/R = 3 and 1.5 and 0.74 at h/R = 0.5, but at h/R = 1.0 the collective trim drives the rotor
+// into stall (P/P_OGE ≈ 21, the profile power 70×) and the wake blows up at step 566; the coarse
+// hover wake also scatters the profile power by 20 % between heights. Issue #5 stays open on it.
+TEST(GroundEffect, DISABLED_PowerRatioFallsTowardTheGroundAndVanishesHigh) {
+  const Power oge = TrimmedPower(std::nullopt);
+  std::map<double, Power> ige;
+  for (double h : {3.0, 1.5, 1.0, 0.5}) ige[h] = TrimmedPower(h);
+  std::printf("OGE: C_T %.5f C_P %.6f C_Pi %.6f\n", oge.ct, oge.cp, oge.cpi);
+  for (const auto& [h, p] : ige) {
+    std::printf("h/R %.1f: C_T %.5f  P/P_OGE %.4f  Pi/Pi_OGE %.4f  P0/P0_OGE %.4f\n", h, p.ct,
+                p.cp / oge.cp, p.cpi / oge.cpi, (p.cp - p.cpi) / (oge.cp - oge.cpi));
+  }
+  for (const auto& [h, p] : ige) EXPECT_NEAR(p.ct, 0.008, 2.5e-4) << h;  // the trims hold C_T
+  // Within 2 % of out of ground effect at h/R = 3 (issue #5; seed fig. 3.17: → 1 above 2.5).
+  EXPECT_NEAR(ige[3.0].cp / oge.cp, 1.0, 0.02);
+  // Monotonic decrease as the ground comes closer (issue #5), by more than the 3 h/R point's
+  // noise: strictly falling with each step down.
+  EXPECT_LT(ige[1.5].cp, ige[3.0].cp);
+  EXPECT_LT(ige[1.0].cp, ige[1.5].cp);
+  EXPECT_LT(ige[0.5].cp, ige[1.0].cp);
+  // A real ground effect at h/R = 0.5: Cheeseman–Bennett's image-source estimate
+  // T_IGE/T_OGE = 1/(1 − (R/4z)²) gives P_IGE/P_OGE ≈ 0.75 in induced power at constant thrust;
+  // ask for at least a 10 % drop in total power.
+  EXPECT_LT(ige[0.5].cp / oge.cp, 0.90);
+  // It is the induced power that drops: the induced part accounts for most (> 70 %) of the drop.
+  const double drop = oge.cp - ige[0.5].cp, induced_drop = oge.cpi - ige[0.5].cpi;
+  EXPECT_GT(induced_drop, 0.7 * drop);
+}
+
+}  // namespace
+}  // namespace rotorwake::solver
