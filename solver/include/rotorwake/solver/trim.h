@@ -1,8 +1,11 @@
 #pragma once
-// Wind-tunnel trim (seed §2.6, eqs. 2.83–2.86): Newton iteration on θ0, θ1c, θ1s of every rotor so
-// that its thrust coefficient reaches the target and the tip-path plane stays perpendicular to the
-// shaft (β1c = β1s = 0). The simulation runs whole revolutions between updates, so the converged
-// state is the periodic solution a maneuver starts from (METHOD-NOTES "Trim").
+// Wind-tunnel trim (seed §2.6): Newton iteration on θ0, θ1c, θ1s of every rotor with a
+// finite-difference Jacobian. Two problems share the one Newton loop (docs/rotor-coupling.md):
+//   thrust          each rotor to the target C_T with β1c = β1s = 0 (eqs. 2.83–2.86);
+//   torque balance  two rotors: ΣC_T to the target, ΣC_Q = 0 and β1c = β1s = 0 on both
+//                   (coaxial, eqs. 2.87–2.90).
+// The simulation runs whole revolutions between updates, so the converged state is the periodic
+// solution a maneuver starts from (METHOD-NOTES "Trim").
 #include <functional>
 #include <string>
 #include <vector>
@@ -15,31 +18,51 @@ namespace rotorwake::solver {
 class Simulation;
 
 struct TrimOptions {
-  double thrust_coefficient = 0.008;  // target C_T of each rotor
-  double thrust_tolerance = 1e-5;     // |C_T − target|
+  // kThrust or kTorqueBalance (kNone is not a trim problem).
+  TrimMode mode = TrimMode::kThrust;
+  double thrust_coefficient = 0.008;  // target C_T of each rotor (kThrust) or ΣC_T
+  double thrust_tolerance = 1e-5;     // |C_T − target| (|ΣC_T − target|)
+  double torque_tolerance = 1e-5;     // |ΣC_Q| (kTorqueBalance)
   double flapping_tolerance_rad = 0.01 * 3.14159265358979323846 / 180.0;  // |β1c|, |β1s|
   int max_iterations = 20;
   int revolutions_per_iteration = 2;  // revolutions run with fixed controls before measuring
   double perturbation_rad = 0.25 * 3.14159265358979323846 / 180.0;  // finite-difference step
 
+  // TrimCase.tolerance is the tolerance on C_T and on ΣC_Q.
   static TrimOptions FromCase(const TrimCase& c);
   bool IsValid(std::string* error) const;
 };
 
-// The rotor state a trim iteration measures: C_T averaged over the last revolution, β1s, β1c of
-// the last revolution (the output vector y of eq. 2.83).
+// The rotor state a trim iteration measures: C_T and C_Q averaged over the last revolution, β1s,
+// β1c of the last revolution (the output vector y of eq. 2.83). C_Q is the rotor's own
+// coefficient, positive for a power-absorbing rotor of either rotation sense (rotor_loads.h).
 struct TrimMeasurement {
   double ct = 0.0;
+  double cq = 0.0;
   double beta1s_rad = 0.0;
   double beta1c_rad = 0.0;
 };
 
+// Rotor-system sums in the normalisation of the first rotor (ρπΩ²R⁴ and ρπΩ²R⁵ of rotors[0]),
+// so that rotors of different size add as forces and moments do; for identical rotors they are
+// the plain sums of the seed (eq. 2.88). ΣC_Q carries the rotation sense: Σ s_r C_Q,r with
+// s = +1 counter-clockwise, −1 clockwise (seen from above). It is the net torque the shafts put
+// into the rotors about the up axis; the airframe feels its reaction, so ΣC_Q = 0 is zero net
+// yaw moment, and ΣC_Q > 0 yaws the airframe clockwise seen from above (nose right).
+struct SystemCoefficients {
+  double ct = 0.0;
+  double cq = 0.0;
+};
+SystemCoefficients SumOverRotors(const Case& c, const std::vector<TrimMeasurement>& measured);
+
 struct TrimIteration {
   int iteration = 0;
-  std::vector<PitchControls> controls;         // per rotor, used in this iteration
-  std::vector<TrimMeasurement> measured;       // per rotor
-  double thrust_residual = 0.0;                // max |C_T − target| over rotors
-  double flapping_residual_rad = 0.0;          // max |β1c|, |β1s| over rotors
+  std::vector<PitchControls> controls;    // per rotor, used in this iteration
+  std::vector<TrimMeasurement> measured;  // per rotor
+  SystemCoefficients system;              // ΣC_T, ΣC_Q of `measured`
+  double thrust_residual = 0.0;  // max |C_T − target| over rotors; torque balance |ΣC_T − target|
+  double torque_residual = 0.0;  // |ΣC_Q| (torque balance; 0 for the thrust trim)
+  double flapping_residual_rad = 0.0;  // max |β1c|, |β1s| over rotors
   bool jacobian_rebuilt = false;
 };
 
@@ -52,8 +75,13 @@ struct TrimSummary {
   bool converged() const { return termination == Termination::kConverged; }
 };
 
-// Runs the trim on `sim` (which keeps the trimmed, periodic state). `on_iteration` (optional)
-// sees every iteration, e.g. for logging.
+// Runs the trim problem options.mode on `sim` (which keeps the trimmed, periodic state).
+// `on_iteration` (optional) sees every iteration, e.g. for logging. Torque balance needs exactly
+// two rotors turning in opposite senses (a failed summary otherwise).
+TrimSummary Trim(Simulation* sim, const TrimOptions& options,
+                 const std::function<void(const TrimIteration&)>& on_iteration = {});
+
+// Trim with options.mode = kThrust whatever `options` says (each rotor to its target C_T).
 TrimSummary TrimThrust(Simulation* sim, const TrimOptions& options,
                        const std::function<void(const TrimIteration&)>& on_iteration = {});
 

@@ -1,0 +1,99 @@
+// Trim problems of seed §2.6 on cheap cases: the rotor-system sums ΣC_T, ΣC_Q (eq. 2.88) and the
+// coaxial torque-balance trim (eqs. 2.87–2.90).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "coaxial_cases.h"
+#include "rotorwake/solver/simulation.h"
+#include "rotorwake/solver/trim.h"
+
+namespace rotorwake::solver {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+
+// ΣC_Q = Σ s_r C_Q,r with s = +1 ccw, −1 cw, in rotor 0's normalisation (trim.h): for identical
+// rotors the plain signed sum; a rotor twice the radius at the same Ω and C_T, C_Q weighs 2⁴ in
+// thrust and 2⁵ in torque (T ∝ C_T R⁴, Q ∝ C_Q R⁵). Exact arithmetic, tolerance 1e-15.
+TEST(Trim, SystemSumsCarryRotationSenseAndScale) {
+  Case c = testing::CoaxialCase(testing::SmallRotor(), 0.5);
+  const std::vector<TrimMeasurement> m = {{0.005, 0.0004, 0.0, 0.0}, {0.004, 0.0003, 0.0, 0.0}};
+  SystemCoefficients s = SumOverRotors(c, m);
+  EXPECT_NEAR(s.ct, 0.009, 1e-15);
+  EXPECT_NEAR(s.cq, 0.0001, 1e-15);  // ccw upper minus cw lower
+  c.rotors[1].radius_m = 2.0 * c.rotors[0].radius_m;
+  s = SumOverRotors(c, m);
+  EXPECT_NEAR(s.ct, 0.005 + 16.0 * 0.004, 1e-15);
+  EXPECT_NEAR(s.cq, 0.0004 - 32.0 * 0.0003, 1e-15);
+}
+
+// Torque balance is defined for two counter-rotating rotors only (seed §2.6: "only dual rotor
+// configurations are considered").
+TEST(Trim, TorqueBalanceRefusesOtherRotorSystems) {
+  TrimOptions o;
+  o.mode = TrimMode::kTorqueBalance;
+  std::string error;
+  auto single = Simulation::Create(testing::SmallRotor(), &error);
+  ASSERT_TRUE(single) << error;
+  TrimSummary s = Trim(&*single, o);
+  EXPECT_EQ(s.termination, TrimSummary::Termination::kFailed);
+  EXPECT_NE(s.message.find("two rotors"), std::string::npos) << s.message;
+  Case same = testing::CoaxialCase(testing::SmallRotor(), 0.5);
+  same.rotors[1].rotation = Rotation::kCcw;
+  auto co = Simulation::Create(same, &error);
+  ASSERT_TRUE(co) << error;
+  s = Trim(&*co, o);
+  EXPECT_EQ(s.termination, TrimSummary::Termination::kFailed);
+  EXPECT_NE(s.message.find("opposite senses"), std::string::npos) << s.message;
+}
+
+// A small coaxial pair (SmallRotor, h/R = 0.3) in forward flight at μ = 0.15 trimmed to
+// ΣC_T = 0.01 with ΣC_Q = 0 and level tip-path planes on both rotors (eq. 2.89 → 0): the
+// untrimmed pair flaps back by 2–5° and the lower rotor needs more torque, so all six controls
+// move, through the full 6×6 Jacobian of eq. 2.90. Forward flight carries the wake away, so
+// one revolution's mean repeats to a few 1e-6 in C_Q (a coarse hover wake scatters more:
+// coaxial_validation_test.cc); the trim's tolerances: 2e-5 on ΣC_T, 2e-6 on ΣC_Q (0.6% of
+// either C_Q), 0.05° on β1c, β1s.
+TEST(Trim, TorqueBalanceConvergesOnACoaxialPairInForwardFlight) {
+  Case c = testing::CoaxialCase(testing::SmallRotor(), 0.3);
+  c.flight.velocity_m_s[0].base = 0.15 * c.rotors[0].omega_rad_s * c.rotors[0].radius_m;
+  std::string error;
+  auto sim = Simulation::Create(c, &error);
+  ASSERT_TRUE(sim) << error;
+  TrimOptions o;
+  o.mode = TrimMode::kTorqueBalance;
+  o.thrust_coefficient = 0.01;
+  o.thrust_tolerance = 2e-5;
+  o.torque_tolerance = 2e-6;
+  o.flapping_tolerance_rad = 0.05 / kRadToDeg;
+  o.max_iterations = 25;
+  const TrimSummary summary = Trim(&*sim, o);
+  ASSERT_TRUE(summary.converged()) << summary.message;
+  const TrimIteration& last = summary.iterations.back();
+  ASSERT_EQ(last.measured.size(), 2u);
+  EXPECT_LE(std::abs(last.system.ct - 0.01), 2e-5);
+  EXPECT_LE(std::abs(last.system.cq), 2e-6);
+  EXPECT_NEAR(last.system.cq, last.measured[0].cq - last.measured[1].cq, 1e-15);
+  for (const TrimMeasurement& m : last.measured) {
+    EXPECT_GT(m.cq, 0.0);  // both rotors absorb power, whatever their sense
+    EXPECT_LE(std::abs(m.beta1c_rad) * kRadToDeg, 0.05);
+    EXPECT_LE(std::abs(m.beta1s_rad) * kRadToDeg, 0.05);
+  }
+  // Forward flight needs forward cyclic on both rotors (θ1s < 0 in eq. 2.22, Leishman §4.7).
+  EXPECT_LT(last.controls[0].cyclic_sin_rad, 0.0);
+  EXPECT_LT(last.controls[1].cyclic_sin_rad, 0.0);
+  std::printf("%zu iterations, %.0f revolutions; CT %.6f / %.6f; CQ %.7f / %.7f; theta0 %.3f / "
+              "%.3f, theta1s %.3f / %.3f deg\n",
+              summary.iterations.size(), summary.revolutions_run, last.measured[0].ct,
+              last.measured[1].ct, last.measured[0].cq, last.measured[1].cq,
+              last.controls[0].collective_rad * kRadToDeg,
+              last.controls[1].collective_rad * kRadToDeg,
+              last.controls[0].cyclic_sin_rad * kRadToDeg,
+              last.controls[1].cyclic_sin_rad * kRadToDeg);
+}
+
+}  // namespace
+}  // namespace rotorwake::solver
