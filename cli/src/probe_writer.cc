@@ -1,0 +1,132 @@
+#include "probe_writer.h"
+
+#include <system_error>
+
+#include "rotorwake/solver/simulation.h"
+
+namespace rotorwake::cli {
+namespace {
+
+std::vector<CsvColumn> Columns(const char* first, const char* first_unit) {
+  return {{first, first_unit}, {"point", "-"},  {"i", "-"},   {"j", "-"},
+          {"x_m", "m"},        {"y_m", "m"},    {"z_m", "m"}, {"u_m_s", "m_s"},
+          {"v_m_s", "m_s"},    {"w_m_s", "m_s"}};
+}
+
+// One row per point: `first` (time or revolution), the flat index and grid indices, position and
+// velocity in the probe frame.
+IoStatus WriteRows(CsvWriter* w, double first, int width, const std::vector<Eigen::Vector3d>& x,
+                   const std::vector<Eigen::Vector3d>& v) {
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    const int point = static_cast<int>(k);
+    const double row[] = {first,
+                          static_cast<double>(point),
+                          static_cast<double>(point % width),
+                          static_cast<double>(point / width),
+                          x[k].x(),
+                          x[k].y(),
+                          x[k].z(),
+                          v[k].x(),
+                          v[k].y(),
+                          v[k].z()};
+    if (IoStatus s = w->WriteRow(row); !s.ok()) return s;
+  }
+  return IoStatus::Ok();
+}
+
+}  // namespace
+
+std::filesystem::path ProbeWriter::ProbeCsv(const std::filesystem::path& run_root,
+                                            const std::string& probe) {
+  return run_root / "probes" / (probe + ".csv");
+}
+
+std::filesystem::path ProbeWriter::ProbeMeanCsv(const std::filesystem::path& run_root,
+                                                const std::string& probe) {
+  return run_root / "probes" / (probe + "_mean.csv");
+}
+
+IoStatus ProbeWriter::Open(const std::filesystem::path& run_root, const solver::Simulation& sim) {
+  const solver::Case& c = sim.case_definition();
+  if (c.output.probes.empty()) return IoStatus::Ok();
+  std::string error;
+  auto probes = solver::ProbeSet::Create(c, sim.steps_per_revolution(), &error);
+  if (!probes) return IoStatus::Error(error);
+  probes_ = std::make_unique<solver::ProbeSet>(std::move(*probes));
+  open_step_ = sim.step();
+  std::error_code ec;
+  std::filesystem::create_directories(run_root / "probes", ec);
+  if (ec) {
+    return IoStatus::Error(
+        StrCat("cannot create ", Quoted(run_root / "probes"), ": ", ec.message()));
+  }
+  for (std::size_t p = 0; p < probes_->size(); ++p) {
+    const solver::ProbeCase& def = probes_->definition(p);
+    CsvWriter::Options options;
+    options.comments = {"rotorwake case " + c.name,
+                        StrCat("probe ", def.name, ", frame ",
+                               def.frame == solver::ProbeFrame::kHub ? "hub of rotor " + def.rotor
+                                                                     : std::string("inertial"))};
+    files_.push_back(std::make_unique<CsvWriter>());
+    if (IoStatus s =
+            files_.back()->Open(ProbeCsv(run_root, def.name), Columns("time_s", "s"), options);
+        !s.ok()) {
+      return s;
+    }
+    means_.push_back(nullptr);
+    if (def.average != solver::ProbeAverage::kRevolution) continue;
+    means_.back() = std::make_unique<CsvWriter>();
+    if (IoStatus s =
+            means_.back()->Open(ProbeMeanCsv(run_root, def.name), Columns("rev", "-"), options);
+        !s.ok()) {
+      return s;
+    }
+  }
+  return IoStatus::Ok();
+}
+
+IoStatus ProbeWriter::WriteStep(const solver::Simulation& sim, double time_s, bool snapshot) {
+  if (!probes_) return IoStatus::Ok();
+  probes_->Sample(sim, snapshot, sim.step() > open_step_);
+  for (std::size_t p = 0; p < probes_->size(); ++p) {
+    const int width = probes_->grid_width(p);
+    const bool plane = probes_->definition(p).type == solver::ProbeType::kPlane;
+    // An averaging plane is sampled on every step, but written at snapshots only.
+    if (probes_->sampled(p) && (!plane || snapshot)) {
+      if (IoStatus s = WriteRows(files_[p].get(), time_s, width, probes_->points_m(p),
+                                 probes_->velocity_m_s(p));
+          !s.ok()) {
+        return s;
+      }
+    }
+    if (probes_->mean_completed(p)) {
+      const solver::RevolutionMean& m = *probes_->mean(p);
+      if (IoStatus s =
+              WriteRows(means_[p].get(), m.revolution(), width, probes_->points_m(p), m.mean());
+          !s.ok()) {
+        return s;
+      }
+    }
+  }
+  return IoStatus::Ok();
+}
+
+IoStatus ProbeWriter::Close() {
+  for (auto* list : {&files_, &means_}) {
+    for (const std::unique_ptr<CsvWriter>& w : *list) {
+      if (!w) continue;
+      if (IoStatus s = w->Close(); !s.ok()) return s;
+    }
+  }
+  return IoStatus::Ok();
+}
+
+void ProbeWriter::CloseIncomplete() {
+  for (auto* list : {&files_, &means_}) {
+    for (const std::unique_ptr<CsvWriter>& w : *list) {
+      if (w && w->is_open()) (void)w->CloseIncomplete();
+    }
+  }
+}
+
+}  // namespace rotorwake::cli

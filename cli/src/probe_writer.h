@@ -1,0 +1,47 @@
+#pragma once
+// Probe files of `rotorwake run` (issue "Maneuvers" item 7; docs/output-files.md "Probe files"):
+// DIR/probes/<name>.csv with the velocity at every point of the probe (point and line probes at
+// every time step, plane probes at every output.every_deg snapshot), and DIR/probes/<name>_mean.csv
+// with one row per point per completed revolution for probes with `average: revolution`. Columns:
+//   time_s,point,i,j,x_m,y_m,z_m,u_m_s,v_m_s,w_m_s          (instantaneous)
+//   rev,point,i,j,x_m,y_m,z_m,u_m_s,v_m_s,w_m_s             (mean)
+// in the probe's frame (solver/probes.h). Written through CsvWriter: temporary names until Close().
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+#include "csv_writer.h"
+#include "io_status.h"
+#include "rotorwake/solver/probes.h"
+
+namespace rotorwake::solver {
+class Simulation;
+}
+
+namespace rotorwake::cli {
+
+class ProbeWriter {
+ public:
+  // Creates DIR/probes/ when the case has probes and opens one file per probe (two with a mean).
+  IoStatus Open(const std::filesystem::path& run_root, const solver::Simulation& sim);
+  // Samples every due probe at sim's current time and writes its rows; `time_s` is the time
+  // written, `snapshot` the output.every_deg cadence. The state at Open() (the march's initial
+  // state) is written but is no step of a revolution mean; every later step is.
+  IoStatus WriteStep(const solver::Simulation& sim, double time_s, bool snapshot);
+  IoStatus Close();
+  void CloseIncomplete();
+
+  static std::filesystem::path ProbeCsv(const std::filesystem::path& run_root,
+                                        const std::string& probe);
+  static std::filesystem::path ProbeMeanCsv(const std::filesystem::path& run_root,
+                                            const std::string& probe);
+
+ private:
+  std::unique_ptr<solver::ProbeSet> probes_;
+  long open_step_ = 0;  // sim.step() at Open()
+  // One instantaneous writer per probe; mean writers only for averaging probes (null otherwise).
+  std::vector<std::unique_ptr<CsvWriter>> files_;
+  std::vector<std::unique_ptr<CsvWriter>> means_;
+};
+
+}  // namespace rotorwake::cli
