@@ -17,10 +17,11 @@ std::string StepText(std::int64_t step) {
 
 // Removes what a previous run wrote (the contract's names only).
 IoStatus RemovePreviousRun(const RunDirectory& directory) {
-  const std::array<std::filesystem::path, 9> outputs = {
+  const std::array<std::filesystem::path, 10> outputs = {
       directory.manifest_json(), directory.history_csv(),   directory.blades_csv(),
       directory.spanwise_csv(),  directory.identify_json(), directory.wake_pvd(),
-      directory.wake_dir(),      directory.bvi_dir(),       directory.figures_dir()};
+      directory.wake_dir(),      directory.bvi_dir(),       directory.figures_dir(),
+      directory.directivity_dir()};
   for (const std::filesystem::path& output : outputs) {
     for (const std::filesystem::path& path :
          {output, std::filesystem::path(output.string() + ".partial")}) {
@@ -45,6 +46,14 @@ std::filesystem::path RunDirectory::bvi_csv(std::int64_t step) const {
   return bvi_dir() / (StepText(step) + ".csv");
 }
 
+std::filesystem::path RunDirectory::directivity_csv(std::int64_t step) const {
+  return directivity_dir() / (StepText(step) + ".csv");
+}
+
+std::filesystem::path RunDirectory::directivity_focus_csv(std::int64_t step) const {
+  return directivity_dir() / (StepText(step) + "_focus.csv");
+}
+
 IoStatus RunDirectory::Create(const std::filesystem::path& root, const RunDirectoryOptions& options,
                               RunDirectory* directory) {
   RunDirectory result(root);
@@ -62,7 +71,10 @@ IoStatus RunDirectory::Create(const std::filesystem::path& root, const RunDirect
     if (IoStatus status = RemovePreviousRun(result); !status.ok()) return status;
   }
   std::vector<std::filesystem::path> folders = {root, result.wake_dir(), result.figures_dir()};
-  if (options.bvi) folders.push_back(result.bvi_dir());
+  if (options.bvi) {
+    folders.push_back(result.bvi_dir());
+    folders.push_back(result.directivity_dir());
+  }
   for (const std::filesystem::path& folder : folders) {
     std::filesystem::create_directories(folder, error);
     if (error) {

@@ -3,6 +3,7 @@
 // used by `run` to write and by `render`/`identify` to read.
 //   DIR/manifest.json  history.csv  blades.csv  spanwise.csv  identify.json
 //   DIR/wake.pvd  DIR/wake/<rotor>_<step>.vtp  DIR/bvi/<step>.csv  DIR/figures/
+//   DIR/directivity/<step>.csv  DIR/directivity/<step>_focus.csv
 // <step> is the time-step index zero-padded to 6 digits so that names sort in time order.
 #include <cstdint>
 #include <filesystem>
@@ -15,7 +16,7 @@
 namespace rotorwake::cli {
 
 struct RunDirectoryOptions {
-  bool bvi = false;  // also create bvi/
+  bool bvi = false;  // also create bvi/ and directivity/
   // A directory that already holds a run (it has manifest.json) is refused unless this is set;
   // then the previous run's outputs (the files and folders listed above, and their .partial
   // files) are removed first so no stale snapshot mixes with the new run. Other files stay.
@@ -27,7 +28,7 @@ class RunDirectory {
   // Refers to an existing (or future) directory without touching the file system.
   explicit RunDirectory(std::filesystem::path root) : root_(std::move(root)) {}
 
-  // Creates `root` (with parents), wake/ and figures/ (and bvi/ if asked).
+  // Creates `root` (with parents), wake/ and figures/ (and bvi/, directivity/ if asked).
   static IoStatus Create(const std::filesystem::path& root, const RunDirectoryOptions& options,
                          RunDirectory* directory);
 
@@ -40,6 +41,7 @@ class RunDirectory {
   std::filesystem::path wake_pvd() const { return root_ / "wake.pvd"; }
   std::filesystem::path wake_dir() const { return root_ / "wake"; }
   std::filesystem::path bvi_dir() const { return root_ / "bvi"; }
+  std::filesystem::path directivity_dir() const { return root_ / "directivity"; }
   std::filesystem::path figures_dir() const { return root_ / "figures"; }
 
   // "wake/<rotor>_<step>.vtp", relative to root(): the form wake.pvd lists.
@@ -48,6 +50,9 @@ class RunDirectory {
     return root_ / WakeVtpRelative(rotor, step);
   }
   std::filesystem::path bvi_csv(std::int64_t step) const;
+  // directivity/<step>.csv (acoustic lines) and directivity/<step>_focus.csv (focusing grid).
+  std::filesystem::path directivity_csv(std::int64_t step) const;
+  std::filesystem::path directivity_focus_csv(std::int64_t step) const;
 
  private:
   std::filesystem::path root_;

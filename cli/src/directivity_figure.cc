@@ -1,0 +1,193 @@
+#include "directivity_figure.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "csv_reader.h"
+#include "number_format.h"
+#include "run_directory.h"
+
+namespace rotorwake::cli {
+namespace fs = std::filesystem;
+namespace {
+
+// bvi/<step>.csv by step (six-digit names written by RunDirectory::bvi_csv).
+std::map<std::int64_t, fs::path> BviFiles(const fs::path& dir) {
+  std::map<std::int64_t, fs::path> steps;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir / "bvi", ec)) {
+    const std::string name = entry.path().filename().string();
+    if (!name.ends_with(".csv")) continue;
+    const std::string digits = name.substr(0, name.size() - 4);
+    if (digits.empty() || !std::all_of(digits.begin(), digits.end(), ::isdigit)) continue;
+    steps[std::stoll(digits)] = entry.path();
+  }
+  return steps;
+}
+
+struct RotorInfo {
+  double radius_m = 0.0;
+  double rotation_sign = 1.0;
+};
+
+IoStatus RotorsFromManifest(const fs::path& path, std::map<std::string, RotorInfo>* rotors) {
+  std::ifstream in(path);
+  if (!in) return IoStatus::Error(StrCat("no ", Quoted(path), " (not a run directory?)"));
+  const nlohmann::json manifest = nlohmann::json::parse(in, nullptr, false);
+  if (manifest.is_discarded() || !manifest.contains("case") || !manifest["case"].is_object() ||
+      !manifest["case"].contains("rotors") || !manifest["case"]["rotors"].is_array()) {
+    return IoStatus::Error(StrCat(Quoted(path), " has no case.rotors array"));
+  }
+  for (const nlohmann::json& r : manifest["case"]["rotors"]) {
+    if (!r.is_object() || !r.contains("radius_m") || !r["radius_m"].is_number()) {
+      return IoStatus::Error(StrCat(Quoted(path), ": a rotor of case.rotors has no radius_m"));
+    }
+    RotorInfo info;
+    info.radius_m = r["radius_m"].get<double>();
+    info.rotation_sign = r.value("rotation", "ccw") == "cw" ? -1.0 : 1.0;
+    (*rotors)[r.value("name", "")] = info;
+  }
+  return IoStatus::Ok();
+}
+
+// "# time_s <t>" of a file written by BviRecorder (present even when the file has no rows).
+std::optional<double> CommentTime(const fs::path& path) {
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line) && line.starts_with("#")) {
+    double t = 0.0;
+    if (line.starts_with("# time_s ") && ParseDouble(line.substr(9), &t)) return t;
+  }
+  return std::nullopt;
+}
+
+// Numeric columns and the rotor column of one CSV.
+struct Table {
+  std::vector<std::string> rotor;
+  std::map<std::string, std::vector<double>> columns;
+};
+
+IoStatus ReadTable(const fs::path& path, const std::vector<std::string>& names, Table* table) {
+  CsvTable csv;
+  if (IoStatus s = CsvTable::Read(path, &csv); !s.ok()) return s;
+  if (IoStatus s = csv.TextColumn("rotor", &table->rotor); !s.ok()) return s;
+  for (const std::string& name : names) {
+    if (IoStatus s = csv.Column(name, &table->columns[name]); !s.ok()) return s;
+  }
+  return IoStatus::Ok();
+}
+
+IoStatus LoadStep(const fs::path& dir, std::int64_t step, const fs::path& bvi_path,
+                  const std::map<std::string, RotorInfo>& info, const std::string& case_name,
+                  std::vector<DirectivityFigure>* figures) {
+  const RunDirectory run(dir);
+  Table bvi, lines, focus;
+  if (IoStatus s = ReadTable(bvi_path, {"x_m", "y_m", "supersonic"}, &bvi); !s.ok()) return s;
+  if (IoStatus s = ReadTable(run.directivity_csv(step), {"line", "x_m", "y_m", "z_m", "source"},
+                             &lines);
+      !s.ok()) {
+    return s;
+  }
+  if (IoStatus s = ReadTable(run.directivity_focus_csv(step),
+                             {"ix", "iy", "x_m", "y_m", "cell_m", "count"}, &focus);
+      !s.ok()) {
+    return s;
+  }
+  const std::optional<double> time_s = CommentTime(bvi_path);
+  for (const auto& [name, rotor] : info) {
+    DirectivityFigure figure;
+    render::DirectivityMap& map = figure.map;
+    map.radius_m = rotor.radius_m;
+    map.rotation_sign = rotor.rotation_sign;
+    map.time_s = time_s;
+    figure.time_s = time_s;
+    for (std::size_t i = 0; i < bvi.rotor.size(); ++i) {
+      if (bvi.rotor[i] != name) continue;
+      map.bvis.push_back({{bvi.columns["x_m"][i], bvi.columns["y_m"][i]},
+                          bvi.columns["supersonic"][i] > 0.5});
+    }
+    std::optional<double> plane_z_m;
+    std::map<long long, std::size_t> line_index;  // line id → map.lines entry
+    for (std::size_t i = 0; i < lines.rotor.size(); ++i) {
+      if (lines.rotor[i] != name) continue;
+      const long long id = std::llround(lines.columns["line"][i]);
+      auto [it, added] = line_index.emplace(id, map.lines.size());
+      if (added) {
+        map.lines.push_back({static_cast<int>(std::llround(lines.columns["source"][i])), {}});
+      }
+      map.lines[it->second].points_m.emplace_back(lines.columns["x_m"][i], lines.columns["y_m"][i]);
+      plane_z_m = lines.columns["z_m"][i];
+    }
+    render::DirectivityFocus& f = map.focus;
+    for (std::size_t i = 0; i < focus.rotor.size(); ++i) {
+      if (focus.rotor[i] != name) continue;
+      f.cells_x = std::max(f.cells_x, static_cast<int>(std::llround(focus.columns["ix"][i])) + 1);
+      f.cells_y = std::max(f.cells_y, static_cast<int>(std::llround(focus.columns["iy"][i])) + 1);
+      f.cell_m = focus.columns["cell_m"][i];
+    }
+    f.count.assign(static_cast<std::size_t>(f.cells_x) * f.cells_y, 0.0);
+    for (std::size_t i = 0; i < focus.rotor.size(); ++i) {
+      if (focus.rotor[i] != name) continue;
+      const long long ix = std::llround(focus.columns["ix"][i]);
+      const long long iy = std::llround(focus.columns["iy"][i]);
+      if (ix < 0 || iy < 0) continue;
+      if (ix == 0 && iy == 0) {  // cell centres → lower corner of the grid
+        f.x0_m = focus.columns["x_m"][i] - 0.5 * f.cell_m;
+        f.y0_m = focus.columns["y_m"][i] - 0.5 * f.cell_m;
+      }
+      f.count[iy * f.cells_x + ix] = focus.columns["count"][i];
+    }
+    char stem[160];
+    if (info.size() == 1) {
+      std::snprintf(stem, sizeof(stem), "directivity_%06lld", static_cast<long long>(step));
+    } else {
+      std::snprintf(stem, sizeof(stem), "directivity_%s_%06lld", name.c_str(),
+                    static_cast<long long>(step));
+    }
+    figure.stem = stem;
+    char plane[64] = "";
+    if (plane_z_m) std::snprintf(plane, sizeof(plane), ", plane z = %.1f R", *plane_z_m / rotor.radius_m);
+    map.title = case_name + " — " + name + ": BVI and acoustic lines" + plane;
+    figures->push_back(std::move(figure));
+  }
+  return IoStatus::Ok();
+}
+
+}  // namespace
+
+IoStatus LoadDirectivityFigures(const fs::path& dir, const DirectivityRequest& request,
+                                const std::string& case_name,
+                                std::vector<DirectivityFigure>* figures) {
+  const std::map<std::int64_t, fs::path> steps = BviFiles(dir);
+  if (steps.empty()) {
+    return IoStatus::Error(
+        StrCat("no bvi/*.csv files in ", Quoted(dir), " (run the case with output.bvi: true)"));
+  }
+  std::vector<std::int64_t> selected;
+  if (request.all) {
+    for (const auto& [step, path] : steps) selected.push_back(step);
+  } else if (request.step) {
+    if (!steps.contains(*request.step)) {
+      return IoStatus::Error(StrCat("no bvi/ file at step ", std::to_string(*request.step),
+                                    " (steps ", std::to_string(steps.begin()->first), "…",
+                                    std::to_string(steps.rbegin()->first), ")"));
+    }
+    selected.push_back(*request.step);
+  } else {
+    selected.push_back(steps.rbegin()->first);
+  }
+  std::map<std::string, RotorInfo> info;
+  if (IoStatus s = RotorsFromManifest(dir / "manifest.json", &info); !s.ok()) return s;
+  for (const std::int64_t step : selected) {
+    if (IoStatus s = LoadStep(dir, step, steps.at(step), info, case_name, figures); !s.ok()) {
+      return s;
+    }
+  }
+  return IoStatus::Ok();
+}
+
+}  // namespace rotorwake::cli
