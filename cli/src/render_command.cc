@@ -12,6 +12,8 @@
 
 #include "app.h"
 #include "csv_reader.h"
+#include "directivity_figure.h"
+#include "flow_figure.h"
 #include "rotorwake/cli/version.h"
 #include "rotorwake/render/canvas.h"
 #include "rotorwake/render/chart.h"
@@ -441,6 +443,61 @@ int RenderLift(Context& c) {
   return kExitOk;
 }
 
+// Speed contours and streamlines of a plane probe (flow_figure.h): its last revolution mean, or
+// the snapshots picked by --step / --all, on one colour range.
+int RenderFlow(Context& c) {
+  FlowFigureRequest request;
+  request.probe = c.options.probe;
+  request.step = c.options.step;
+  request.all = c.options.all;
+  if (const auto wake = WakeFiles(c.dir); !wake.empty()) request.first_step = wake.begin()->first;
+  std::vector<FlowFigure> figures;
+  if (IoStatus s = LoadFlowFigures(c.dir, request, c.case_name, &figures); !s.ok()) {
+    return Fail(c, kExitBadInput, s.message());
+  }
+  for (const FlowFigure& figure : figures) {
+    c.canvas->Clear();
+    render::DrawFlowPlane(figure.plane, render::FlowStyle{}, c.canvas.get());
+    render::Image image;
+    if (render::RenderStatus s = c.canvas->Render(&image); !s.ok) {
+      return Fail(c, kExitRunFailed, s.message);
+    }
+    if (int code = WritePng(c, OutputPath(c, figure.stem, figures.size() == 1), image,
+                            Metadata(c.case_name, "flow", figure.time_s));
+        code != kExitOk) {
+      return code;
+    }
+  }
+  return kExitOk;
+}
+
+// BVI locations, acoustic lines and focusing density of the latest (or --step, --all) BVI
+// snapshot, one figure per rotor (directivity_figure.h).
+int RenderDirectivity(Context& c) {
+  std::vector<DirectivityFigure> figures;
+  if (IoStatus s = LoadDirectivityFigures(c.dir, {c.options.step, c.options.all}, c.case_name,
+                                          &figures);
+      !s.ok()) {
+    return Fail(c, kExitBadInput, s.message());
+  }
+  const RevLookup revs(c.dir);
+  for (DirectivityFigure& figure : figures) {
+    figure.map.rev = revs.At(figure.time_s);
+    c.canvas->Clear();
+    render::DrawDirectivityMap(figure.map, c.canvas.get());
+    render::Image image;
+    if (render::RenderStatus s = c.canvas->Render(&image); !s.ok) {
+      return Fail(c, kExitRunFailed, s.message);
+    }
+    if (int code = WritePng(c, OutputPath(c, figure.stem, figures.size() == 1), image,
+                            Metadata(c.case_name, "directivity", figure.time_s));
+        code != kExitOk) {
+      return code;
+    }
+  }
+  return kExitOk;
+}
+
 }  // namespace
 
 int RunRender(const RenderCommandOptions& options, std::ostream& out, std::ostream& err) {
@@ -448,9 +505,9 @@ int RunRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
   if (!fs::is_directory(c.dir))
     return Fail(c, kExitBadInput, Quoted(c.dir) + " is not a directory");
   if (options.what != "wake" && options.what != "history" && options.what != "lift" &&
-      options.what != "identify") {
+      options.what != "identify" && options.what != "flow" && options.what != "directivity") {
     return Fail(c, kExitBadInput, "--what " + options.what +
-                                      ": only wake, lift, history and identify are implemented so far");
+                                      ": must be wake, lift, history, identify, flow or directivity");
   }
   c.case_name = CaseName(c.dir);
   render::CanvasOptions canvas_options;
@@ -464,6 +521,8 @@ int RunRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
   }
   if (options.what == "wake") return RenderWake(c);
   if (options.what == "identify") return RenderIdentifyFit(c);
+  if (options.what == "flow") return RenderFlow(c);
+  if (options.what == "directivity") return RenderDirectivity(c);
   return options.what == "lift" ? RenderLift(c) : RenderHistory(c);
 }
 
@@ -478,6 +537,7 @@ void RegisterRenderCommand(CLI::App& app, CommandRunner* runner) {
       ->check(CLI::IsMember({"top", "side", "rear", "iso"}));
   auto* step = render->add_option("--step", options->step, "Time step (default: the latest)");
   render->add_flag("--all", options->all, "Every written step")->excludes(step);
+  render->add_option("--probe", options->probe, "Plane probe for --what flow (default: the first)");
   render->add_option("--out", options->out, "Output directory, or FILE.png for one figure");
   render->add_option("--video", options->video, "Also write an MP4 of all steps (24 frame/s)");
   render

@@ -17,12 +17,13 @@ namespace rotorwake::cli {
 
 struct RenderCommandOptions {
   std::string run_dir;
-  std::string what = "wake";  // wake | lift | history | identify (directivity, flow: not yet)
+  std::string what = "wake";  // wake | lift | history | identify | flow | directivity
   std::string view = "iso";
   std::optional<std::int64_t> step;  // default: the latest step
   bool all = false;                  // every step (implied by --video)
   std::string out;                   // directory, or a .png file for one figure
   std::string video;                 // FILE.mp4 of the frames, 24 frame/s
+  std::string probe;                 // --what flow: plane probe name (default: the first)
   std::string color_by = "age";      // age | gamma | core | strain
   int width_px = 1600;
   int height_px = 1200;

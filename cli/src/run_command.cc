@@ -8,12 +8,16 @@
 #include <numbers>
 
 #include "app.h"
+#include "bvi_writer.h"
 #include "case_loader.h"
 #include "case_printer.h"
 #include "csv_writer.h"
+#include "frame_recorder.h"
 #include "manifest.h"
+#include "probe_writer.h"
 #include "progress.h"
 #include "run_directory.h"
+#include "rotorwake/solver/distributed.h"
 #include "rotorwake/solver/simulation.h"
 #include "rotorwake/solver/trim.h"
 #include "vtk_writer.h"
@@ -49,6 +53,7 @@ class RunWriters {
     for (const char* k : {"p_deg_s", "q_deg_s", "r_deg_s"}) h.push_back({k, "deg_s"});
     h.push_back({"V_m_s", "m_s"});
     h.push_back({"h_m", "m"});
+    BviRecorder::AppendHistoryColumns(c, &h);
     CsvWriter::Options partial;
     partial.visible_partial = true;
     partial.comments = comments;
@@ -70,7 +75,7 @@ class RunWriters {
         {"gamma_m2_s", "m2_s"}, {"inflow_m_s", "m_s"}};
     if (IoStatus s = spanwise_.Open(dir.spanwise_csv(), sp, hidden); !s.ok()) return s;
     pvd_ = std::make_unique<PvdSeries>(dir.wake_pvd());
-    return IoStatus::Ok();
+    return probes_.Open(dir.root(), sim);
   }
 
   IoStatus WriteStep(const RunDirectory& dir, const solver::Simulation& sim, double time_s,
@@ -93,14 +98,16 @@ class RunWriters {
         row.push_back(v);
       }
     }
-    const double v_flight = std::sqrt(std::pow(solver::Evaluate(c.flight.velocity_m_s[0], 0, 0, 0), 2) +
-                                      std::pow(solver::Evaluate(c.flight.velocity_m_s[1], 0, 0, 0), 2) +
-                                      std::pow(solver::Evaluate(c.flight.velocity_m_s[2], 0, 0, 0), 2));
-    row.push_back(solver::Evaluate(c.flight.attitude_deg[0], 0, 0, 0));
-    row.push_back(solver::Evaluate(c.flight.attitude_deg[1], 0, 0, 0));
-    for (int i = 0; i < 3; ++i) row.push_back(solver::Evaluate(c.flight.rates_deg_s[i], 0, 0, 0));
-    row.push_back(v_flight);
-    row.push_back(c.ground ? c.ground->height_m : std::nan(""));
+    // Body state (docs/maneuvers.md): h_m is the hub height above the ground when there is one,
+    // else the altitude gained since the maneuver started.
+    const solver::FlightState f = sim.flight_state();
+    row.push_back(f.attitude.roll_rad * kRadToDeg);
+    row.push_back(f.attitude.pitch_rad * kRadToDeg);
+    for (int i = 0; i < 3; ++i) row.push_back(f.body_rates_rad_s[i] * kRadToDeg);
+    row.push_back(f.velocity_m_s.norm());
+    row.push_back(sim.hub_height_m().value_or(-f.displacement_m.z()));
+    if (IoStatus s = bvi_.Record(dir, sim, time_s, snapshot); !s.ok()) return s;
+    bvi_.AppendHistoryValues(c, &row);
     if (IoStatus s = history_.WriteRow(row); !s.ok()) return s;
 
     std::vector<double> brow = {time_s};
@@ -111,6 +118,7 @@ class RunWriters {
       }
     }
     if (IoStatus s = blades_.WriteRow(brow); !s.ok()) return s;
+    if (IoStatus s = probes_.WriteStep(sim, time_s, snapshot); !s.ok()) return s;
     if (!snapshot) return IoStatus::Ok();
 
     for (std::size_t r = 0; r < sim.rotors().size(); ++r) {
@@ -141,13 +149,15 @@ class RunWriters {
     for (CsvWriter* w : {&history_, &blades_, &spanwise_}) {
       if (IoStatus s = w->Close(); !s.ok()) return s;
     }
-    return IoStatus::Ok();
+    return probes_.Close();
   }
+  const BviRecorder& bvi() const { return bvi_; }
 
   void CloseIncomplete() {
     for (CsvWriter* w : {&history_, &blades_, &spanwise_}) {
       if (w->is_open()) (void)w->CloseIncomplete();
     }
+    probes_.CloseIncomplete();
   }
 
  private:
@@ -207,10 +217,13 @@ class RunWriters {
 
   CsvWriter history_, blades_, spanwise_;
   std::unique_ptr<PvdSeries> pvd_;
+  ProbeWriter probes_;
+  BviRecorder bvi_;  // output.bvi: bvi/, directivity/ and history's BVI counts
 };
 
-nlohmann::json TrimJson(const solver::TrimSummary& t) {
+nlohmann::json TrimJson(const solver::Case& c, const solver::TrimSummary& t) {
   nlohmann::json j;
+  j["mode"] = c.trim.mode == solver::TrimMode::kTorqueBalance ? "torque_balance" : "thrust";
   j["converged"] = t.converged();
   j["message"] = t.message;
   j["iterations"] = t.iterations.size();
@@ -221,12 +234,18 @@ nlohmann::json TrimJson(const solver::TrimSummary& t) {
     e["iteration"] = it.iteration;
     e["thrust_residual"] = it.thrust_residual;
     e["flapping_residual_deg"] = it.flapping_residual_rad * kRadToDeg;
+    // ΣC_T, ΣC_Q (signed by rotation sense, trim.h); ΣC_Q → 0 with torque balance.
+    e["sum_CT"] = it.system.ct;
+    e["sum_CQ"] = it.system.cq;
+    if (c.trim.mode == solver::TrimMode::kTorqueBalance) e["torque_residual"] = it.torque_residual;
     nlohmann::json rotors = nlohmann::json::array();
     for (std::size_t r = 0; r < it.controls.size(); ++r) {
-      rotors.push_back({{"theta0_deg", it.controls[r].collective_rad * kRadToDeg},
+      rotors.push_back({{"name", c.rotors[r].name},
+                        {"theta0_deg", it.controls[r].collective_rad * kRadToDeg},
                         {"theta1c_deg", it.controls[r].cyclic_cos_rad * kRadToDeg},
                         {"theta1s_deg", it.controls[r].cyclic_sin_rad * kRadToDeg},
                         {"CT", it.measured[r].ct},
+                        {"CQ", it.measured[r].cq},
                         {"beta1s_deg", it.measured[r].beta1s_rad * kRadToDeg},
                         {"beta1c_deg", it.measured[r].beta1c_rad * kRadToDeg}});
     }
@@ -240,6 +259,7 @@ nlohmann::json TrimJson(const solver::TrimSummary& t) {
 int Fail(const RunDirectory& dir, RunWriters* writers, const std::string& message,
          nlohmann::json summary) {
   spdlog::error("{}", message);
+  if (solver::Rank() != 0) return kExitRunFailed;  // only rank 0 has files (RunRun)
   if (writers) writers->CloseIncomplete();
   ManifestEnd end;
   end.status = RunStatus::kFailed;
@@ -260,9 +280,8 @@ int RunRun(const RunOptions& options) {
     return kExitBadInput;
   }
   const solver::Case& c = loaded.resolved;
-  if (c.trim.mode == solver::TrimMode::kTorqueBalance) {
-    spdlog::error("{}: trim.mode: torque_balance (coaxial trim, seed eqs. 2.87–2.89) is not "
-                  "implemented yet; allowed now: none, thrust", options.case_path);
+  if (IoStatus s = FrameRecorder::Check(c); !s.ok()) {
+    spdlog::error("{}: {}", options.case_path, s.message());
     return kExitBadInput;
   }
   if (options.threads > 0) omp_set_num_threads(options.threads);
@@ -274,11 +293,16 @@ int RunRun(const RunOptions& options) {
     spdlog::error("{}: {}", options.case_path, error);
     return kExitBadInput;
   }
+  // Under mpirun every rank marches the same wake (docs/PERFORMANCE.md "MPI"); only rank 0 writes
+  // the run directory, and what it evaluates for its files (probes) stays local to it.
+  const bool writes = solver::Rank() == 0;
   RunDirectory dir(options.out_dir);
   RunDirectoryOptions dir_options;
   dir_options.bvi = c.output.bvi;
   dir_options.replace_previous_run = options.force;
-  if (IoStatus s = RunDirectory::Create(options.out_dir, dir_options, &dir); !s.ok()) {
+  if (IoStatus s =
+          writes ? RunDirectory::Create(options.out_dir, dir_options, &dir) : IoStatus::Ok();
+      !s.ok()) {
     spdlog::error("{}", s.message());
     return kExitBadInput;
   }
@@ -286,7 +310,8 @@ int RunRun(const RunOptions& options) {
   start.command_line = options.command_line;
   start.resolved_case = CaseToJson(c);
   start.threads = threads;
-  if (IoStatus s = WriteManifestStart(dir.manifest_json(), start); !s.ok()) {
+  if (IoStatus s = writes ? WriteManifestStart(dir.manifest_json(), start) : IoStatus::Ok();
+      !s.ok()) {
     spdlog::error("{}", s.message());
     return kExitRunFailed;
   }
@@ -294,19 +319,27 @@ int RunRun(const RunOptions& options) {
                c.rotors.size(), c.numerics.dpsi_deg, c.numerics.wake_turns, threads);
 
   nlohmann::json summary;
-  if (c.trim.mode == solver::TrimMode::kThrust) {
+  if (c.trim.mode != solver::TrimMode::kNone) {
     const solver::TrimOptions trim_options = solver::TrimOptions::FromCase(c.trim);
-    spdlog::info("trim: C_T target {}, tolerance {}, {} revolutions per iteration",
-                 trim_options.thrust_coefficient, trim_options.thrust_tolerance,
+    const bool balance = c.trim.mode == solver::TrimMode::kTorqueBalance;
+    spdlog::info("trim: {} target {}, tolerance {}{}, {} revolutions per iteration",
+                 balance ? "sum C_T" : "C_T", trim_options.thrust_coefficient,
+                 trim_options.thrust_tolerance, balance ? " (also on sum C_Q)" : "",
                  trim_options.revolutions_per_iteration);
     const solver::TrimSummary trim =
-        solver::TrimThrust(&*sim, trim_options, [](const solver::TrimIteration& it) {
-          spdlog::info("trim {:2d}: |dCT| {:.2e}  max|beta1| {:.4f} deg  theta0 {:.3f} deg{}",
-                       it.iteration, it.thrust_residual, it.flapping_residual_rad * kRadToDeg,
-                       it.controls.front().collective_rad * kRadToDeg,
+        solver::Trim(&*sim, trim_options, [balance](const solver::TrimIteration& it) {
+          std::string theta0;  // every rotor's collective, e.g. "8.120 8.870"
+          for (const solver::PitchControls& p : it.controls) {
+            theta0 += fmt::format("{}{:.3f}", theta0.empty() ? "" : " ",
+                                  p.collective_rad * kRadToDeg);
+          }
+          spdlog::info("trim {:2d}: |dCT| {:.2e}{}  max|beta1| {:.4f} deg  theta0 {} deg{}",
+                       it.iteration, it.thrust_residual,
+                       balance ? fmt::format("  |sum CQ| {:.2e}", it.torque_residual) : "",
+                       it.flapping_residual_rad * kRadToDeg, theta0,
                        it.jacobian_rebuilt ? "  (Jacobian rebuilt)" : "");
         });
-    summary["trim"] = TrimJson(trim);
+    summary["trim"] = TrimJson(c, trim);
     if (!trim.converged()) return Fail(dir, nullptr, "trim: " + trim.message, summary);
     spdlog::info("trim {} ({} revolutions)", trim.message, trim.revolutions_run);
   }
@@ -314,23 +347,47 @@ int RunRun(const RunOptions& options) {
   sim->StartManeuver();
   const double t0 = sim->time_s();
   RunWriters writers;
-  if (IoStatus s = writers.Open(dir, *sim); !s.ok()) return Fail(dir, &writers, s.message(), summary);
+  auto write = [&](auto&& io) -> IoStatus {
+    const solver::LocalEvaluationScope local;
+    return writes ? io() : IoStatus::Ok();
+  };
+  if (IoStatus s = write([&] { return writers.Open(dir, *sim); }); !s.ok()) {
+    return Fail(dir, &writers, s.message(), summary);
+  }
   const long steps = std::lround(c.run.revolutions * sim->steps_per_revolution());
   const long every = std::max(1L, std::lround(c.output.every_deg / c.numerics.dpsi_deg));
-  if (IoStatus s = writers.WriteStep(dir, *sim, 0.0, true); !s.ok()) {
+  if (IoStatus s = write([&] { return writers.WriteStep(dir, *sim, 0.0, true); }); !s.ok()) {
+    return Fail(dir, &writers, s.message(), summary);
+  }
+  FrameRecorder frames;  // output.frames, rendered from the simulation (frame_recorder.h)
+  if (IoStatus s = write([&] {
+        IoStatus open = frames.Open(dir.root(), *sim);
+        return open.ok() ? frames.Record(*sim, 0, 0.0) : open;
+      });
+      !s.ok()) {
     return Fail(dir, &writers, s.message(), summary);
   }
   Progress progress(steps, "march");
   for (long n = 1; n <= steps; ++n) {
     const solver::SimulationStatus st = sim->Step();
     if (!st.ok) return Fail(dir, &writers, "march step " + std::to_string(n) + ": " + st.message, summary);
-    if (IoStatus s = writers.WriteStep(dir, *sim, sim->time_s() - t0, n % every == 0); !s.ok()) {
+    const double time_s = sim->time_s() - t0;
+    if (IoStatus s = write([&] { return writers.WriteStep(dir, *sim, time_s, n % every == 0); });
+        !s.ok()) {
+      return Fail(dir, &writers, s.message(), summary);
+    }
+    if (IoStatus s = write([&] { return frames.Record(*sim, n, time_s); }); !s.ok()) {
       return Fail(dir, &writers, s.message(), summary);
     }
     progress.Update(n);
   }
   progress.Finish();
-  if (IoStatus s = writers.Close(); !s.ok()) return Fail(dir, &writers, s.message(), summary);
+  if (IoStatus s = write([&] { return writers.Close(); }); !s.ok()) {
+    return Fail(dir, &writers, s.message(), summary);
+  }
+  if (IoStatus s = write([&] { return frames.Finish(); }); !s.ok()) {
+    return Fail(dir, nullptr, s.message(), summary);
+  }
   nlohmann::json rotors = nlohmann::json::array();
   for (std::size_t r = 0; r < sim->rotors().size(); ++r) {
     const solver::RotorLoads& l = sim->rotors()[r].loads;
@@ -338,13 +395,24 @@ int RunRun(const RunOptions& options) {
                       {"CP0", l.cp0}, {"lambda0", l.lambda0}});
   }
   summary["steps"] = steps;
+  if (c.output.bvi) {  // docs/bvi.md §Cost: detection must stay small next to the march
+    summary["bvi"] = {{"detection_s", writers.bvi().detection_seconds()},
+                      {"total_s", writers.bvi().total_seconds()}};
+    spdlog::info("BVI: detection {:.2f} s, with tracing and files {:.2f} s",
+                 writers.bvi().detection_seconds(), writers.bvi().total_seconds());
+  }
   summary["final"] = rotors;
   ManifestEnd end;
   end.status = RunStatus::kComplete;
   end.summary = summary;
-  if (IoStatus s = WriteManifestEnd(dir.manifest_json(), end); !s.ok()) {
+  if (IoStatus s = write([&] { return WriteManifestEnd(dir.manifest_json(), end); }); !s.ok()) {
     spdlog::error("{}", s.message());
     return kExitRunFailed;
+  }
+  if (solver::Distributed()) {
+    const solver::DistributionCounters d = solver::Counters();
+    spdlog::info("MPI: {} ranks; {} velocity evaluations ({} targets) split across them",
+                 solver::Ranks(), d.distributed_evaluations, d.targets_distributed);
   }
   spdlog::info("run complete: {} steps written to {}", steps, options.out_dir);
   return kExitOk;

@@ -4,8 +4,10 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 #include "rotorwake/render/colorbar.h"
+#include "rotorwake/render/ticks.h"
 
 namespace rotorwake::render {
 namespace {
@@ -38,7 +40,61 @@ std::vector<double> AzimuthEdges(const std::vector<double>& centres) {
   return edges;
 }
 
+// Isolines: thin, dark, over the filled cells and under the labels.
+constexpr Color kIsolineColor{0.1f, 0.1f, 0.1f, 1.0f};
+
 }  // namespace
+
+std::vector<std::array<Eigen::Vector2d, 2>> DiskMapIsoline(const DiskMap& map, double level) {
+  std::vector<std::array<Eigen::Vector2d, 2>> segments;
+  const std::size_t n_psi = map.psi_deg.size(), n_r = map.r_R.size();
+  if (n_psi < 2 || n_r < 2 || map.values.size() != n_psi * n_r) return segments;
+  // Marching squares on the cell-centre grid; the last column of cells joins ψ_{n−1} to ψ_0 + 360°.
+  for (std::size_t i = 0; i < n_psi; ++i) {
+    const std::size_t i1 = (i + 1) % n_psi;
+    const double psi0 = map.psi_deg[i];
+    const double psi1 = i1 == 0 ? map.psi_deg[0] + 360.0 : map.psi_deg[i1];
+    for (std::size_t j = 0; j + 1 < n_r; ++j) {
+      // Corners counter-clockwise in (ψ, r): c0 (i, j), c1 (i+1, j), c2 (i+1, j+1), c3 (i, j+1).
+      const std::array<Eigen::Vector2d, 4> p = {Eigen::Vector2d(psi0, map.r_R[j]),
+                                                Eigen::Vector2d(psi1, map.r_R[j]),
+                                                Eigen::Vector2d(psi1, map.r_R[j + 1]),
+                                                Eigen::Vector2d(psi0, map.r_R[j + 1])};
+      const std::array<double, 4> f = {map.values[i * n_r + j], map.values[i1 * n_r + j],
+                                       map.values[i1 * n_r + j + 1], map.values[i * n_r + j + 1]};
+      if (!std::all_of(f.begin(), f.end(), [](double v) { return std::isfinite(v); })) continue;
+      // Crossing on edge e (corner e → corner e+1) by linear interpolation, when it changes side.
+      std::array<std::optional<Eigen::Vector2d>, 4> cross;
+      int crossings = 0;
+      for (int e = 0; e < 4; ++e) {
+        const int a = e, b = (e + 1) % 4;
+        if ((f[a] < level) != (f[b] < level)) {
+          cross[e] = p[a] + (level - f[a]) / (f[b] - f[a]) * (p[b] - p[a]);
+          ++crossings;
+        }
+      }
+      if (crossings == 2) {
+        std::array<Eigen::Vector2d, 2> seg;
+        int k = 0;
+        for (int e = 0; e < 4; ++e) {
+          if (cross[e]) seg[k++] = *cross[e];
+        }
+        segments.push_back(seg);
+      } else if (crossings == 4) {
+        // Saddle: the cell-centre mean decides which pair of corners the lines cut off.
+        const bool centre_low = 0.25 * (f[0] + f[1] + f[2] + f[3]) < level;
+        if ((f[0] < level) == centre_low) {
+          segments.push_back({*cross[0], *cross[1]});  // corners 1 and 3 cut off
+          segments.push_back({*cross[2], *cross[3]});
+        } else {
+          segments.push_back({*cross[3], *cross[0]});  // corners 0 and 2 cut off
+          segments.push_back({*cross[1], *cross[2]});
+        }
+      }
+    }
+  }
+  return segments;
+}
 
 Eigen::Vector2d DiskMapGeometry::ToPixel(double psi_deg, double r_R, double rotation_sign) const {
   // Hub frame: x aft, y starboard; a ccw blade at ψ sits at (r cos ψ, r sin ψ), a cw one at the
@@ -104,6 +160,26 @@ void DrawDiskMap(const DiskMap& map, Canvas* canvas) {
       }
     }
   }
+  const ColorbarSpec bar =
+      RightEdgeColorbar(map.colormap, lo, hi, map.label, w, h, scale, std::max(6.0, 26.0 * scale),
+                        190.0);
+  if (map.isolines) {
+    // At the colour bar's ticks; each segment is bent along the polar grid in four pieces.
+    int decimals = 0;
+    const double width = std::max(1.25, 1.5 * scale);
+    for (const double level : TicksWithin(bar.min, bar.max, bar.target_ticks, &decimals)) {
+      // A tick at an end of the range would trace the extreme samples themselves.
+      if (level <= bar.min || level >= bar.max) continue;
+      for (const auto& seg : DiskMapIsoline(map, level)) {
+        std::vector<Eigen::Vector2d> pixels;
+        for (int k = 0; k <= 4; ++k) {
+          const Eigen::Vector2d q = seg[0] + 0.25 * k * (seg[1] - seg[0]);
+          pixels.push_back(g.ToPixel(q.x(), q.y(), map.rotation_sign));
+        }
+        canvas->Polyline(pixels, width, kIsolineColor);
+      }
+    }
+  }
   // Disk outline, azimuth labels, colour bar, title.
   std::vector<Eigen::Vector2d> circle;
   for (int k = 0; k <= 180; ++k) circle.push_back(g.ToPixel(2.0 * k, 1.0, 1.0));
@@ -117,8 +193,7 @@ void DrawDiskMap(const DiskMap& map, Canvas* canvas) {
     const Eigen::Vector2d p = g.ToPixel(psi, 1.0 + 60.0 * scale / g.radius_px, map.rotation_sign);
     canvas->Text("ψ = " + std::to_string(psi) + "°", p, label);
   }
-  DrawColorbar(RightEdgeColorbar(map.colormap, lo, hi, map.label, w, h, scale, font, 190.0),
-               canvas);
+  DrawColorbar(bar, canvas);
   TextStyle title;
   title.size_px = 1.2 * font;
   title.h_align = HAlign::kCenter;

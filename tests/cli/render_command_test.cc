@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "app.h"
+#include "csv_reader.h"
 #include "rotorwake/render/disk_map.h"
 #include "rotorwake/render/png_image.h"
 #include "rotorwake/render/video_encoder.h"
@@ -259,6 +260,169 @@ TEST_F(RenderCommandTest, MissingFfmpegIsAClearError) {
   EXPECT_FALSE(status.ok);
   EXPECT_TRUE(status.unavailable);
   EXPECT_NE(status.message.find("install ffmpeg"), std::string::npos);
+}
+
+// --what flow (cli/src/flow_figure.h) on a synthetic run: a plane probe "xz" in the hub frame
+// (x ∈ [−2, 2], z ∈ [−1.5, 1.5], 21 × 16 points) holding a Lamb–Oseen vortex (Γ = 4 m²/s,
+// r_c = 0.3 m) at (0.8, −0.4) in a 3 m/s downwash, snapshots at steps 0, 3, 6 (Δt = Δψ/Ω with
+// Δψ = 10°, Ω = 100 rad/s) and revolution means 1 and 2; and a point probe "tip".
+class RenderFlowTest : public RenderCommandTest {
+ protected:
+  void WriteFlowRun(bool with_plane) {
+    std::filesystem::create_directories(dir() / "probes");
+    std::ofstream manifest(dir() / "manifest.json");
+    manifest << R"({"case": {"case": "synthetic-flow", "rotors": [{"name": "main",
+      "radius_m": 1.0, "omega_rad_s": 100.0, "hub_m": [0, 0, 0], "shaft_tilt_deg": 0,
+      "rotation": "ccw"}], "numerics": {"dpsi_deg": 10}, "ground": {"height_m": 1.2},
+      "flight": {"attitude_deg": [0, 0, 0]}, "output": {"probes": [)";
+    if (with_plane) {
+      manifest << R"({"name": "xz", "type": "plane", "frame": "hub", "rotor": "main",
+        "average": "revolution"}, )";
+    }
+    manifest << R"({"name": "tip", "type": "point", "frame": "hub", "rotor": "main",
+      "average": "none"}]}}})";
+    if (!with_plane) return;
+    const double dt_s = 10.0 * std::numbers::pi / 180.0 / 100.0;
+    std::ofstream csv(dir() / "probes" / "xz.csv");
+    std::ofstream mean(dir() / "probes" / "xz_mean.csv");
+    csv << "# units: time_s=s, x_m=m, y_m=m, z_m=m, u_m_s=m_s, v_m_s=m_s, w_m_s=m_s\n"
+        << "time_s,point,i,j,x_m,y_m,z_m,u_m_s,v_m_s,w_m_s\n";
+    mean << "rev,point,i,j,x_m,y_m,z_m,u_m_s,v_m_s,w_m_s\n";
+    for (int step = 0; step <= 6; step += 3) {
+      for (int j = 0; j < 16; ++j) {
+        for (int i = 0; i < 21; ++i) {
+          const double x = -2.0 + 0.2 * i, z = -1.5 + 0.2 * j;
+          const double dx = x - 0.8, dz = z + 0.4, r2 = dx * dx + dz * dz + 1e-12;
+          const double k = 4.0 / (2.0 * std::numbers::pi * r2) * (1.0 - std::exp(-r2 / 0.09));
+          const double u = -k * dz, w = k * dx - 3.0 - 0.1 * step;
+          csv << step * dt_s << "," << i + 21 * j << "," << i << "," << j << "," << x << ",0,"
+              << z << "," << u << ",0," << w << "\n";
+          if (step > 0) {
+            mean << step / 3 << "," << i + 21 * j << "," << i << "," << j << "," << x << ",0,"
+                 << z << "," << u << ",0," << w << "\n";
+          }
+        }
+      }
+    }
+  }
+};
+
+// Default: the last revolution mean → figures/flow_xz_rev2.png at the default 1600 × 1200,
+// mostly coloured (speed contours fill the plot).
+TEST_F(RenderFlowTest, LastRevolutionMeanAtDefaultSize) {
+  WriteFlowRun(true);
+  RenderCommandOptions options;
+  options.what = "flow";
+  options.run_dir = dir().string();
+  ASSERT_EQ(RunRender(options, out_, err_), kExitOk) << err_.str();
+  const auto png = dir() / "figures" / "flow_xz_rev2.png";
+  render::Image image;
+  std::map<std::string, std::string> text;
+  ASSERT_TRUE(render::ReadPng(png.string(), &image, &text).ok) << out_.str();
+  EXPECT_EQ(image.width, 1600);
+  EXPECT_EQ(image.height, 1200);
+  EXPECT_EQ(text["figure"], "flow");
+  std::size_t coloured = 0;
+  for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
+    const int r = image.rgba[i], g = image.rgba[i + 1], b = image.rgba[i + 2];
+    coloured += (std::max({r, g, b}) - std::min({r, g, b}) > 40) ? 1 : 0;
+  }
+  EXPECT_GT(coloured, image.rgba.size() / 4 / 3);
+}
+
+// --step picks an instantaneous snapshot by step; --all writes each; a step without a
+// snapshot is bad input naming the available range.
+TEST_F(RenderFlowTest, StepAndAllPickSnapshots) {
+  WriteFlowRun(true);
+  RenderCommandOptions options;
+  options.what = "flow";
+  options.probe = "xz";
+  options.step = 3;
+  ASSERT_EQ(Run(options), kExitOk) << err_.str();
+  EXPECT_TRUE(std::filesystem::exists(dir() / "figures" / "flow_xz_000003.png")) << out_.str();
+  options.step.reset();
+  options.all = true;
+  ASSERT_EQ(Run(options), kExitOk) << err_.str();
+  for (const char* name : {"flow_xz_000000.png", "flow_xz_000006.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir() / "figures" / name)) << name;
+  }
+  options.all = false;
+  options.step = 4;
+  EXPECT_EQ(Run(options), kExitBadInput);
+  EXPECT_NE(err_.str().find("steps 0…6"), std::string::npos) << err_.str();
+}
+
+// No plane probe: exit 2, and the message names the probes the run has.
+TEST_F(RenderFlowTest, NoPlaneProbeNamesTheProbes) {
+  WriteFlowRun(false);
+  RenderCommandOptions options;
+  options.what = "flow";
+  EXPECT_EQ(Run(options), kExitBadInput);
+  EXPECT_NE(err_.str().find("no plane probe"), std::string::npos) << err_.str();
+  EXPECT_NE(err_.str().find("tip"), std::string::npos) << err_.str();
+  WriteFlowRun(true);
+  options.probe = "tip";
+  EXPECT_EQ(Run(options), kExitBadInput);
+  EXPECT_NE(err_.str().find("plane probes: xz"), std::string::npos) << err_.str();
+}
+
+// `--what directivity` on a real BVI run: gallery/resolution-study.yaml coarsened to Δψ = 10°,
+// untrimmed (its controls are the trimmed ones), one revolution, snapshots every 90°. Every
+// bvi/<step>.csv gets figures/directivity_<step>.png with the PNG metadata; the run has BVIs and
+// acoustic lines to draw; an unknown step and a run without bvi/ are exit 2 with a reason.
+TEST_F(RenderCommandTest, DirectivityMapsOfABviRun) {
+  const auto run = dir() / "bvi_run";
+  const std::string quiet = " >" + (dir() / "log.txt").string() + " 2>&1";
+  const std::string binary = std::string("'") + ROTORWAKE_BINARY + "'";
+  ASSERT_EQ(std::system((binary + " run '" ROTORWAKE_SOURCE_DIR
+                                  "/gallery/resolution-study.yaml' --out '" +
+                         run.string() +
+                         "' --set numerics.dpsi_deg=10 --set numerics.dzeta_deg=10 --set "
+                         "trim.mode=none --set run.revolutions=1" + quiet)
+                            .c_str()),
+            0);
+  std::vector<std::string> steps;
+  std::size_t bvi_rows = 0, line_rows = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(run / "bvi")) {
+    steps.push_back(entry.path().stem().string());
+    CsvTable bvi, lines;
+    ASSERT_TRUE(CsvTable::Read(entry.path(), &bvi).ok());
+    ASSERT_TRUE(CsvTable::Read(run / "directivity" / entry.path().filename(), &lines).ok());
+    bvi_rows += bvi.num_rows();
+    line_rows += lines.num_rows();
+  }
+  ASSERT_EQ(steps.size(), 5u);  // steps 0, 9, 18, 27, 36 of the march
+  EXPECT_GT(bvi_rows, 0u);
+  EXPECT_GT(line_rows, 0u);
+
+  RenderCommandOptions options;
+  options.run_dir = run.string();
+  options.what = "directivity";
+  options.all = true;
+  options.width_px = 320;
+  options.height_px = 240;
+  ASSERT_EQ(RunRender(options, out_, err_), kExitOk) << err_.str();
+  for (const std::string& step : steps) {
+    const auto png = run / "figures" / ("directivity_" + step + ".png");
+    render::Image image;
+    std::map<std::string, std::string> text;
+    ASSERT_TRUE(render::ReadPng(png.string(), &image, &text).ok) << png;
+    EXPECT_EQ(image.width, 320);
+    EXPECT_EQ(text["figure"], "directivity");
+    EXPECT_EQ(text["case"], "resolution-study");
+  }
+  options.all = false;
+  options.step = 1;
+  EXPECT_EQ(RunRender(options, out_, err_), kExitBadInput);
+  EXPECT_NE(err_.str().find("no bvi/ file at step 1"), std::string::npos) << err_.str();
+  WriteRun(1);  // dir(): wake and history, no bvi/
+  EXPECT_EQ(Run([] {
+              RenderCommandOptions o;
+              o.what = "directivity";
+              return o;
+            }()),
+            kExitBadInput);
+  EXPECT_NE(err_.str().find("output.bvi: true"), std::string::npos) << err_.str();
 }
 
 }  // namespace

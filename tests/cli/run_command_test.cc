@@ -262,7 +262,7 @@ TEST_F(RunCommandTest, HistoryHasTheContractColumnsAndOneRowPerStep) {
     // Blade-element theory: positive collective (10°, θ_0.75 = 5.6°) gives positive thrust.
     EXPECT_TRUE(std::isfinite(ct[n]) && ct[n] > 0.0) << n << ": " << ct[n];
     EXPECT_EQ(theta0[n], 10.0) << n;       // trim none: the case's collective, unchanged
-    EXPECT_TRUE(std::isnan(h_m[n])) << n;  // output-files.md: h_m = nan without ground
+    EXPECT_EQ(h_m[n], 0.0) << n;  // output-files.md: altitude gained, none without a maneuver
   }
   EXPECT_NEAR(rev.back(), 1.0, 1e-12);  // run.revolutions = 1
 }
@@ -498,13 +498,15 @@ TEST_F(RunCommandTest, ExistingRunIsRefusedWithoutForceAndReplacedWithIt) {
   EXPECT_EQ(UnfinishedFiles(Out()), std::vector<std::string>{});
 }
 
-TEST_F(RunCommandTest, UnsupportedGroundExitsTwoNamingGround) {
-  // Ground effect is not implemented: a case asking for it is bad input (exit 2) and the message
-  // names the key, rather than silently running without ground.
+TEST_F(RunCommandTest, GroundRunRecordsTheHubHeight) {
+  // With ground (method of images, seed §3.2) the run completes and h_m is the hub height above
+  // the ground plane (output-files.md), here the case's 1 m for a hover without vertical motion.
   const Invocation r = Rotorwake(TinyArgs(Out(), {"--set", "ground.height_m=1"}));
-  EXPECT_EQ(r.exit_code, kExitBadInput) << r.err;
-  EXPECT_NE(r.err.find("ground"), std::string::npos) << r.err;
-  EXPECT_FALSE(fs::exists(Out() / "manifest.json"));  // nothing started
+  ASSERT_EQ(r.exit_code, kExitOk) << r.err;
+  const CsvTable h = ReadCsv(Out() / "history.csv");
+  const std::vector<double> height = Column(h, "h_m");
+  ASSERT_FALSE(height.empty());
+  for (double v : height) EXPECT_NEAR(v, 1.0, 1e-12);
 }
 
 TEST_F(RunCommandTest, ThreadCountDoesNotChangeTheNumbers) {

@@ -51,7 +51,8 @@ TEST(DiskMap, CellsCarryTheirValuesColour) {
     options.height_px = 300;
     std::unique_ptr<Canvas> canvas;
     ASSERT_TRUE(Canvas::Create(options, &canvas).ok);
-    const DiskMap map = SineMap(sign);
+    DiskMap map = SineMap(sign);
+    map.isolines = false;  // cell colours only: the zero isoline runs through ψ = 0
     DrawDiskMap(map, canvas.get());
     Image image;
     ASSERT_TRUE(canvas->Render(&image).ok);

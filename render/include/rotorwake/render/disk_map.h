@@ -3,6 +3,7 @@
 // C_l M² airloads, as filled polar cells seen from above — nose up, ψ = 0 over the tail, ψ
 // increasing in the direction of rotation (advancing side on the right for a counter-clockwise
 // rotor) — with a colour bar and azimuth labels.
+#include <array>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,7 @@ struct DiskMap {
   std::string label = "C_l M² [-]";
   Colormap colormap{ColormapName::kRdBuReversed};
   bool symmetric_range = true;  // diverging maps: range ±max|value| so white is zero
+  bool isolines = true;  // thin dark contour lines at the colour bar's tick values
 };
 
 struct DiskMapGeometry {
@@ -33,6 +35,9 @@ struct DiskMapGeometry {
 DiskMapGeometry LayoutDiskMap(int width_px, int height_px);
 // Colour range of the map's finite values (symmetric about 0 when asked).
 std::pair<double, double> DiskMapRange(const DiskMap& map);
+// Contour lines of the map's values at `level` by marching squares over the (ψ, r/R) grid of
+// cell centres (wrapping round in ψ), as (ψ_deg, r/R) segments.
+std::vector<std::array<Eigen::Vector2d, 2>> DiskMapIsoline(const DiskMap& map, double level);
 void DrawDiskMap(const DiskMap& map, Canvas* canvas);
 
 }  // namespace rotorwake::render
