@@ -40,4 +40,4 @@ output:
   bvi: false
   probes:
     - {name: side_plane, type: plane, frame: hub, average: revolution,
-       origin_m: [-2.0, 0, -1.0], u_m: [4.0, 0, 0], v_m: [0, 0, 1.3], nu: 41, nv: 14}
+       origin: [-2.0, 0, -1.0], u: [4.0, 0, 0], v: [0, 0, 1.3], nu: 41, nv: 14}

@@ -8,32 +8,16 @@
 #include <numbers>
 #include <random>
 
+#include "bench_command.h"
 #include "rotorwake/solver/biot_savart.h"
 
 namespace rotorwake::solver {
 namespace {
 
-// A 4-bladed helical tip-vortex wake (R = 1, 5° segments, descending) cut to `n` segments, and
-// `m` targets on the same helices: the geometry the wake marcher feeds the kernel.
+// The benchmark wake of `rotorwake bench` (bench_command.h): a 4-bladed helical tip-vortex wake
+// (R = 1, 5° segments, descending) cut to `n` segments, `m` targets on the same helices.
 void MakeWake(std::size_t n, std::size_t m, SegmentArrays* s, PointArrays* t) {
-  std::mt19937_64 rng(42);
-  std::uniform_real_distribution<double> jitter(-1e-3, 1e-3);
-  const double dzeta = 5.0 * std::numbers::pi / 180.0;
-  auto helix = [&](std::size_t k) {
-    const int blade = static_cast<int>(k % 4);
-    const double zeta = static_cast<double>(k / 4) * dzeta;
-    const double psi = zeta + blade * std::numbers::pi / 2;
-    const double r = 0.78 + 0.22 * std::exp(-0.2 * zeta);
-    return Eigen::Vector3d(r * std::cos(psi), r * std::sin(psi), -0.01 * zeta);
-  };
-  s->clear();
-  for (std::size_t k = 0; k < n; ++k) {
-    s->push_back(helix(k), helix(k + 4), 0.02, 0.01);
-  }
-  t->clear();
-  for (std::size_t k = 0; k < m; ++k) {
-    t->push_back(helix(k * n / m) + Eigen::Vector3d(jitter(rng), jitter(rng), jitter(rng)));
-  }
+  cli::MakeBenchmarkWake(n, m, s, t);
 }
 
 void BM_AddInducedVelocity(benchmark::State& state) {
