@@ -49,6 +49,10 @@ int RunApp(int argc, char** argv) {
   // warnings and errors (docs/PERFORMANCE.md "MPI").
   const spdlog::level::level_enum level = LogLevelForFlags(global.verbose_count, global.quiet);
   SetUpLogging(solver::Rank() == 0 ? level : std::max(level, spdlog::level::warn));
+  // Only `run` and `bench` share work across ranks; check, render and identify would repeat the
+  // same work and race on the same files, so they run on rank 0 alone.
+  const bool distributed_command = app.got_subcommand("run") || app.got_subcommand("bench");
+  if (solver::Rank() != 0 && !distributed_command) return kExitOk;
   return command ? command() : kExitOk;
 }
 

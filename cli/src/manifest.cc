@@ -100,6 +100,7 @@ IoStatus WriteManifestStart(const std::filesystem::path& manifest_path,
   manifest["git_sha"] = kGitSha;
   manifest["command_line"] = start.command_line;
   manifest["threads"] = start.threads;
+  manifest["ranks"] = start.ranks;
   manifest["start_time"] = FormatIso8601Utc(start.start_time);
   manifest["status"] = RunStatusName(RunStatus::kRunning);
   manifest["message"] = "";

@@ -2,7 +2,7 @@
 // manifest.json of a run directory (DESIGN §6): provenance and the run's status. Written with
 // status "running" when the run starts and rewritten (atomically) at the end as "complete" or
 // "failed" with a message; a manifest still saying "running" with no live process means the run
-// was killed. Keys, in file order: version, git_sha, command_line, threads, start_time, status,
+// was killed. Keys, in file order: version, git_sha, command_line, threads, ranks, start_time, status,
 // message, end_time, elapsed_s, case, summary (see docs/output-files.md).
 #include <chrono>
 #include <filesystem>
@@ -23,6 +23,7 @@ struct ManifestStart {
   std::vector<std::string> command_line;                    // argv, unquoted
   nlohmann::json resolved_case = nlohmann::json::object();  // the case after defaults and --set
   int threads = 1;
+  int ranks = 1;  // MPI ranks sharing the velocity evaluation (1 without mpirun)
   std::chrono::system_clock::time_point start_time = std::chrono::system_clock::now();
 };
 

@@ -310,6 +310,7 @@ int RunRun(const RunOptions& options) {
   start.command_line = options.command_line;
   start.resolved_case = CaseToJson(c);
   start.threads = threads;
+  start.ranks = solver::Ranks();
   if (IoStatus s = writes ? WriteManifestStart(dir.manifest_json(), start) : IoStatus::Ok();
       !s.ok()) {
     spdlog::error("{}", s.message());

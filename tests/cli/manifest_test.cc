@@ -49,6 +49,7 @@ TEST_F(ManifestTest, StatusGoesFromRunningToComplete) {
   EXPECT_EQ(running["git_sha"], kGitSha);
   EXPECT_EQ(running["command_line"].get<std::vector<std::string>>(), start.command_line);
   EXPECT_EQ(running["threads"], 2);
+  EXPECT_EQ(running["ranks"], 1);  // no mpirun
   EXPECT_EQ(running["case"], start.resolved_case);
   EXPECT_EQ(running["start_time"], "2023-11-14T22:13:20.123Z");
   EXPECT_TRUE(running["end_time"].is_null());
