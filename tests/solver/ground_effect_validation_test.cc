@@ -4,6 +4,7 @@
 // h/R ≈ 2.5, the drop being in the induced power.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -58,8 +59,11 @@ Power MeanPower(Simulation* sim, int revolutions) {
 }
 
 // Hover is axisymmetric, so only the collective needs trimming to C_T = 0.008 (the cyclic stays
-// zero): secant iterations on θ0 over two-revolution means, after three settling revolutions,
-// then the power averaged over two more revolutions.
+// zero): fixed-gain Newton steps on θ0 over two-revolution means, after three settling
+// revolutions, with the quasi-steady hover gain of blade-element/momentum theory
+// ∂C_T/∂θ0 = (σa/6)/(1 + σa/(16λ)), λ = √(C_T/2) (a finite-difference slope from noisy
+// two-revolution means sent the collective into stall), steps capped at 1°; then the power
+// averaged over two more revolutions.
 Power TrimmedPower(std::optional<double> height_over_radius) {
   Case c = IgeRotor();
   if (height_over_radius) c.ground = GroundCase{*height_over_radius * c.rotors[0].radius_m};
@@ -68,26 +72,25 @@ Power TrimmedPower(std::optional<double> height_over_radius) {
   EXPECT_TRUE(sim) << error;
   if (!sim) return {};
   MeanPower(&*sim, 3);
+  const double sigma_a = c.rotors[0].solidity * 2.0 * std::numbers::pi;
+  const double gain = sigma_a / 6.0 / (1.0 + sigma_a / (16.0 * std::sqrt(0.008 / 2.0)));
   PitchControls controls = sim->base_controls(0);
-  double theta_prev = controls.collective_rad, ct_prev = MeanPower(&*sim, 2).ct;
-  double theta = theta_prev + 0.5 * std::numbers::pi / 180.0;
-  for (int it = 0; it < 6; ++it) {
-    controls.collective_rad = theta;
-    sim->set_base_controls(0, controls);
+  for (int it = 0; it < 8; ++it) {
     const double ct = MeanPower(&*sim, 2).ct;
     if (std::abs(ct - 0.008) < 5e-5) break;
-    const double next = theta + (0.008 - ct) * (theta - theta_prev) / (ct - ct_prev);
-    theta_prev = theta;
-    ct_prev = ct;
-    theta = next;
+    const double step = std::clamp((0.008 - ct) / gain, -std::numbers::pi / 180.0,
+                                   std::numbers::pi / 180.0);
+    controls.collective_rad += step;
+    sim->set_base_controls(0, controls);
   }
-  return MeanPower(&*sim, 2);
+  MeanPower(&*sim, 2);
+  return MeanPower(&*sim, 8);
 }
 
-// DISABLED: fails today (docs/validation.md "Hover in ground effect"): P_IGE/P_OGE is 0.99 at
-// h/R = 3 and 1.5 and 0.74 at h/R = 0.5, but at h/R = 1.0 the collective trim drives the rotor
-// into stall (P/P_OGE ≈ 21, the profile power 70×) and the wake blows up at step 566; the coarse
-// hover wake also scatters the profile power by 20 % between heights. Issue #5 stays open on it.
+// DISABLED: fails today (docs/validation.md "Hover in ground effect"): P_IGE/P_OGE is 0.999,
+// 0.992 and 0.778 at h/R = 3, 1.5 and 0.5, but 1.046 at h/R = 1.0 (the 4-turn wake's cut end
+// sits at the ground there), and the induced/profile split scatters by 10–30 % between runs.
+// Issue #5 stays open on it; run with --gtest_also_run_disabled_tests.
 TEST(GroundEffect, DISABLED_PowerRatioFallsTowardTheGroundAndVanishesHigh) {
   const Power oge = TrimmedPower(std::nullopt);
   std::map<double, Power> ige;
