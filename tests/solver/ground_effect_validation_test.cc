@@ -88,8 +88,8 @@ Power TrimmedPower(std::optional<double> height_over_radius) {
 }
 
 // DISABLED: fails today (docs/validation.md "Hover in ground effect"): P_IGE/P_OGE is 0.999,
-// 0.992 and 0.778 at h/R = 3, 1.5 and 0.5, but 1.046 at h/R = 1.0 (the 4-turn wake's cut end
-// sits at the ground there), and the induced/profile split scatters by 10–30 % between runs.
+// 0.992 and 0.778 at h/R = 3, 1.5 and 0.5, but 1.046 at h/R = 1.0 (1.035 at 1.0 and 1.5 with 8
+// wake turns), and the induced/profile split scatters by 10–30 % between runs.
 // Issue #5 stays open on it; run with --gtest_also_run_disabled_tests.
 TEST(GroundEffect, DISABLED_PowerRatioFallsTowardTheGroundAndVanishesHigh) {
   const Power oge = TrimmedPower(std::nullopt);
