@@ -111,15 +111,16 @@ TEST(RollManeuver, BladesFlapIndependentlyAndSidesDiffer) {
   EXPECT_GT(spread, std::max(0.2, 5.0 * starboard.steady_beta_spread_deg));
 
   // Starboard and port rolls give different power histories (issue #5; seed §4.2.2): the largest
-  // difference of C_P over the maneuver exceeds 3 % of the mean power.
-  double mean = 0.0, max_diff = 0.0;
+  // difference of C_P over the maneuver exceeds 10 % of the largest |C_P| of either history (in
+  // this descent the mean power is near zero, so the mean is no scale).
+  double scale = 0.0, max_diff = 0.0;
   for (std::size_t i = 0; i < starboard.cp.size(); ++i) {
-    mean += starboard.cp[i] / starboard.cp.size();
+    scale = std::max({scale, std::abs(starboard.cp[i]), std::abs(port.cp[i])});
     max_diff = std::max(max_diff, std::abs(starboard.cp[i] - port.cp[i]));
   }
-  std::printf("C_P mean %.6f, max |starboard - port| %.6f (%.1f %%)\n", mean, max_diff,
-              100.0 * max_diff / mean);
-  EXPECT_GT(max_diff, 0.03 * mean);
+  std::printf("C_P max |C_P| %.6f, max |starboard - port| %.6f (%.1f %%)\n", scale, max_diff,
+              100.0 * max_diff / scale);
+  EXPECT_GT(max_diff, 0.10 * scale);
 }
 
 }  // namespace
