@@ -25,11 +25,12 @@ std::vector<std::string> Comments(const solver::Case& c, double time_s, long ste
 }
 
 // Wave tracing in rotor r's hub frame: the air crosses it at the free stream seen from the hub
-// ((u, v, w) of seed eq. 2.95), sound at the case's speed; observer plane 3R below (seed fig.
-// 4.1), the focusing grid over ±5R.
+// ((u, v, w) of seed eq. 2.95), sound at the case's speed; the observer plane
+// output.bvi_observer_below_radii below (3R by default, seed fig. 4.1), the focusing grid ±5R.
 solver::WaveTracingOptions TracingOptions(const solver::Simulation& sim, int rotor) {
   solver::WaveTracingOptions o;
   o.speed_of_sound_m_s = sim.case_definition().atmosphere.speed_of_sound_m_s;
+  o.observer_plane_z_radii = -sim.case_definition().output.bvi_observer_below_radii;
   o.medium_velocity_m_s = sim.WakeFromHub(rotor).linear().transpose() * sim.Freestream();
   return o;
 }
@@ -58,9 +59,11 @@ IoStatus BviRecorder::Record(const RunDirectory& dir, const solver::Simulation& 
     last_count_.assign(rotors, std::nan(""));
     last_supersonic_.assign(rotors, std::nan(""));
   }
+  solver::BviOptions options;
+  options.max_miss_distance_chords = c.output.bvi_miss_distance_chords;
   std::vector<solver::BviSummary> found;
   for (std::size_t r = 0; r < rotors; ++r) {
-    found.push_back(solver::FindBvi(sim, static_cast<int>(r)));
+    found.push_back(solver::FindBvi(sim, static_cast<int>(r), options));
     if (!found.back().ok) {
       return IoStatus::Error("BVI detection, rotor " + c.rotors[r].name + ": " +
                              found.back().message);

@@ -417,6 +417,8 @@ void ReadOutput(MapReader& top, Context& ctx) {
   const double dpsi_deg = ctx.result->numerics.dpsi_deg;
   ReadCadence(m, "every_deg", dpsi_deg, &o.every_deg);
   m.Read("bvi", &o.bvi);
+  m.Read("bvi_miss_distance_chords", &o.bvi_miss_distance_chords, NumberRange::Positive());
+  m.Read("bvi_observer_below_radii", &o.bvi_observer_below_radii, NumberRange::Positive());
   ForEachItem(m, "frames", [&](const YAML::Node& item, const std::string& path) {
     MapReader f(item, path, ctx.diagnostics);
     if (!f.is_map()) return;

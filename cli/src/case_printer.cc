@@ -260,6 +260,8 @@ Json BuildCaseJson(const solver::Case& c) {
       {"output",
        {{"every_deg", c.output.every_deg},
         {"bvi", c.output.bvi},
+        {"bvi_miss_distance_chords", c.output.bvi_miss_distance_chords},
+        {"bvi_observer_below_radii", c.output.bvi_observer_below_radii},
         {"frames", std::move(frames)},
         {"probes", std::move(probes)}}},
   };

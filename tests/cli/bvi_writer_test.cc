@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -110,6 +111,45 @@ TEST_F(BviRecorderTest, SnapshotsAndRevolutionCountsMatchFindBvi) {
   EXPECT_GT(rows_total, 0);
   EXPECT_GT(recorder.total_seconds(), 0.0);
   EXPECT_LE(recorder.detection_seconds(), recorder.total_seconds());
+}
+
+// output.bvi_miss_distance_chords reaches the detection: with a quarter chord every recorded
+// interaction lies within it, and there are fewer than with the default chord (the same march).
+TEST_F(BviRecorderTest, MissDistanceKeyLimitsTheInteractions) {
+  auto rows_at_snapshot = [&](double miss_chords, const std::string& sub, double* max_miss) {
+    solver::Case c = StudyCase(true);
+    c.output.bvi_miss_distance_chords = miss_chords;
+    RunDirectoryOptions options;
+    options.bvi = true;
+    RunDirectory run(dir() / sub);
+    EXPECT_TRUE(RunDirectory::Create(dir() / sub, options, &run).ok());
+    std::string error;
+    auto sim = solver::Simulation::Create(c, &error);
+    EXPECT_TRUE(sim) << error;
+    BviRecorder recorder;
+    std::size_t rows = 0;
+    *max_miss = 0.0;
+    for (int n = 0; n <= sim->steps_per_revolution(); ++n) {
+      if (n > 0) {
+        EXPECT_TRUE(sim->Step().ok);
+      }
+      EXPECT_TRUE(recorder.Record(run, *sim, sim->time_s(), n % 9 == 0).ok());
+      if (n % 9 != 0) continue;
+      CsvTable bvi;
+      EXPECT_TRUE(CsvTable::Read(run.bvi_csv(sim->step()), &bvi).ok());
+      std::vector<double> miss;
+      EXPECT_TRUE(bvi.Column("miss_distance_chords", &miss).ok());
+      for (double m : miss) *max_miss = std::max(*max_miss, std::abs(m));
+      rows += bvi.num_rows();
+    }
+    return rows;
+  };
+  double wide_max = 0.0, narrow_max = 0.0;
+  const std::size_t wide = rows_at_snapshot(1.0, "wide", &wide_max);
+  const std::size_t narrow = rows_at_snapshot(0.25, "narrow", &narrow_max);
+  EXPECT_GT(wide, narrow);
+  EXPECT_LE(narrow_max, 0.25 + 1e-12);
+  EXPECT_GT(wide_max, 0.25);
 }
 
 TEST_F(BviRecorderTest, OffWritesNothingAndAddsNoColumns) {

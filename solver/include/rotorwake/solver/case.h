@@ -203,6 +203,10 @@ struct ProbeCase {
 struct OutputCase {
   double every_deg = 90.0;  // wake snapshots and spanwise loads cadence; a multiple of Δψ
   bool bvi = false;
+  // BVI detection and wave tracing (seed §2.7): the largest vertical miss distance that counts as
+  // an interaction, and the observer plane's depth below the tip-path plane.
+  double bvi_miss_distance_chords = 1.0;
+  double bvi_observer_below_radii = 3.0;
   std::vector<FrameCase> frames;
   std::vector<ProbeCase> probes;
 };
