@@ -1,7 +1,10 @@
 #include "render_command.h"
 
+#include <cstring>
+
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -243,18 +246,21 @@ struct HistoryPanel {
   const char* stem;
   const char* title;
   const char* y_label;
-  std::vector<const char*> suffixes;  // per-rotor columns "<rotor><suffix>"
+  // Columns "<prefix><suffix>" whose prefix holds `prefix_dots` dots: 0 for per-rotor columns
+  // ("main.CT") and body columns (prefix empty: "phi_deg"), 1 for per-blade ones ("main.b2.beta_deg").
+  std::vector<const char*> suffixes;
+  int prefix_dots = 0;
+  const char* file = "history.csv";  // or blades.csv
 };
 
+// A run's CSV file; history.csv falls back to history.csv.partial while a run is going.
+IoStatus ReadRunTable(const fs::path& dir, const std::string& name, CsvTable* table) {
+  IoStatus read = CsvTable::Read(dir / name, table);
+  if (!read.ok() && name == "history.csv") read = CsvTable::Read(dir / (name + ".partial"), table);
+  return read;
+}
+
 int RenderHistory(Context& c) {
-  CsvTable table;
-  IoStatus read = CsvTable::Read(c.dir / "history.csv", &table);
-  if (!read.ok()) read = CsvTable::Read(c.dir / "history.csv.partial", &table);
-  if (!read.ok()) return Fail(c, kExitBadInput, read.message());
-  std::vector<double> time_s;
-  if (IoStatus s = table.Column("time_s", &time_s); !s.ok()) {
-    return Fail(c, kExitBadInput, s.message());
-  }
   const std::vector<HistoryPanel> panels = {
       {"history_thrust", "Thrust coefficient", "C_T [-]", {".CT"}},
       {"history_power", "Power coefficients", "C_P [-]", {".CP", ".CPi", ".CP0"}},
@@ -263,9 +269,30 @@ int RenderHistory(Context& c) {
        "β [deg]",
        {".beta0_deg", ".beta1c_deg", ".beta1s_deg"}},
       {"history_inflow", "Inflow ratio", "λ [-]", {".lambda0", ".lambda1c", ".lambda1s"}},
+      {"history_controls",
+       "Blade pitch controls (seed eq. 2.22)",
+       "θ [deg]",
+       {".theta0_deg", ".theta1c_deg", ".theta1s_deg"}},
+      {"history_attitude", "Body attitude", "angle [deg]", {"phi_deg", "theta_deg"}},
+      {"history_blade_flapping", "Flapping of each blade", "β [deg]", {".beta_deg"}, 1,
+       "blades.csv"},
   };
+  std::map<std::string, CsvTable> tables;
   int written = 0;
   for (const HistoryPanel& panel : panels) {
+    auto [it, fresh] = tables.try_emplace(panel.file);
+    CsvTable& table = it->second;
+    if (fresh) {
+      if (IoStatus s = ReadRunTable(c.dir, panel.file, &table); !s.ok()) {
+        if (std::string_view(panel.file) == "history.csv") return Fail(c, kExitBadInput, s.message());
+        continue;  // blades.csv is optional for this figure set
+      }
+    }
+    if (table.column_names().empty()) continue;
+    std::vector<double> time_s;
+    if (IoStatus s = table.Column("time_s", &time_s); !s.ok()) {
+      return Fail(c, kExitBadInput, s.message());
+    }
     render::Chart chart;
     chart.title = c.case_name + " — " + panel.title;
     chart.x_label = "time [s]";
@@ -273,8 +300,9 @@ int RenderHistory(Context& c) {
     for (const std::string& column : table.column_names()) {
       for (const char* suffix : panel.suffixes) {
         if (!column.ends_with(suffix)) continue;
-        // ".CP" must not also pick ".CPi": the prefix is the rotor name, without dots.
-        if (column.find('.') != column.size() - std::string_view(suffix).size()) continue;
+        // ".CP" must not also pick ".CPi", nor "theta_deg" "main.theta0_deg": count the dots.
+        const std::string_view prefix(column.data(), column.size() - std::strlen(suffix));
+        if (std::count(prefix.begin(), prefix.end(), '.') != panel.prefix_dots) continue;
         render::ChartSeries series;
         series.label = column;
         series.x = time_s;

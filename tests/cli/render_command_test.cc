@@ -243,6 +243,11 @@ TEST_F(RenderCommandTest, RendersARealRunDirectory) {
   EXPECT_TRUE(std::filesystem::exists(run / "figures" / "lift_main.png"));
   EXPECT_TRUE(std::filesystem::exists(run / "figures" / "wake_top_000018.png"));
   EXPECT_TRUE(std::filesystem::exists(run / "figures" / "history_thrust.png"));
+  // Controls, body attitude (history.csv) and each blade's flapping (blades.csv) of a real run.
+  for (const char* name : {"history_controls.png", "history_attitude.png",
+                           "history_blade_flapping.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(run / "figures" / name)) << name;
+  }
   render::Image image;
   std::map<std::string, std::string> text;
   ASSERT_TRUE(
