@@ -12,7 +12,7 @@
 
 #include "case_enums.h"
 #include "flow_figure.h"
-#include "rotorwake/cli/version.h"
+#include "png_metadata.h"
 #include "rotorwake/render/canvas.h"
 #include "rotorwake/render/chart.h"
 #include "rotorwake/render/disk_map.h"
@@ -256,11 +256,8 @@ IoStatus FrameRecorder::Record(const solver::Simulation& sim, long march_step, d
         scene.scalar_max = st.age_max_deg;
         scene.time_s = time_s;
         scene.rev = rev;
-        const render::WorldAxes axes;
-        Eigen::Vector3d target = st.centre_m;
-        if (g.def.view != solver::FrameView::kTop) target -= 0.6 * st.extent_m * axes.up;
         const render::Camera camera =
-            render::PresetCamera(Preset(g.def.view), target, 1.6 * st.extent_m, axes);
+            render::WakeSnapshotCamera(Preset(g.def.view), st.centre_m, st.extent_m);
         render::DrawWakeScene(scene, camera, render::WakeStyle{}, st.canvas.get());
         break;
       }
@@ -332,12 +329,8 @@ IoStatus FrameRecorder::Record(const solver::Simulation& sim, long march_step, d
     char name[96];
     std::snprintf(name, sizeof(name), "%s_%06ld.png", g.stem.c_str(), sim.step());
     const fs::path path = st.figures / name;
-    const std::map<std::string, std::string> text = {
-        {"Software", std::string("rotorwake ") + kVersion + " (" + kGitSha + ")"},
-        {"case", st.case_name},
-        {"version", kVersion},
-        {"figure", std::string(EnumName(g.def.what))},
-        {"time_s", std::to_string(time_s)}};
+    const std::map<std::string, std::string> text =
+        PngMetadata(st.case_name, std::string(EnumName(g.def.what)), time_s);
     if (const render::PngResult r = render::WritePng(path.string(), image, text); !r.ok) {
       return IoStatus::Error(r.message);
     }

@@ -17,7 +17,7 @@
 #include "csv_reader.h"
 #include "directivity_figure.h"
 #include "flow_figure.h"
-#include "rotorwake/cli/version.h"
+#include "png_metadata.h"
 #include "rotorwake/render/canvas.h"
 #include "rotorwake/render/chart.h"
 #include "rotorwake/render/disk_map.h"
@@ -68,17 +68,6 @@ std::map<std::int64_t, std::vector<fs::path>> WakeFiles(const fs::path& dir) {
   }
   for (auto& [step, files] : steps) std::sort(files.begin(), files.end());
   return steps;
-}
-
-std::map<std::string, std::string> Metadata(const std::string& case_name, const std::string& what,
-                                            std::optional<double> time_s) {
-  std::map<std::string, std::string> text = {
-      {"Software", std::string("rotorwake ") + kVersion + " (" + kGitSha + ")"},
-      {"case", case_name},
-      {"version", kVersion},
-      {"figure", what}};
-  if (time_s) text["time_s"] = std::to_string(*time_s);
-  return text;
 }
 
 // Revolutions at `time_s` from history.csv (nearest row), when the file has them.
@@ -210,11 +199,8 @@ int RenderWake(Context& c) {
     scene.scalar_min = value_min;
     scene.scalar_max = value_max;
     scene.rev = revs.At(scene.time_s);
-    // The wake trails below (and behind) the disk: aim a little below the hubs in the views
-    // that show height.
-    Eigen::Vector3d target = geometries[i].centre_m;
-    if (*view != render::ViewPreset::kTop) target -= 0.6 * extent * axes.up;
-    const render::Camera camera = render::PresetCamera(*view, target, 1.6 * extent, axes);
+    const render::Camera camera =
+        render::WakeSnapshotCamera(*view, geometries[i].centre_m, extent, axes);
     c.canvas->Clear();
     render::DrawWakeScene(scene, camera, render::WakeStyle{}, c.canvas.get());
     render::Image image;
@@ -225,7 +211,7 @@ int RenderWake(Context& c) {
     std::snprintf(stem, sizeof(stem), "wake_%s_%06lld", c.options.view.c_str(),
                   static_cast<long long>(selected[i]));
     if (int code = WritePng(c, OutputPath(c, stem, scenes.size() == 1), image,
-                            Metadata(c.case_name, "wake", scene.time_s));
+                            PngMetadata(c.case_name, "wake", scene.time_s));
         code != kExitOk) {
       return code;
     }
@@ -320,7 +306,7 @@ int RenderHistory(Context& c) {
       return Fail(c, kExitRunFailed, s.message);
     }
     if (int code = WritePng(c, OutputPath(c, panel.stem, false), image,
-                            Metadata(c.case_name, panel.stem, std::nullopt));
+                            PngMetadata(c.case_name, panel.stem, std::nullopt));
         code != kExitOk) {
       return code;
     }
@@ -364,7 +350,7 @@ int RenderIdentifyFit(Context& c) {
     }
     const std::string stem = "identify_" + output;
     if (int code = WritePng(c, OutputPath(c, stem, false), image,
-                            Metadata(c.case_name, stem, std::nullopt));
+                            PngMetadata(c.case_name, stem, std::nullopt));
         code != kExitOk) {
       return code;
     }
@@ -463,7 +449,7 @@ int RenderLift(Context& c) {
       return Fail(c, kExitRunFailed, s.message);
     }
     if (int code = WritePng(c, OutputPath(c, "lift_" + name, rotors.size() == 1), image,
-                            Metadata(c.case_name, "lift", t_end));
+                            PngMetadata(c.case_name, "lift", t_end));
         code != kExitOk) {
       return code;
     }
@@ -491,7 +477,7 @@ int RenderFlow(Context& c) {
       return Fail(c, kExitRunFailed, s.message);
     }
     if (int code = WritePng(c, OutputPath(c, figure.stem, figures.size() == 1), image,
-                            Metadata(c.case_name, "flow", figure.time_s));
+                            PngMetadata(c.case_name, "flow", figure.time_s));
         code != kExitOk) {
       return code;
     }
@@ -518,7 +504,7 @@ int RenderDirectivity(Context& c) {
       return Fail(c, kExitRunFailed, s.message);
     }
     if (int code = WritePng(c, OutputPath(c, figure.stem, figures.size() == 1), image,
-                            Metadata(c.case_name, "directivity", figure.time_s));
+                            PngMetadata(c.case_name, "directivity", figure.time_s));
         code != kExitOk) {
       return code;
     }

@@ -65,4 +65,11 @@ Camera PresetCamera(ViewPreset view, const Eigen::Vector3d& target_m, double hal
   return camera;
 }
 
+Camera WakeSnapshotCamera(ViewPreset view, const Eigen::Vector3d& centre_m, double extent_m,
+                          const WorldAxes& axes) {
+  Eigen::Vector3d target = centre_m;
+  if (view != ViewPreset::kTop) target -= 0.6 * extent_m * axes.up;
+  return PresetCamera(view, target, 1.6 * extent_m, axes);
+}
+
 }  // namespace rotorwake::render

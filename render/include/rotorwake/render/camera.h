@@ -39,4 +39,11 @@ struct Camera {
 Camera PresetCamera(ViewPreset view, const Eigen::Vector3d& target_m, double half_height_m,
                     const WorldAxes& axes = {});
 
+// The framing of a wake snapshot: the rotors' centre and extent (hubs plus radii) fill the view at
+// a half-height of 1.6 extents, aimed 0.6 extents below the hubs in the views that show height,
+// where the wake trails. One framing for `render --what wake` and frames during a run, so they
+// match.
+Camera WakeSnapshotCamera(ViewPreset view, const Eigen::Vector3d& centre_m, double extent_m,
+                          const WorldAxes& axes = {});
+
 }  // namespace rotorwake::render
