@@ -396,6 +396,8 @@ int RunRun(const RunOptions& options) {
                       {"CP0", l.cp0}, {"lambda0", l.lambda0}});
   }
   summary["steps"] = steps;
+  // Ground effect's cost (docs/maneuvers.md §4): one image per source segment.
+  if (c.ground) summary["image_segments"] = sim->image_segments();
   if (c.output.bvi) {  // docs/bvi.md §Cost: detection must stay small next to the march
     summary["bvi"] = {{"detection_s", writers.bvi().detection_seconds()},
                       {"total_s", writers.bvi().total_seconds()}};

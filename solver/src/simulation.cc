@@ -818,9 +818,9 @@ std::optional<double> Simulation::hub_height_m() const {
 
 std::size_t Simulation::image_segments() const {
   if (!ground_z0_m_) return 0;
-  SegmentArrays all;
-  AppendAllSegments(&all);
-  return all.size();
+  std::size_t n = bound_now_.size();  // one image per wake segment and per bound vortex
+  for (const VortexFilament& f : wake_.filaments()) n += f.segments();
+  return n;
 }
 
 void Simulation::AppendImages(double t_s, const SegmentArrays& real, SegmentArrays* out) const {

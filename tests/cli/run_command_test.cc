@@ -507,6 +507,9 @@ TEST_F(RunCommandTest, GroundRunRecordsTheHubHeight) {
   const std::vector<double> height = Column(h, "h_m");
   ASSERT_FALSE(height.empty());
   for (double v : height) EXPECT_NEAR(v, 1.0, 1e-12);
+  // The cost of the images: one per source segment. tiny_hover: 2 blades, each a one-turn tip
+  // vortex of 18 segments at Δψ = 20° and 6 bound-vortex panels → 2 × (18 + 6) = 48.
+  EXPECT_EQ(Manifest(Out())["summary"]["image_segments"], 48);
 }
 
 TEST_F(RunCommandTest, ThreadCountDoesNotChangeTheNumbers) {
