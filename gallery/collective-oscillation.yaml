@@ -2,7 +2,9 @@
 # tests/solver/ellenrieder_validation_test.cc): 4 blades, R = 0.77 m, c = 0.06 m, Ω = 125.66 rad/s
 # (1200 rpm), twist −6°, θ0 = 18° (C_T ≈ 0.013 on this grid), oscillated ±1.5° at 12.5 Hz
 # (0.625/rev) from t = 3 revolutions on. The hot-wire rake: 10 stations r/R = 0.1 … 1.0 at
-# ψ = 90° (+y of the hub frame), 0.2 R below the disk, written to probes/rake.csv at every step.
+# ψ = 90° (+y of the hub frame), 0.2 R below the disk, written to probes/rake.csv at every step;
+# `rotorwake render DIR --what profile` draws the inflow's first-harmonic amplitude and phase lag
+# along it (figs 3.11–3.12; docs/renderer.md §Spanwise profiles).
 # The other frequencies of the experiment:
 #   rotorwake run gallery/collective-oscillation.yaml --out runs/osc5 --set maneuver[0].harmonic.frequency_hz=5
 #   … frequency_hz=17.2, 21.7, 27

@@ -4,8 +4,10 @@
 # example of fig. 3.13), successive blades lagging by 90°: a harmonic schedule on the collective
 # channel with blade_phase_deg 90 (blade k sees 1.5° sin(2πf t − k·90°)), which makes the
 # excitation a rotating cyclic input and the wake waves helicoidal. The same hot-wire rake
-# (10 stations r/R = 0.1 … 1.0, ψ = 90°, 0.2 R below the disk) in probes/rake.csv. Other
-# frequencies of the experiment:
+# (10 stations r/R = 0.1 … 1.0, ψ = 90°, 0.2 R below the disk) in probes/rake.csv, from which
+# `rotorwake render DIR --what profile` draws the inflow's first-harmonic amplitude and phase lag
+# against r/R (figs 3.13–3.16; docs/renderer.md §Spanwise profiles). Other frequencies of the
+# experiment:
 #   rotorwake run gallery/cyclic-oscillation.yaml --out runs/cyc5 --set maneuver[0].harmonic.frequency_hz=5
 #   … frequency_hz=17, 22, 27
 case: cyclic_oscillation

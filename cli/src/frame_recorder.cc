@@ -13,6 +13,7 @@
 #include "case_enums.h"
 #include "flow_figure.h"
 #include "png_metadata.h"
+#include "snapshot_ground.h"
 #include "rotorwake/render/canvas.h"
 #include "rotorwake/render/chart.h"
 #include "rotorwake/render/disk_map.h"
@@ -78,6 +79,7 @@ struct FrameRecorder::State {
   // Wake: a fixed camera (hub centroid and extent at the start) and age range.
   Eigen::Vector3d centre_m = Eigen::Vector3d::Zero();
   double extent_m = 1.0;
+  std::optional<render::GroundPlane> camera_ground;  // the ground at the start frames the camera
   double age_max_deg = 360.0;
   std::vector<LiftBuffer> lift;
   double dpsi_deg = 5.0;
@@ -166,6 +168,7 @@ IoStatus FrameRecorder::Open(const fs::path& run_root, const solver::Simulation&
     const Eigen::Vector3d hub = Output(sim.WakeFromHub(static_cast<int>(r)).translation());
     st.extent_m = std::max(st.extent_m, (hub - st.centre_m).norm() + c.rotors[r].radius_m);
   }
+  st.camera_ground = GroundFromSimulation(sim);
   st.age_max_deg = 360.0 * c.numerics.wake_turns;
   for (const solver::RotorOutput& o : sim.rotors()) {
     LiftBuffer b;
@@ -256,8 +259,9 @@ IoStatus FrameRecorder::Record(const solver::Simulation& sim, long march_step, d
         scene.scalar_max = st.age_max_deg;
         scene.time_s = time_s;
         scene.rev = rev;
-        const render::Camera camera =
-            render::WakeSnapshotCamera(Preset(g.def.view), st.centre_m, st.extent_m);
+        scene.ground = GroundFromSimulation(sim);  // and the image wake (seed §3.2)
+        const render::Camera camera = render::WakeSceneCamera(Preset(g.def.view), st.centre_m,
+                                                              st.extent_m, st.camera_ground);
         render::DrawWakeScene(scene, camera, render::WakeStyle{}, st.canvas.get());
         break;
       }

@@ -11,6 +11,7 @@
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <vector>
 
 #include "app.h"
@@ -18,6 +19,8 @@
 #include "directivity_figure.h"
 #include "flow_figure.h"
 #include "png_metadata.h"
+#include "profile_figure.h"
+#include "snapshot_ground.h"
 #include "rotorwake/render/canvas.h"
 #include "rotorwake/render/chart.h"
 #include "rotorwake/render/disk_map.h"
@@ -68,6 +71,19 @@ std::map<std::int64_t, std::vector<fs::path>> WakeFiles(const fs::path& dir) {
   }
   for (auto& [step, files] : steps) std::sort(files.begin(), files.end());
   return steps;
+}
+
+// Time of each wake snapshot step from wake.pvd's DataSet entries (empty when there is none).
+std::map<std::int64_t, double> SnapshotTimes(const fs::path& dir) {
+  std::map<std::int64_t, double> times;
+  std::ifstream in(dir / "wake.pvd");
+  const std::regex entry(R"re(timestep="([^"]+)"[^>]*file="wake/[^"]*_([0-9]+)\.vtp")re");
+  std::string line;
+  while (std::getline(in, line)) {
+    std::smatch m;
+    if (std::regex_search(line, m, entry)) times[std::stoll(m[2].str())] = std::stod(m[1].str());
+  }
+  return times;
 }
 
 // Revolutions at `time_s` from history.csv (nearest row), when the file has them.
@@ -130,6 +146,27 @@ int WritePng(Context& c, const fs::path& path, const render::Image& image,
   return kExitOk;
 }
 
+// The wake snapshot step (wake.pvd times → history.csv revolutions) nearest revolution `rev` of
+// the march; BVI and directivity files share the snapshot steps.
+std::optional<std::int64_t> StepNearestRev(const fs::path& dir, double rev) {
+  const std::map<std::int64_t, double> times = SnapshotTimes(dir);
+  const RevLookup revs(dir);
+  std::optional<std::int64_t> best;
+  double best_distance = INFINITY;
+  for (const auto& [step, time_s] : times) {
+    const std::optional<double> at = revs.At(time_s);
+    if (at && std::abs(*at - rev) < best_distance) {
+      best_distance = std::abs(*at - rev);
+      best = step;
+    }
+  }
+  return best;
+}
+
+std::string RevNeeds(const fs::path& dir) {
+  return "--rev needs wake.pvd and history.csv with a rev column in " + Quoted(dir);
+}
+
 int RenderWake(Context& c) {
   const auto steps = WakeFiles(c.dir);
   if (steps.empty()) return Fail(c, kExitBadInput, "no wake/*.vtp files in " + Quoted(c.dir));
@@ -154,6 +191,10 @@ int RenderWake(Context& c) {
                       std::to_string(steps.rbegin()->first) + ")");
     }
     selected.push_back(*c.options.step);
+  } else if (c.options.rev) {
+    const std::optional<std::int64_t> step = StepNearestRev(c.dir, *c.options.rev);
+    if (!step) return Fail(c, kExitBadInput, RevNeeds(c.dir));
+    selected.push_back(*step);
   } else {
     selected.push_back(steps.rbegin()->first);
   }
@@ -192,6 +233,12 @@ int RenderWake(Context& c) {
   }
   const RevLookup revs(c.dir);
   const render::WorldAxes axes;
+  // In ground effect: the plane and the image wake at each frame's time; the camera framed on
+  // the ground at the march start, as frames during the run are.
+  RunGround ground;
+  if (IoStatus s = RunGround::Read(c.dir, &ground); !s.ok()) {
+    return Fail(c, kExitBadInput, s.message());
+  }
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     render::WakeScene& scene = scenes[i];
     scene.title = c.case_name + " — tip vortices, " + c.options.view + " view";
@@ -199,8 +246,9 @@ int RenderWake(Context& c) {
     scene.scalar_min = value_min;
     scene.scalar_max = value_max;
     scene.rev = revs.At(scene.time_s);
-    const render::Camera camera =
-        render::WakeSnapshotCamera(*view, geometries[i].centre_m, extent, axes);
+    scene.ground = ground.At(scene.time_s);
+    const render::Camera camera = render::WakeSceneCamera(*view, geometries[i].centre_m, extent,
+                                                          ground.At(std::nullopt), axes);
     c.canvas->Clear();
     render::DrawWakeScene(scene, camera, render::WakeStyle{}, c.canvas.get());
     render::Image image;
@@ -260,6 +308,8 @@ int RenderHistory(Context& c) {
        "θ [deg]",
        {".theta0_deg", ".theta1c_deg", ".theta1s_deg"}},
       {"history_attitude", "Body attitude", "angle [deg]", {"phi_deg", "theta_deg"}},
+      {"history_height", "Hub height (above ground, or altitude gained)", "h [m]", {"h_m"}},
+      {"history_speed", "Flight speed", "V [m/s]", {"V_m_s"}},
       {"history_blade_flapping", "Flapping of each blade", "β [deg]", {".beta_deg"}, 1,
        "blades.csv"},
   };
@@ -394,7 +444,7 @@ int RenderLift(Context& c) {
     return Fail(c, kExitBadInput, s.message());
   }
   if (time_s.empty()) return Fail(c, kExitBadInput, "spanwise.csv has no rows");
-  const double t_end = *std::max_element(time_s.begin(), time_s.end());
+  double t_end = *std::max_element(time_s.begin(), time_s.end());
   double t_start = -INFINITY;
   {
     CsvTable history;
@@ -402,7 +452,18 @@ int RenderLift(Context& c) {
     if (CsvTable::Read(c.dir / "history.csv", &history).ok() &&
         history.Column("time_s", &h_time).ok() && history.Column("rev", &h_rev).ok() &&
         !h_rev.empty()) {
-      const double rev_end = h_rev.back();
+      double rev_end = h_rev.back();
+      if (c.options.rev) {
+        // The revolution that ends nearest --rev (a whole revolution of loads before it).
+        std::size_t best = 0;
+        for (std::size_t i = 1; i < h_rev.size(); ++i) {
+          if (std::abs(h_rev[i] - *c.options.rev) < std::abs(h_rev[best] - *c.options.rev)) best = i;
+        }
+        rev_end = std::max(h_rev[best], std::min(1.0, h_rev.back()));
+        for (std::size_t i = 0; i < h_rev.size(); ++i) {
+          if (h_rev[i] <= rev_end + 1e-9) t_end = h_time[i];
+        }
+      }
       for (std::size_t i = 0; i < h_rev.size(); ++i) {
         if (h_rev[i] > rev_end - 1.0 + 1e-9) {
           t_start = h_time[i];
@@ -488,9 +549,13 @@ int RenderFlow(Context& c) {
 // BVI locations, acoustic lines and focusing density of the latest (or --step, --all) BVI
 // snapshot, one figure per rotor (directivity_figure.h).
 int RenderDirectivity(Context& c) {
+  std::optional<std::int64_t> step = c.options.step;
+  if (c.options.rev) {
+    step = StepNearestRev(c.dir, *c.options.rev);
+    if (!step) return Fail(c, kExitBadInput, RevNeeds(c.dir));
+  }
   std::vector<DirectivityFigure> figures;
-  if (IoStatus s = LoadDirectivityFigures(c.dir, {c.options.step, c.options.all}, c.case_name,
-                                          &figures);
+  if (IoStatus s = LoadDirectivityFigures(c.dir, {step, c.options.all}, c.case_name, &figures);
       !s.ok()) {
     return Fail(c, kExitBadInput, s.message());
   }
@@ -512,6 +577,23 @@ int RenderDirectivity(Context& c) {
   return kExitOk;
 }
 
+// Inflow first-harmonic amplitude and phase along a line probe (profile_figure.h).
+int RenderProfile(Context& c) {
+  ProfileRequest request;
+  request.probe = c.options.probe;
+  request.frequency_hz = c.options.frequency_hz;
+  ProfileFigure figure;
+  if (IoStatus s = LoadProfileFigure(c.dir, request, c.case_name, &figure); !s.ok()) {
+    return Fail(c, kExitBadInput, s.message());
+  }
+  render::Image image;
+  if (render::RenderStatus s = DrawProfileFigure(figure, c.canvas->options(), &image); !s.ok) {
+    return Fail(c, kExitRunFailed, s.message);
+  }
+  return WritePng(c, OutputPath(c, figure.stem, true), image,
+                  PngMetadata(c.case_name, "profile", std::nullopt));
+}
+
 }  // namespace
 
 int RunRender(const RenderCommandOptions& options, std::ostream& out, std::ostream& err) {
@@ -519,9 +601,11 @@ int RunRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
   if (!fs::is_directory(c.dir))
     return Fail(c, kExitBadInput, Quoted(c.dir) + " is not a directory");
   if (options.what != "wake" && options.what != "history" && options.what != "lift" &&
-      options.what != "identify" && options.what != "flow" && options.what != "directivity") {
-    return Fail(c, kExitBadInput, "--what " + options.what +
-                                      ": must be wake, lift, history, identify, flow or directivity");
+      options.what != "identify" && options.what != "flow" && options.what != "directivity" &&
+      options.what != "profile") {
+    return Fail(c, kExitBadInput,
+                "--what " + options.what +
+                    ": must be wake, lift, history, identify, flow, directivity or profile");
   }
   c.case_name = CaseName(c.dir);
   render::CanvasOptions canvas_options;
@@ -537,6 +621,7 @@ int RunRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
   if (options.what == "identify") return RenderIdentifyFit(c);
   if (options.what == "flow") return RenderFlow(c);
   if (options.what == "directivity") return RenderDirectivity(c);
+  if (options.what == "profile") return RenderProfile(c);
   return options.what == "lift" ? RenderLift(c) : RenderHistory(c);
 }
 
@@ -545,13 +630,27 @@ void RegisterRenderCommand(CLI::App& app, CommandRunner* runner) {
   CLI::App* render = app.add_subcommand("render", "Render figures (PNG, MP4) of a run directory");
   render->add_option("dir", options->run_dir, "Run directory written by `rotorwake run`")
       ->required();
-  render->add_option("--what", options->what, "wake | lift | history")
-      ->check(CLI::IsMember({"wake", "history", "lift", "identify", "directivity", "flow"}));
+  render
+      ->add_option("--what", options->what,
+                   "wake | lift | history | identify | flow | directivity | profile")
+      ->check(CLI::IsMember(
+          {"wake", "history", "lift", "identify", "directivity", "flow", "profile"}));
   render->add_option("--view", options->view, "Camera for 3-D scenes: top | side | rear | iso")
       ->check(CLI::IsMember({"top", "side", "rear", "iso"}));
   auto* step = render->add_option("--step", options->step, "Time step (default: the latest)");
-  render->add_flag("--all", options->all, "Every written step")->excludes(step);
-  render->add_option("--probe", options->probe, "Plane probe for --what flow (default: the first)");
+  auto* rev = render->add_option("--rev", options->rev,
+                                 "wake: the snapshot nearest this revolution of the march; lift: the revolution ending there")
+                  ->excludes(step)
+                  ->check(CLI::NonNegativeNumber);
+  render->add_flag("--all", options->all, "Every written step")->excludes(step)->excludes(rev);
+  render->add_option("--probe", options->probe,
+                     "Plane probe for --what flow, line probe for --what profile (default: the "
+                     "first)");
+  render
+      ->add_option("--frequency-hz", options->frequency_hz,
+                   "--what profile: excitation frequency (default: the case's first harmonic "
+                   "schedule)")
+      ->check(CLI::PositiveNumber);
   render->add_option("--out", options->out, "Output directory, or FILE.png for one figure");
   render->add_option("--video", options->video, "Also write an MP4 of all steps (24 frame/s)");
   render

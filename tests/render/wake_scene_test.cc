@@ -1,6 +1,7 @@
 // Wake snapshots (render/camera.h, render/wake_scene.h): orthographic camera maths worked by hand
 // for the presets, a straight filament rendered where that maths puts it (within 1 px), depth
-// order of blades over filaments, and a small snapshot against its golden image.
+// order of blades over filaments, the ground plane and the mirrored image wake at the pixels
+// the camera maths gives, and a small snapshot against its golden image.
 #include "rotorwake/render/wake_scene.h"
 
 #include <gtest/gtest.h>
@@ -165,6 +166,127 @@ TEST(WakeScene, GoldenComparisonDetectsShiftAndColormapChange) {
   const testing::ImageDifference same = testing::CompareImages(reference, reference);
   EXPECT_DOUBLE_EQ(same.mean_abs, 0.0);
   EXPECT_NEAR(same.ssim, 1.0, 1e-12);
+}
+
+// Ground effect (seed §3.2, method of images): seen from starboard (side view, hand mapping
+// (x, z) ↦ (200 + 75 x, 150 − 75 z) above) a level ground at z = −0.5 m is edge-on, its grid a
+// line on row 150 + 37.5 = 187.5 (1 px wide: row 187 inked); a filament along x at z = +0.5 m
+// (row 112.5) has its image at z = −1.5 m, row 262.5, 1.8 px wide (row 262 fully covered), in
+// viridis(0) mixed 60 % toward white; a blade outline at z = 0.3 m has its image (image_blades)
+// at z = −1.3 m, row 247.5. Rows come from Camera::Project of MirrorAboutGround, checked against
+// the hand numbers; colours to 2 levels of 255 (MSAA resolve rounding).
+TEST(WakeScene, GroundLineAndImageWakeAtTheMirroredPixels) {
+  auto canvas = MakeCanvas(400, 300);
+  ASSERT_NE(canvas, nullptr);
+  WakeScene scene;
+  scene.filaments.push_back({{{-1.0, 0.0, 0.5}, {1.0, 0.0, 0.5}}, {0.0, 0.0}});
+  scene.blades.push_back({{Eigen::Vector3d(-0.2, -0.05, 0.3), Eigen::Vector3d(0.2, -0.05, 0.3),
+                           Eigen::Vector3d(0.2, 0.05, 0.3), Eigen::Vector3d(-0.2, 0.05, 0.3)}});
+  scene.scalar_min = 0.0;
+  scene.scalar_max = 1.0;
+  GroundPlane ground;
+  ground.point_m = {0.0, 0.0, -0.5};
+  ground.image_blades = true;
+  scene.ground = ground;
+  WakeStyle style;
+  style.colorbar = false;
+  style.filament_width_px = 3.0 * 1200.0 / 300.0;
+  const Camera camera = PresetCamera(ViewPreset::kSide, Eigen::Vector3d::Zero(), 2.0);
+  DrawWakeScene(scene, camera, style, canvas.get());
+  Image image;
+  ASSERT_TRUE(canvas->Render(&image).ok);
+
+  const Eigen::Vector3d image_point = MirrorAboutGround(ground, {0.0, 0.0, 0.5});
+  EXPECT_NEAR(image_point.z(), -1.5, 1e-12);
+  const double image_row = camera.Project(image_point, 400, 300).y();
+  EXPECT_NEAR(image_row, 262.5, 1e-9);
+  const double ground_row = camera.Project(ground.point_m, 400, 300).y();
+  EXPECT_NEAR(ground_row, 187.5, 1e-9);
+  const double blade_row = camera.Project(MirrorAboutGround(ground, {0.0, 0.0, 0.3}), 400, 300).y();
+  EXPECT_NEAR(blade_row, 247.5, 1e-9);
+
+  const auto expect_near = [&](int x, int y, std::uint32_t hex) {
+    const std::uint32_t got = HexAt(image, x, y);
+    for (int shift : {16, 8, 0}) {
+      EXPECT_NEAR(static_cast<int>((got >> shift) & 0xff), static_cast<int>((hex >> shift) & 0xff),
+                  2)
+          << "pixel (" << x << ", " << y << ") " << std::hex << got << " vs " << hex;
+    }
+  };
+  const auto lighter = [](std::uint32_t hex, double amount) {
+    std::uint32_t out = 0;
+    for (int shift : {16, 8, 0}) {
+      const double v = ((hex >> shift) & 0xff) / 255.0;
+      out |= static_cast<std::uint32_t>(std::lround(255.0 * (v + amount * (1.0 - v)))) << shift;
+    }
+    return out;
+  };
+  const std::uint32_t ink = 0x440154;  // viridis(0)
+  expect_near(200, 112, ink);          // the filament itself
+  const std::uint32_t image_ink = lighter(ink, style.image_lighten);
+  for (int x : {130, 200, 270}) expect_near(x, static_cast<int>(image_row), image_ink);
+  EXPECT_EQ(HexAt(image, 121, 262), 0xffffffu);  // beyond the image's ends (x = ±1 m ↦ 125, 275)
+  EXPECT_EQ(HexAt(image, 200, 258), 0xffffffu);  // 4 px off the image's axis
+  EXPECT_EQ(HexAt(image, 200, 267), 0xffffffu);
+  // The ground line spans the image width; white 3 px either side.
+  for (int x : {5, 200, 395}) expect_near(x, static_cast<int>(ground_row), 0x9e9e9e);  // 0.62
+  EXPECT_EQ(HexAt(image, 60, 184), 0xffffffu);
+  EXPECT_EQ(HexAt(image, 60, 191), 0xffffffu);
+  // The image blade outline (blade grey 0.15 mixed 60 % toward white = 0.66).
+  expect_near(200, static_cast<int>(blade_row), 0xa8a8a8);
+}
+
+// From above (top view) the ground fills the view with its translucent cells: 35 % of grey 0.55
+// over white = 0.8425 (0xd7) in the middle of a cell; the filament above it stays in front (depth
+// test). GroundQuad: half side = half width 2 m · 400/300 = 2.667 m, centred below the target,
+// 10 cells of 0.533 m = 40 px; the cell of pixel (20, 50) spans x 0…40, y 30…70 px.
+TEST(WakeScene, GroundFillsTheTopViewBehindTheWake) {
+  auto canvas = MakeCanvas(400, 300);
+  ASSERT_NE(canvas, nullptr);
+  WakeScene scene;
+  scene.filaments.push_back({{{0.5, 1.0, 0.0}, {0.5, -1.0, 0.0}}, {0.0, 0.0}});
+  scene.scalar_min = 0.0;
+  scene.scalar_max = 1.0;
+  GroundPlane ground;
+  ground.point_m = {0.3, -0.2, -1.0};  // any point of the plane z = −1
+  scene.ground = ground;
+  WakeStyle style;
+  style.colorbar = false;
+  style.filament_width_px = 3.0 * 1200.0 / 300.0;
+  const Camera camera = PresetCamera(ViewPreset::kTop, Eigen::Vector3d::Zero(), 2.0);
+  const auto quad = GroundQuad(ground, camera, 400, 300);
+  for (const Eigen::Vector3d& corner : quad) EXPECT_NEAR(corner.z(), -1.0, 1e-12);
+  EXPECT_NEAR((quad[1] - quad[0]).norm(), 2.0 * 2.0 * 400.0 / 300.0, 1e-12);
+  DrawWakeScene(scene, camera, style, canvas.get());
+  Image image;
+  ASSERT_TRUE(canvas->Render(&image).ok);
+  for (const auto& [x, y] : {std::pair{20, 50}, std::pair{380, 250}, std::pair{100, 130}}) {
+    const std::uint32_t got = HexAt(image, x, y);
+    for (int shift : {16, 8, 0}) {
+      EXPECT_NEAR(static_cast<int>((got >> shift) & 0xff), 0xd7, 2) << x << ", " << y;
+    }
+  }
+  EXPECT_EQ(HexAt(image, 200, 112), 0x440154u);  // the filament over the ground
+}
+
+// The framing widens only where the ground would leave the side view: a ground 3 extents below
+// the centre sets the extent to 3 / 1.8, so the plane projects 0.4 extents above the bottom edge;
+// 1 extent below (inside the default framing) and the top view keep WakeSnapshotCamera.
+TEST(WakeScene, SnapshotFramingIncludesTheGround) {
+  const Eigen::Vector3d centre(0.0, 0.0, 0.0);
+  GroundPlane far_ground, near_ground;
+  far_ground.point_m = {0.0, 0.0, -3.0};
+  near_ground.point_m = {0.0, 0.0, -1.0};
+  const Camera wide = WakeSceneCamera(ViewPreset::kSide, centre, 1.0, far_ground);
+  EXPECT_NEAR(wide.half_height_m, 1.6 * 3.0 / 1.8, 1e-12);
+  const double extent = 3.0 / 1.8;
+  EXPECT_NEAR(wide.Project(far_ground.point_m, 400, 300).y(),
+              300.0 - 0.4 * extent * wide.PixelsPerMetre(300), 1e-9);
+  const Camera same = WakeSceneCamera(ViewPreset::kSide, centre, 1.0, near_ground);
+  EXPECT_DOUBLE_EQ(same.half_height_m,
+                   WakeSnapshotCamera(ViewPreset::kSide, centre, 1.0).half_height_m);
+  EXPECT_DOUBLE_EQ(WakeSceneCamera(ViewPreset::kTop, centre, 1.0, far_ground).half_height_m, 1.6);
+  EXPECT_DOUBLE_EQ(WakeSceneCamera(ViewPreset::kIso, centre, 1.0, std::nullopt).half_height_m, 1.6);
 }
 
 }  // namespace

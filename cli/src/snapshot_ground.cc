@@ -1,0 +1,98 @@
+#include "snapshot_ground.h"
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <numbers>
+
+#include "csv_reader.h"
+#include "rotorwake/solver/frames.h"
+#include "rotorwake/solver/probes.h"
+#include "rotorwake/solver/simulation.h"
+
+namespace rotorwake::cli {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+// The level plane z_wake = ground_z of the wake frame (z down), in the .vtp frame.
+render::GroundPlane PlaneAtWakeZ(double ground_z_wake_m) {
+  const Eigen::Affine3d output_from_wake = solver::OutputFromWake();
+  render::GroundPlane ground;
+  ground.point_m = output_from_wake * Eigen::Vector3d(0.0, 0.0, ground_z_wake_m);
+  ground.normal = output_from_wake.linear() * -Eigen::Vector3d::UnitZ();
+  return ground;
+}
+
+}  // namespace
+
+std::optional<render::GroundPlane> GroundFromSimulation(const solver::Simulation& sim) {
+  const std::optional<double> height_m = sim.hub_height_m();
+  if (!height_m) return std::nullopt;
+  return PlaneAtWakeZ(sim.WakeFromHub(0).translation().z() + *height_m);
+}
+
+IoStatus RunGround::Read(const fs::path& dir, RunGround* ground) {
+  *ground = RunGround();
+  // Snapshots render without a manifest (or with one from an older run): no ground then.
+  std::ifstream in(dir / "manifest.json");
+  if (!in) return IoStatus::Ok();
+  const nlohmann::json manifest = nlohmann::json::parse(in, nullptr, false);
+  if (manifest.is_discarded() || !manifest.contains("case") || !manifest["case"].is_object()) {
+    return IoStatus::Ok();
+  }
+  const nlohmann::json& c = manifest["case"];
+  if (!c.contains("ground") || !c["ground"].is_object()) return IoStatus::Ok();
+  const nlohmann::json& g = c["ground"];
+  if (!g.contains("height_m") || !g["height_m"].is_number()) {
+    return IoStatus::Error(
+        StrCat(Quoted(dir / "manifest.json"), ": case.ground.height_m is not a number"));
+  }
+  ground->present_ = true;
+  ground->height_m_ = g["height_m"].get<double>();
+  if (c.contains("rotors") && c["rotors"].is_array() && !c["rotors"].empty()) {
+    const nlohmann::json& hub = c["rotors"][0].value("hub_m", nlohmann::json());
+    if (hub.is_array() && hub.size() == 3) {
+      for (int k = 0; k < 3; ++k)
+        ground->hub_body_m_[k] = hub[k].is_number() ? hub[k].get<double>() : 0.0;
+    }
+  }
+  CsvTable history;
+  if (!CsvTable::Read(dir / "history.csv", &history).ok() &&
+      !CsvTable::Read(dir / "history.csv.partial", &history).ok()) {
+    return IoStatus::Ok();
+  }
+  if (!history.Column("time_s", &ground->time_s_).ok() ||
+      !history.Column("h_m", &ground->h_m_).ok()) {
+    ground->time_s_.clear();
+    ground->h_m_.clear();
+    return IoStatus::Ok();
+  }
+  // The attitude columns are optional (zero attitude without them).
+  if (!history.Column("phi_deg", &ground->phi_deg_).ok()) ground->phi_deg_.clear();
+  if (!history.Column("theta_deg", &ground->theta_deg_).ok()) ground->theta_deg_.clear();
+  return IoStatus::Ok();
+}
+
+std::optional<render::GroundPlane> RunGround::At(std::optional<double> time_s) const {
+  if (!present_) return std::nullopt;
+  double height_m = height_m_;
+  solver::BodyPose pose;
+  if (!time_s_.empty()) {
+    std::size_t row = 0;
+    if (time_s) {
+      for (std::size_t i = 1; i < time_s_.size(); ++i) {
+        if (std::abs(time_s_[i] - *time_s) < std::abs(time_s_[row] - *time_s)) row = i;
+      }
+    }
+    height_m = h_m_[row];
+    if (row < phi_deg_.size()) pose.attitude.roll_rad = phi_deg_[row] * kDegToRad;
+    if (row < theta_deg_.size()) pose.attitude.pitch_rad = theta_deg_[row] * kDegToRad;
+  }
+  // Hub height in the wake frame (CG at the origin; yaw does not move it vertically).
+  const double hub_z_wake_m = (solver::InertialFromBodyTransform(pose) * hub_body_m_).z();
+  return PlaneAtWakeZ(hub_z_wake_m + height_m);
+}
+
+}  // namespace rotorwake::cli
