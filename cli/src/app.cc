@@ -6,6 +6,7 @@
 
 #include "bench_command.h"
 #include "check_command.h"
+#include "gallery_command.h"
 #include "command.h"
 #include "identify_command.h"
 #include "logging.h"
@@ -38,6 +39,7 @@ int RunApp(int argc, char** argv) {
   RegisterRenderCommand(app, &command);
   RegisterIdentifyCommand(app, &command);
   RegisterBenchCommand(app, &command);
+  RegisterGalleryCommand(app, &command);
   app.require_subcommand(1);
   try {
     app.parse(argc, argv);
@@ -49,9 +51,11 @@ int RunApp(int argc, char** argv) {
   // warnings and errors (docs/PERFORMANCE.md "MPI").
   const spdlog::level::level_enum level = LogLevelForFlags(global.verbose_count, global.quiet);
   SetUpLogging(solver::Rank() == 0 ? level : std::max(level, spdlog::level::warn));
-  // Only `run` and `bench` share work across ranks; check, render and identify would repeat the
-  // same work and race on the same files, so they run on rank 0 alone.
-  const bool distributed_command = app.got_subcommand("run") || app.got_subcommand("bench");
+  // `run` and `bench` share work across ranks and `gallery` splits its cases between them;
+  // check, render and identify would repeat the same work and race on the same files, so they
+  // run on rank 0 alone.
+  const bool distributed_command =
+      app.got_subcommand("run") || app.got_subcommand("bench") || app.got_subcommand("gallery");
   if (solver::Rank() != 0 && !distributed_command) return kExitOk;
   return command ? command() : kExitOk;
 }

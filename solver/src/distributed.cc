@@ -21,7 +21,7 @@ namespace {
 // Process-wide state, set once by DistributedSession before any evaluation.
 int g_rank = 0;
 int g_ranks = 1;
-bool g_mpi_started = false;
+[[maybe_unused]] bool g_mpi_started = false;  // used only WITH_MPI
 double g_min_interactions = kDefaultMinDistributedInteractions;
 DistributionCounters g_counters;
 int g_local_scopes = 0;  // LocalEvaluationScope nesting depth
@@ -89,6 +89,12 @@ bool BuiltWithMpi() {
 int Rank() { return g_rank; }
 int Ranks() { return g_ranks; }
 bool Distributed() { return g_ranks > 1; }
+
+void Barrier() {
+#ifdef ROTORWAKE_WITH_MPI
+  if (g_ranks > 1) MPI_Barrier(MPI_COMM_WORLD);
+#endif
+}
 double MinDistributedInteractions() { return g_min_interactions; }
 
 LocalEvaluationScope::LocalEvaluationScope() { ++g_local_scopes; }

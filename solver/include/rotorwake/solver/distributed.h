@@ -46,6 +46,9 @@ bool BuiltWithMpi();  // ROTORWAKE_WITH_MPI was ON
 int Rank();           // this process's rank in MPI_COMM_WORLD; 0 without MPI
 int Ranks();          // number of ranks; 1 without MPI
 bool Distributed();   // Ranks() > 1
+// Waits until every rank has called it (a no-op with one rank): batch work that splits cases
+// across ranks (`rotorwake gallery` under mpirun) meets here before rank 0 writes the summary.
+void Barrier();
 
 // Smallest evaluation (sources × targets) that is split across ranks: 10⁶ interactions are
 // ~1 ms of the direct kernel on one core, about what one Allgatherv of 10³–10⁴ targets took on
