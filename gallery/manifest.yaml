@@ -35,7 +35,7 @@ cases:
          caption: "Blade flapping (coning β0 and the first harmonics) building up with the thrust."}
     animations:
       - {id: wake-animation, file: figures/wake_side.mp4, seed_figure: "3.4",
-         caption: "Side view of the tip vortices through the ramp, every 60° of rotor azimuth."}
+         caption: "Side view of the tip vortices through the ramp (a frame every 60° of rotor azimuth)."}
 
   - name: collective-ramp-48
     case: collective-ramp.yaml
@@ -208,7 +208,7 @@ cases:
       revolutions while the helicopter's vertical motion is integrated (seed eqs. 4.2–4.3,
       fuselage vertical drag 30 ft²).
     set: ["output.frames=[{what: wake, view: side, every_deg: 90}]"]
-    quick: ["numerics.dpsi_deg=10", "numerics.dzeta_deg=10"]
+    quick: ["numerics.dpsi_deg=10", "numerics.dzeta_deg=10", "output.frames[0].every_deg=180"]
     full: ["numerics.dpsi_deg=2.5", "numerics.dzeta_deg=5"]
     figures:
       - {id: controls, what: history, select: history_controls, seed_figure: "4.2 (a)",
@@ -227,7 +227,7 @@ cases:
          caption: "7.5 revolutions after the maneuver."}
     animations:
       - {id: wake-animation, file: figures/wake_side.mp4, seed_figure: "4.3",
-         caption: "Side view of the wake through the popup, every 90° of rotor azimuth."}
+         caption: "Side view of the wake through the popup (a frame every 90° of azimuth; 180° in --quick)."}
 
   - name: popdown
     case: popup.yaml
@@ -256,8 +256,9 @@ cases:
       (the one-degree-of-freedom roll of seed eqs. 4.4–4.7) while the collective is re-trimmed
       every quarter revolution to T = W / cos φ.
     set: ["output.frames=[{what: wake, view: rear, every_deg: 90}, {what: lift, every_deg: 360}]"]
-    quick: ["numerics.dpsi_deg=10", "numerics.dzeta_deg=10"]
-    full: ["numerics.dpsi_deg=2.5", "numerics.dzeta_deg=5"]
+    quick: ["numerics.dpsi_deg=10", "numerics.dzeta_deg=10", "output.frames[0].every_deg=180",
+            "output.spanwise_every_deg=10"]
+    full: ["numerics.dpsi_deg=2.5", "numerics.dzeta_deg=5", "output.spanwise_every_deg=2.5"]
     figures:
       - {id: wake-steady, what: wake, view: rear, rev: 0, seed_figure: "4.6 (a)",
          caption: "Rear view of the wake in the steady descent before the roll."}
@@ -281,7 +282,7 @@ cases:
          caption: "Each blade's flapping angle: the blades flap independently during the roll."}
     animations:
       - {id: wake-animation, file: figures/wake_rear.mp4, seed_figure: "4.8",
-         caption: "Rear view of the wake through the roll, every 90° of rotor azimuth."}
+         caption: "Rear view of the wake through the roll (a frame every 90° of azimuth; 180° in --quick)."}
       - {id: lift-animation, file: figures/lift_iso.mp4, seed_figure: "4.9",
          caption: "C_l M² over the disk, one frame per revolution."}
 
@@ -291,8 +292,8 @@ cases:
     seed: "§4.2.2, figs 4.10–4.11, 4.13, 4.14"
     description: The same roll to port.
     set: ["maneuver[0].roll.sequence=port"]
-    quick: ["numerics.dpsi_deg=10", "numerics.dzeta_deg=10"]
-    full: ["numerics.dpsi_deg=2.5", "numerics.dzeta_deg=5"]
+    quick: ["numerics.dpsi_deg=10", "numerics.dzeta_deg=10", "output.spanwise_every_deg=10"]
+    full: ["numerics.dpsi_deg=2.5", "numerics.dzeta_deg=5", "output.spanwise_every_deg=2.5"]
     figures:
       - {id: wake-mid, what: wake, view: rear, rev: 5, seed_figure: "4.10",
          caption: "Rear view of the wake halfway through the port roll."}
@@ -311,8 +312,8 @@ cases:
       Three legs of ten revolutions: a roll to starboard, the reversal to port at twice the rate,
       and the return, then six revolutions to settle.
     set: ["maneuver[0].roll.sequence=sps", "run.revolutions=36"]
-    quick: ["numerics.dpsi_deg=10", "numerics.dzeta_deg=10"]
-    full: ["numerics.dpsi_deg=2.5", "numerics.dzeta_deg=5"]
+    quick: ["numerics.dpsi_deg=10", "numerics.dzeta_deg=10", "output.spanwise_every_deg=10"]
+    full: ["numerics.dpsi_deg=2.5", "numerics.dzeta_deg=5", "output.spanwise_every_deg=2.5"]
     figures:
       - {id: attitude, what: history, select: history_attitude, seed_figure: "4.15",
          caption: "Bank angle through the SPS reversal."}
@@ -331,8 +332,8 @@ cases:
     seed: "§4.2.3, figs 4.19–4.22"
     description: The mirror sequence, starting to port.
     set: ["maneuver[0].roll.sequence=psp", "run.revolutions=36"]
-    quick: ["numerics.dpsi_deg=10", "numerics.dzeta_deg=10"]
-    full: ["numerics.dpsi_deg=2.5", "numerics.dzeta_deg=5"]
+    quick: ["numerics.dpsi_deg=10", "numerics.dzeta_deg=10", "output.spanwise_every_deg=10"]
+    full: ["numerics.dpsi_deg=2.5", "numerics.dzeta_deg=5", "output.spanwise_every_deg=2.5"]
     figures:
       - {id: wake-reversal, what: wake, view: rear, rev: 15, seed_figure: "4.19 (c)",
          caption: "Rear view of the wake as the rotor reverses toward starboard."}
@@ -353,8 +354,9 @@ cases:
       collective is re-trimmed to vertical balance. The rotor pitches up, decelerates into its own
       wake and the bundled tip vortices move downstream.
     set: ["output.frames=[{what: wake, view: side, every_deg: 180}]"]
-    quick: ["numerics.dpsi_deg=10", "numerics.dzeta_deg=10"]
-    full: ["numerics.dpsi_deg=2.5", "numerics.dzeta_deg=5"]
+    quick: ["numerics.dpsi_deg=10", "numerics.dzeta_deg=10", "output.frames[0].every_deg=360",
+            "output.spanwise_every_deg=10"]
+    full: ["numerics.dpsi_deg=2.5", "numerics.dzeta_deg=5", "output.spanwise_every_deg=2.5"]
     figures:
       - {id: attitude, what: history, select: history_attitude, seed_figure: "4.67 (c)",
          caption: "Pitch attitude of the quickstop (from the table)."}
@@ -370,4 +372,4 @@ cases:
          caption: "C_l M² over the disk at the largest pitch-up."}
     animations:
       - {id: wake-animation, file: figures/wake_side.mp4, seed_figure: "4.70",
-         caption: "Side view of the wake through the quickstop, every half revolution."}
+         caption: "Side view of the wake through the quickstop (a frame every half revolution; one per revolution in --quick)."}

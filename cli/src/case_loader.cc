@@ -299,6 +299,11 @@ void ReadNumerics(MapReader& top, Context& ctx) {
   core.Read("initial_radius_chords", &n.core.initial_radius_chords,
             NumberRange::AboveUpTo(0.0, 1.0));
   core.Read("a1", &n.core.a1, NumberRange::NonNegative());
+  // 0 is the classical, undesingularised Weissinger-L (its control points are off every segment).
+  if (double lattice = 0.0;
+      core.Read("lattice_radius_chords", &lattice, NumberRange::Closed(0.0, 1.0))) {
+    n.core.lattice_radius_chords = lattice;
+  }
   core.Finish();
   MapReader field(m.Find("biot_savart"), m.KeyPath("biot_savart"), ctx.diagnostics);
   field.ReadEnumKey("method", &n.biot_savart.method);
@@ -416,6 +421,8 @@ void ReadOutput(MapReader& top, Context& ctx) {
   solver::OutputCase& o = ctx.result->output;
   const double dpsi_deg = ctx.result->numerics.dpsi_deg;
   ReadCadence(m, "every_deg", dpsi_deg, &o.every_deg);
+  o.spanwise_every_deg = o.every_deg;
+  ReadCadence(m, "spanwise_every_deg", dpsi_deg, &o.spanwise_every_deg);
   m.Read("bvi", &o.bvi);
   m.Read("bvi_miss_distance_chords", &o.bvi_miss_distance_chords, NumberRange::Positive());
   m.Read("bvi_observer_below_radii", &o.bvi_observer_below_radii, NumberRange::Positive());

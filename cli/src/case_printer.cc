@@ -259,6 +259,7 @@ Json BuildCaseJson(const solver::Case& c) {
       {"run", {{"revolutions", c.run.revolutions}}},
       {"output",
        {{"every_deg", c.output.every_deg},
+        {"spanwise_every_deg", c.output.spanwise_every_deg},
         {"bvi", c.output.bvi},
         {"bvi_miss_distance_chords", c.output.bvi_miss_distance_chords},
         {"bvi_observer_below_radii", c.output.bvi_observer_below_radii},

@@ -71,9 +71,11 @@ struct FrameRecorder::State {
     int rotor = 0;     // lift: which rotor
     std::string stem;  // "<what>_<view>" (lift of several rotors: "lift_<rotor>_<view>")
     std::vector<fs::path> pngs;
+    std::optional<double> extent_m;  // wake: fitted to the first frame's wake, then fixed
   };
   fs::path figures;
   std::string case_name;
+  bool banks = false;  // the case can roll the body: wake frames stamp the bank angle
   std::unique_ptr<render::Canvas> canvas;
   std::vector<Group> groups;
   // Wake: a fixed camera (hub centroid and extent at the start) and age range.
@@ -151,7 +153,7 @@ IoStatus FrameRecorder::Open(const fs::path& run_root, const solver::Simulation&
     const long every = std::max(1L, std::lround(f.every_deg / c.numerics.dpsi_deg));
     const int rotors = f.what == solver::FrameWhat::kLift ? static_cast<int>(c.rotors.size()) : 1;
     for (int r = 0; r < rotors; ++r) {
-      State::Group g{f, every, r, {}, {}};
+      State::Group g{f, every, r, {}, {}, std::nullopt};
       g.stem = std::string(EnumName(f.what)) + "_" +
                (rotors > 1 ? c.rotors[r].name + "_" : std::string()) + view;
       st.groups.push_back(std::move(g));
@@ -170,6 +172,17 @@ IoStatus FrameRecorder::Open(const fs::path& run_root, const solver::Simulation&
   }
   st.camera_ground = GroundFromSimulation(sim);
   st.age_max_deg = 360.0 * c.numerics.wake_turns;
+  st.banks = c.flight.attitude_deg[0].base != 0.0 || c.flight.attitude_deg[0].schedule ||
+             c.flight.rates_deg_s[0].base != 0.0 || c.flight.rates_deg_s[0].schedule;
+  for (const solver::ManeuverEntry& m : c.maneuver) {
+    if (std::holds_alternative<solver::RollManeuverCase>(m)) st.banks = true;
+    if (const auto* ch = std::get_if<solver::ChannelScheduleCase>(&m);
+        ch && ch->channel.component == 0 &&
+        (ch->channel.quantity == solver::ChannelQuantity::kAttitudeDeg ||
+         ch->channel.quantity == solver::ChannelQuantity::kRatesDegS)) {
+      st.banks = true;
+    }
+  }
   for (const solver::RotorOutput& o : sim.rotors()) {
     LiftBuffer b;
     if (!o.blades.empty()) {
@@ -259,9 +272,17 @@ IoStatus FrameRecorder::Record(const solver::Simulation& sim, long march_step, d
         scene.scalar_max = st.age_max_deg;
         scene.time_s = time_s;
         scene.rev = rev;
+        if (st.banks) scene.bank_deg = sim.flight_state().attitude.roll_rad * kRadToDeg;
         scene.ground = GroundFromSimulation(sim);  // and the image wake (seed §3.2)
+        // The first frame follows the trim, so its wake is fully grown: fitting the scale to it
+        // (with 15 % to spare) keeps the whole wake in view at one scale for the whole video.
+        if (!g.extent_m) {
+          g.extent_m = 1.15 * render::FitWakeExtent(Preset(g.def.view), st.centre_m, st.extent_m,
+                                                    st.camera_ground, {&scene, 1},
+                                                    st.canvas->width_px(), st.canvas->height_px());
+        }
         const render::Camera camera = render::WakeSceneCamera(Preset(g.def.view), st.centre_m,
-                                                              st.extent_m, st.camera_ground);
+                                                              *g.extent_m, st.camera_ground);
         render::DrawWakeScene(scene, camera, render::WakeStyle{}, st.canvas.get());
         break;
       }

@@ -12,6 +12,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <set>
 #include <thread>
 
 #include "app.h"
@@ -96,7 +97,15 @@ struct CaseWork {
 };
 
 fs::path RunDirOf(const CaseWork& w) { return w.dir / "run"; }
-fs::path StageDirOf(const CaseWork& w, const GalleryFigure& f) { return w.dir / ".render" / f.id; }
+// Figures that need the same render call (what, view, rev, colouring) share one: a case's four
+// history charts come from one `render --what history`.
+std::string RenderKey(const GalleryFigure& f) {
+  return f.what + "_" + (f.what == "wake" ? f.view + "_" + f.color_by : std::string()) + "_" +
+         (f.rev ? fmt::format("{}", *f.rev) : std::string("last"));
+}
+fs::path StageDirOf(const CaseWork& w, const GalleryFigure& f) {
+  return w.dir / ".render" / RenderKey(f);
+}
 
 // Whether the record on disk is a complete build of this fingerprint whose files still exist.
 bool IsCached(const CaseWork& w, const fs::path& gallery_dir, GalleryCaseRecord* record) {
@@ -122,7 +131,9 @@ ProcessJob MakeJob(const CaseWork& w, const GalleryManifest& m, int threads) {
     run.argv.push_back(s);
   }
   job.commands.push_back(std::move(run));
+  std::set<std::string> rendered;
   for (const GalleryFigure& f : w.c->figures) {
+    if (!rendered.insert(RenderKey(f)).second) continue;
     ProcessCommand render{{self, "render", RunDirOf(w).string(), "--what", f.what, "--out",
                            StageDirOf(w, f).string(), "--width", std::to_string(m.width_px),
                            "--height", std::to_string(m.height_px)}};
@@ -136,7 +147,7 @@ ProcessJob MakeJob(const CaseWork& w, const GalleryManifest& m, int threads) {
   return job;
 }
 
-// After a job: moves each figure from its staging folder to DIR/<case>/<id>.png, checks it, and
+// After a job: copies each figure from its staging folder to DIR/<case>/<id>.png, checks it, and
 // copies the animations out of the run directory.
 std::string CollectOutputs(const CaseWork& w, const GalleryManifest& m, const fs::path& gallery_dir,
                            GalleryCaseRecord* record) {
@@ -164,8 +175,8 @@ std::string CollectOutputs(const CaseWork& w, const GalleryManifest& m, const fs
                             : JoinNames(stems) + "; set `select:` in the manifest to one of them");
     }
     const fs::path target = w.dir / (f.id + ".png");
-    fs::rename(chosen, target, ec);
-    if (ec) return "figure " + f.id + ": cannot move " + chosen.string() + ": " + ec.message();
+    fs::copy_file(chosen, target, fs::copy_options::overwrite_existing, ec);
+    if (ec) return "figure " + f.id + ": cannot copy " + chosen.string() + ": " + ec.message();
     render::Image image;
     if (const render::PngResult r = render::ReadPng(target.string(), &image); !r.ok) {
       return "figure " + f.id + ": " + r.message;
@@ -322,6 +333,7 @@ int RunGallery(const GalleryOptions& options, std::ostream& out, std::ostream& e
     record.built_at = FormatIso8601Utc(std::chrono::system_clock::now());
     record.parameters = w.parameters;
     record.log_file = fs::relative(w.dir / kLogFile, gallery_dir).string();
+    record.rank = solver::Rank();
     for (const ProcessCommand& command : process_jobs[i].commands) {
       record.commands.push_back(QuoteCommand(command.argv));
     }

@@ -85,7 +85,9 @@ void WriteCase(std::ostream& out, const GalleryCase& c, const GalleryCaseRecord*
       << "), " << (record->quick ? "quick" : "full") << " mode</li>";
   out << "<li>built " << EscapeHtml(record->built_at) << " in " << fmt::format("{:.1f}", record->wall_s)
       << " s (the run " << fmt::format("{:.1f}", record->run_elapsed_s) << " s on " << record->threads
-      << (record->threads == 1 ? " thread" : " threads") << ")</li>";
+      << (record->threads == 1 ? " thread" : " threads")
+      << (record->rank > 0 ? ", MPI rank " + std::to_string(record->rank) : std::string())
+      << ")</li>";
   out << "<li>case fingerprint <code>" << EscapeHtml(record->fingerprint) << "</code></li>";
   if (!record->log_file.empty()) {
     out << "<li><a href=\"" << EscapeHtml(record->log_file) << "\">log</a>, <a href=\""

@@ -56,7 +56,8 @@ IoStatus WriteGalleryRecord(const std::filesystem::path& path, const GalleryCase
                   {"git_sha", r.git_sha},
                   {"run_elapsed_s", r.run_elapsed_s},
                   {"threads", r.threads},
-                  {"log_file", r.log_file}};
+                  {"log_file", r.log_file},
+                  {"rank", r.rank}};
   return WriteFileAtomically(path, j.dump(2) + "\n");
 }
 
@@ -84,6 +85,7 @@ bool ReadGalleryRecord(const std::filesystem::path& path, GalleryCaseRecord* rec
     r.run_elapsed_s = j.value("run_elapsed_s", 0.0);
     r.threads = j.value("threads", 0);
     r.log_file = j.value("log_file", "");
+    r.rank = j.value("rank", 0);
     *record = std::move(r);
     return true;
   } catch (const json::exception&) {

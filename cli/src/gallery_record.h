@@ -37,6 +37,7 @@ struct GalleryCaseRecord {
   double run_elapsed_s = 0.0;
   int threads = 0;
   std::string log_file;  // relative to the gallery directory
+  int rank = 0;          // the MPI rank that built it (0 without mpirun)
 };
 
 IoStatus WriteGalleryRecord(const std::filesystem::path& path, const GalleryCaseRecord& record);

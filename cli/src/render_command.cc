@@ -1,5 +1,7 @@
 #include "render_command.h"
 
+#include <fmt/format.h>
+
 #include <cstring>
 
 #include <algorithm>
@@ -86,7 +88,8 @@ std::map<std::int64_t, double> SnapshotTimes(const fs::path& dir) {
   return times;
 }
 
-// Revolutions at `time_s` from history.csv (nearest row), when the file has them.
+// Revolutions (and the bank angle) at `time_s` from history.csv (nearest row), when the file
+// has them.
 class RevLookup {
  public:
   explicit RevLookup(const fs::path& dir) {
@@ -97,19 +100,33 @@ class RevLookup {
     }
     if (!table.Column("time_s", &time_s_).ok() || !table.Column("rev", &rev_).ok()) {
       time_s_.clear();
+      return;
+    }
+    // A run that never banks gets no bank stamp.
+    if (!table.Column("phi_deg", &phi_deg_).ok() ||
+        std::none_of(phi_deg_.begin(), phi_deg_.end(), [](double p) { return std::abs(p) > 1e-6; })) {
+      phi_deg_.clear();
     }
   }
   std::optional<double> At(std::optional<double> time_s) const {
+    const std::optional<std::size_t> i = Row(time_s);
+    return i ? std::optional<double>(rev_[*i]) : std::nullopt;
+  }
+  std::optional<double> BankAt(std::optional<double> time_s) const {
+    const std::optional<std::size_t> i = Row(time_s);
+    return i && !phi_deg_.empty() ? std::optional<double>(phi_deg_[*i]) : std::nullopt;
+  }
+
+ private:
+  std::optional<std::size_t> Row(std::optional<double> time_s) const {
     if (!time_s || time_s_.empty()) return std::nullopt;
     std::size_t best = 0;
     for (std::size_t i = 1; i < time_s_.size(); ++i) {
       if (std::abs(time_s_[i] - *time_s) < std::abs(time_s_[best] - *time_s)) best = i;
     }
-    return rev_[best];
+    return best;
   }
-
- private:
-  std::vector<double> time_s_, rev_;
+  std::vector<double> time_s_, rev_, phi_deg_;
 };
 
 struct Context {
@@ -239,6 +256,14 @@ int RenderWake(Context& c) {
   if (IoStatus s = RunGround::Read(c.dir, &ground); !s.ok()) {
     return Fail(c, kExitBadInput, s.message());
   }
+  // One scale for every frame, wide enough for the longest wake (at most 3 rotor extents).
+  double fitted = extent;
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    fitted = std::max(fitted, render::FitWakeExtent(*view, geometries[i].centre_m, extent,
+                                                    ground.At(std::nullopt), {&scenes[i], 1},
+                                                    c.options.width_px, c.options.height_px, axes));
+  }
+  extent = fitted;
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     render::WakeScene& scene = scenes[i];
     scene.title = c.case_name + " — tip vortices, " + c.options.view + " view";
@@ -246,6 +271,7 @@ int RenderWake(Context& c) {
     scene.scalar_min = value_min;
     scene.scalar_max = value_max;
     scene.rev = revs.At(scene.time_s);
+    scene.bank_deg = revs.BankAt(scene.time_s);
     scene.ground = ground.At(scene.time_s);
     const render::Camera camera = render::WakeSceneCamera(*view, geometries[i].centre_m, extent,
                                                           ground.At(std::nullopt), axes);
@@ -446,13 +472,14 @@ int RenderLift(Context& c) {
   if (time_s.empty()) return Fail(c, kExitBadInput, "spanwise.csv has no rows");
   double t_end = *std::max_element(time_s.begin(), time_s.end());
   double t_start = -INFINITY;
+  double rev_end = NAN;
   {
     CsvTable history;
     std::vector<double> h_time, h_rev;
     if (CsvTable::Read(c.dir / "history.csv", &history).ok() &&
         history.Column("time_s", &h_time).ok() && history.Column("rev", &h_rev).ok() &&
         !h_rev.empty()) {
-      double rev_end = h_rev.back();
+      rev_end = h_rev.back();
       if (c.options.rev) {
         // The revolution that ends nearest --rev (a whole revolution of loads before it).
         std::size_t best = 0;
@@ -488,7 +515,10 @@ int RenderLift(Context& c) {
     }
     render::DiskMap map;
     map.rotation_sign = RotationSign(c.dir, name);
-    map.title = c.case_name + " — " + name + ": C_l M² over the last revolution";
+    map.title = c.case_name + " — " + name + ": C_l M² over the " +
+                (c.options.rev && std::isfinite(rev_end)
+                     ? fmt::format("revolution ending at rev {:.2f}", rev_end)
+                               : std::string("last revolution"));
     std::map<long long, std::size_t> r_index;
     for (const auto& [psi_key, column] : cells) {
       for (const auto& [r_key, cell] : column) r_index.emplace(r_key, 0);

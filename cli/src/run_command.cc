@@ -78,8 +78,9 @@ class RunWriters {
     return probes_.Open(dir.root(), sim);
   }
 
+  // `snapshot`: wake files, BVI files and plane probes; `spanwise`: the spanwise.csv rows.
   IoStatus WriteStep(const RunDirectory& dir, const solver::Simulation& sim, double time_s,
-                     bool snapshot) {
+                     bool snapshot, bool spanwise) {
     const solver::Case& c = sim.case_definition();
     const double omega = c.rotors.front().omega_rad_s;
     std::vector<double> row = {time_s, time_s * omega / (2.0 * std::numbers::pi)};
@@ -119,9 +120,8 @@ class RunWriters {
     }
     if (IoStatus s = blades_.WriteRow(brow); !s.ok()) return s;
     if (IoStatus s = probes_.WriteStep(sim, time_s, snapshot); !s.ok()) return s;
-    if (!snapshot) return IoStatus::Ok();
 
-    for (std::size_t r = 0; r < sim.rotors().size(); ++r) {
+    for (std::size_t r = 0; r < sim.rotors().size() && spanwise; ++r) {
       const solver::RotorOutput& o = sim.rotors()[r];
       for (std::size_t k = 0; k < o.blades.size(); ++k) {
         const solver::BladeOutput& b = o.blades[k];
@@ -140,6 +140,9 @@ class RunWriters {
           if (IoStatus st = spanwise_.WriteRow(f); !st.ok()) return st;
         }
       }
+    }
+    if (!snapshot) return IoStatus::Ok();
+    for (std::size_t r = 0; r < sim.rotors().size(); ++r) {
       if (IoStatus st = WriteWake(dir, sim, static_cast<int>(r), time_s); !st.ok()) return st;
     }
     return IoStatus::Ok();
@@ -357,7 +360,9 @@ int RunRun(const RunOptions& options) {
   }
   const long steps = std::lround(c.run.revolutions * sim->steps_per_revolution());
   const long every = std::max(1L, std::lround(c.output.every_deg / c.numerics.dpsi_deg));
-  if (IoStatus s = write([&] { return writers.WriteStep(dir, *sim, 0.0, true); }); !s.ok()) {
+  const long spanwise_every =
+      std::max(1L, std::lround(c.output.spanwise_every_deg / c.numerics.dpsi_deg));
+  if (IoStatus s = write([&] { return writers.WriteStep(dir, *sim, 0.0, true, true); }); !s.ok()) {
     return Fail(dir, &writers, s.message(), summary);
   }
   FrameRecorder frames;  // output.frames, rendered from the simulation (frame_recorder.h)
@@ -373,7 +378,9 @@ int RunRun(const RunOptions& options) {
     const solver::SimulationStatus st = sim->Step();
     if (!st.ok) return Fail(dir, &writers, "march step " + std::to_string(n) + ": " + st.message, summary);
     const double time_s = sim->time_s() - t0;
-    if (IoStatus s = write([&] { return writers.WriteStep(dir, *sim, time_s, n % every == 0); });
+    if (IoStatus s = write([&] { return writers.WriteStep(dir, *sim, time_s, n % every == 0,
+                                                             n % spanwise_every == 0);
+        });
         !s.ok()) {
       return Fail(dir, &writers, s.message(), summary);
     }

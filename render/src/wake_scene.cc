@@ -41,6 +41,30 @@ Camera WakeSceneCamera(ViewPreset view, const Eigen::Vector3d& centre_m, double 
   return WakeSnapshotCamera(view, centre_m, extent, axes);
 }
 
+double FitWakeExtent(ViewPreset view, const Eigen::Vector3d& centre_m, double extent_m,
+                     const std::optional<GroundPlane>& ground, std::span<const WakeScene> scenes,
+                     int width_px, int height_px, const WorldAxes& axes, double max_factor) {
+  double extent = extent_m;
+  // The target moves with the extent (WakeSnapshotCamera aims below the hubs), so grow by the
+  // worst overflow until everything fits; a few rounds converge.
+  for (int round = 0; round < 20; ++round) {
+    const Camera camera = WakeSceneCamera(view, centre_m, extent, ground, axes);
+    double overflow = 0.0;
+    for (const WakeScene& scene : scenes) {
+      for (const WakeFilamentPoints& f : scene.filaments) {
+        for (const Eigen::Vector3d& p : f.points_m) {
+          const Eigen::Vector3d px = camera.Project(p, width_px, height_px);
+          overflow = std::max({overflow, std::abs(px.x() - 0.5 * width_px) / (0.45 * width_px),
+                               std::abs(px.y() - 0.5 * height_px) / (0.45 * height_px)});
+        }
+      }
+    }
+    if (overflow <= 1.0 + 1e-3 || extent >= max_factor * extent_m) break;
+    extent = std::min(max_factor * extent_m, extent * overflow);
+  }
+  return extent;
+}
+
 std::array<Eigen::Vector3d, 4> GroundQuad(const GroundPlane& ground, const Camera& camera,
                                           int width_px, int height_px) {
   const Eigen::Vector3d n = ground.normal.normalized();
@@ -190,14 +214,20 @@ void DrawWakeScene(const WakeScene& scene, const Camera& camera, const WakeStyle
   title_style.h_align = HAlign::kCenter;
   title_style.v_align = VAlign::kTop;
   canvas->Text(scene.title, {0.5 * w, 20.0 * scale}, title_style);
-  if (scene.time_s || scene.rev) {
-    char stamp[96];
-    if (scene.time_s && scene.rev) {
-      std::snprintf(stamp, sizeof(stamp), "t = %.3f s   rev %.2f", *scene.time_s, *scene.rev);
-    } else if (scene.time_s) {
-      std::snprintf(stamp, sizeof(stamp), "t = %.3f s", *scene.time_s);
-    } else {
-      std::snprintf(stamp, sizeof(stamp), "rev %.2f", *scene.rev);
+  if (scene.time_s || scene.rev || scene.bank_deg) {
+    std::string stamp;
+    char part[48];
+    if (scene.time_s) {
+      std::snprintf(part, sizeof(part), "t = %.3f s", *scene.time_s);
+      stamp += part;
+    }
+    if (scene.rev) {
+      std::snprintf(part, sizeof(part), "%srev %.2f", stamp.empty() ? "" : "   ", *scene.rev);
+      stamp += part;
+    }
+    if (scene.bank_deg) {
+      std::snprintf(part, sizeof(part), "%sφ = %.1f°", stamp.empty() ? "" : "   ", *scene.bank_deg);
+      stamp += part;
     }
     TextStyle stamp_style;
     stamp_style.size_px = font;

@@ -3,7 +3,7 @@
 // every velocity evaluation split across them (ROTORWAKE_MPI_MIN_INTERACTIONS=0), and the
 // history must match the serial run to 1e-12 relative (the issue's tolerance; each target's sum is
 // the same arithmetic on either rank, so in practice the files agree bit for bit). Skipped, with
-// the reason, in a build without ROTORWAKE_WITH_MPI.
+// the reason, in a build without ROTORWAKE_WITH_MPI. Also the gallery's batch mode across ranks.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -12,6 +12,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <string>
 #include <vector>
@@ -136,6 +138,38 @@ TEST_F(MpiRunTest, TwoRanksMatchTheSerialRun) {
                     ReadCsv(dir() / "mpi" / "history.csv"), 1e-12, "history.csv");
   ExpectTablesMatch(ReadCsv(dir() / "serial" / "blades.csv"), ReadCsv(dir() / "mpi" / "blades.csv"),
                     1e-12, "blades.csv");
+}
+
+// Batch mode (issue #9 item 3): under mpirun the gallery's ranks split the cases, each running its
+// own as plain serial children, and rank 0 writes the page once both are done.
+TEST_F(MpiRunTest, GalleryCasesAreSplitAcrossRanks) {
+  std::ofstream(dir() / "manifest.yaml")
+      << "width_px: 320\nheight_px: 240\ncases:\n"
+      << "  - {name: first, case: " << kTinyCase << ", title: First,\n"
+      << "     figures: [{id: thrust, what: history, select: history_thrust, caption: C_T}]}\n"
+      << "  - {name: second, case: " << kTinyCase << ", title: Second,\n"
+      << "     figures: [{id: thrust, what: history, select: history_thrust, caption: C_T}]}\n";
+  const fs::path err = dir() / "gallery.stderr";
+  const std::string command = Mpirun(2) + ShellQuote(ROTORWAKE_BINARY) + " gallery --manifest " +
+                              ShellQuote((dir() / "manifest.yaml").string()) + " --out " +
+                              ShellQuote((dir() / "gallery").string()) + " >/dev/null 2>" +
+                              ShellQuote(err.string());
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == kExitOk) << ReadText(err);
+  std::vector<int> ranks;
+  for (const char* name : {"first", "second"}) {
+    const nlohmann::json record =
+        nlohmann::json::parse(ReadText(dir() / "gallery" / name / "gallery-case.json"));
+    EXPECT_EQ(record.value("status", ""), "complete") << name;
+    ranks.push_back(record.value("rank", -1));
+    // The child was a plain serial run, not a rank of the gallery's job.
+    const nlohmann::json run =
+        nlohmann::json::parse(ReadText(dir() / "gallery" / name / "run" / "manifest.json"));
+    EXPECT_EQ(run.value("ranks", 0), 1) << name;
+  }
+  std::sort(ranks.begin(), ranks.end());
+  EXPECT_EQ(ranks, (std::vector<int>{0, 1}));
+  EXPECT_TRUE(fs::is_regular_file(dir() / "gallery" / "index.html"));
 }
 
 }  // namespace

@@ -72,11 +72,11 @@ TEST_F(RenderGroundTest, RunGroundFollowsHubHeightAndAttitude) {
 }
 
 // tiny_hover in ground effect (hub 1 R above the ground, one revolution of 18 steps): the side
-// frame at step 18 (1600 × 1200; camera: hub (0, 0, 0), extent R = 1 m → target 0.6 m below the
-// hub, 375 px/m) has the ground line (2 px, rows 749–750) at row 600 + 375 · 0.4 = 750; the
-// rendered snapshot (320 × 240) has it where WakeSceneCamera puts z = −1 for the snapshot's
-// framing, and ink below it in the middle of the image: the image wake (the real one stays above
-// the ground).
+// frame at step 18 (1600 × 1200) has the ground line where its camera puts z = −1 — the camera
+// frames the hub with the extent fitted to the first frame's wake (1.15 · FitWakeExtent of the
+// step-0 snapshot, which holds the same wake, from the rotor's R = 1 m); the rendered snapshot (320 × 240) has it where
+// the command's framing (FitWakeExtent of the last snapshot) puts it, and ink below it in the
+// middle of the image: the image wake (the real one stays above the ground).
 TEST_F(RenderGroundTest, TinyHoverInGroundEffectDrawsGroundAndImageWake) {
   const fs::path run = dir() / "run";
   const std::string command =
@@ -87,18 +87,38 @@ TEST_F(RenderGroundTest, TinyHoverInGroundEffectDrawsGroundAndImageWake) {
   const int status = std::system(command.c_str());
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << ReadText(dir() / "stderr.txt");
 
-  render::Image frame;
-  ASSERT_TRUE(render::ReadPng((run / "figures" / "wake_side_000018.png").string(), &frame).ok);
-  for (int x : {100, 1200}) {
-    for (int y : {749, 750})
-      EXPECT_TRUE(NearGrey(HexAt(frame, x, y), 158)) << std::hex << HexAt(frame, x, y);
-    EXPECT_EQ(HexAt(frame, x, 744), 0xffffffu);
-  }
-
   RunGround ground;
   ASSERT_TRUE(RunGround::Read(run, &ground).ok());
   ASSERT_TRUE(ground.At(std::nullopt).has_value());
   EXPECT_NEAR(ground.At(std::nullopt)->point_m.z(), -1.0, 1e-12);
+
+  // The frame's camera, from the step-0 snapshot (the frame recorder's first frame): centred on
+  // the hub with the rotor's R = 1 m as the starting extent.
+  const Eigen::Vector3d kHub = Eigen::Vector3d::Zero();
+  std::vector<VtkPolyData> first(1);
+  ASSERT_TRUE(ReadVtp(run / "wake" / "main_000000.vtp", &first[0]).ok());
+  SnapshotGeometry first_geometry;
+  const render::WakeScene first_scene = WakeSceneFromSnapshots(first, "age_deg", &first_geometry);
+  const double frame_extent =
+      1.15 * render::FitWakeExtent(render::ViewPreset::kSide, kHub, /*extent_m=*/1.0,
+                                   ground.At(std::nullopt),
+                                   {&first_scene, 1}, 1600, 1200);
+  const double frame_row =
+      render::WakeSceneCamera(render::ViewPreset::kSide, kHub, frame_extent,
+                              ground.At(std::nullopt))
+          .Project(ground.At(std::nullopt)->point_m, 1600, 1200)
+          .y();
+  render::Image frame;
+  ASSERT_TRUE(render::ReadPng((run / "figures" / "wake_side_000018.png").string(), &frame).ok);
+  for (int x : {100, 1200}) {
+    // The 2 px line straddles frame_row (rows frame_row − 1 and frame_row, ± MSAA).
+    std::uint32_t darkest = 0xffffff;
+    for (int y = static_cast<int>(frame_row) - 2; y <= static_cast<int>(frame_row) + 1; ++y) {
+      if ((HexAt(frame, x, y) & 0xff) < (darkest & 0xff)) darkest = HexAt(frame, x, y);
+    }
+    EXPECT_TRUE(NearGrey(darkest, 158)) << frame_row << " " << std::hex << darkest;
+    EXPECT_EQ(HexAt(frame, x, static_cast<int>(frame_row) - 6), 0xffffffu) << frame_row;
+  }
 
   RenderCommandOptions options;
   options.run_dir = run.string();
@@ -116,9 +136,13 @@ TEST_F(RenderGroundTest, TinyHoverInGroundEffectDrawsGroundAndImageWake) {
   std::vector<VtkPolyData> rotors(1);
   ASSERT_TRUE(ReadVtp(run / "wake" / "main_000018.vtp", &rotors[0]).ok());
   SnapshotGeometry geometry;
-  WakeSceneFromSnapshots(rotors, "age_deg", &geometry);
-  const render::Camera camera = render::WakeSceneCamera(
-      render::ViewPreset::kSide, geometry.centre_m, geometry.extent_m, ground.At(std::nullopt));
+  const render::WakeScene last = WakeSceneFromSnapshots(rotors, "age_deg", &geometry);
+  const double extent =
+      render::FitWakeExtent(render::ViewPreset::kSide, geometry.centre_m, geometry.extent_m,
+                            ground.At(std::nullopt), {&last, 1}, 320, 240);
+  const render::Camera camera = render::WakeSceneCamera(render::ViewPreset::kSide,
+                                                        geometry.centre_m, extent,
+                                                        ground.At(std::nullopt));
   const double row = camera.Project(ground.At(std::nullopt)->point_m, 320, 240).y();
   // A 1 px line centred on `row` (not pixel-aligned: MSAA coverage may lighten it): the darkest
   // pixel within 1.5 px of it is neutral grey no lighter than 0.8; 4 px off it is white.

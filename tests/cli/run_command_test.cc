@@ -294,6 +294,19 @@ TEST_F(RunCommandTest, BladesCsvHasFlapAndWrappedAzimuthPerBlade) {
   }
 }
 
+// output.spanwise_every_deg (docs/case-files.md): spanwise rows at their own cadence, here every
+// step, while the wake snapshots keep output.every_deg.
+TEST_F(RunCommandTest, SpanwiseCadenceIsIndependentOfTheWakeSnapshots) {
+  RunTiny(Out(), {"--set", "output.spanwise_every_deg=20"});
+  const CsvTable s = ReadCsv(Out() / "spanwise.csv");
+  EXPECT_EQ(s.num_rows(), static_cast<std::size_t>((kSteps + 1) * kBlades * kPanels));
+  std::size_t wake_files = 0;
+  for (const auto& entry : fs::directory_iterator(Out() / "wake")) {
+    wake_files += entry.path().extension() == ".vtp";
+  }
+  EXPECT_EQ(wake_files, static_cast<std::size_t>(kSteps / kSnapshotEvery + 1));
+}
+
 TEST_F(RunCommandTest, SpanwiseCsvIsLongFormatWithPanelsTimesBladesRowsPerSnapshot) {
   RunTiny(Out());
   const CsvTable s = ReadCsv(Out() / "spanwise.csv");

@@ -289,5 +289,33 @@ TEST(WakeScene, SnapshotFramingIncludesTheGround) {
   EXPECT_DOUBLE_EQ(WakeSceneCamera(ViewPreset::kIso, centre, 1.0, std::nullopt).half_height_m, 1.6);
 }
 
+// FitWakeExtent: a wake inside the default framing keeps the extent; a hover wake reaching 4
+// extents below the hub is framed whole (every point within 90 % of the image, to the
+// iteration's 1e-3), and one reaching 20 extents stops at the 3-extent cap.
+TEST(WakeScene, FittedExtentHoldsTheWholeWakeUpToTheCap) {
+  const Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  auto column = [](double depth) {
+    WakeScene scene;
+    WakeFilamentPoints f;
+    for (int i = 0; i <= 20; ++i) f.points_m.push_back({0.5, 0.0, -depth * i / 20.0});
+    scene.filaments.push_back(f);
+    return scene;
+  };
+  const WakeScene inside = column(1.5);
+  EXPECT_DOUBLE_EQ(FitWakeExtent(ViewPreset::kSide, centre, 1.0, std::nullopt, {&inside, 1}, 400, 300),
+                   1.0);
+  const WakeScene deep = column(4.0);
+  const double e = FitWakeExtent(ViewPreset::kSide, centre, 1.0, std::nullopt, {&deep, 1}, 400, 300);
+  EXPECT_GT(e, 1.0);
+  const Camera camera = WakeSceneCamera(ViewPreset::kSide, centre, e, std::nullopt);
+  for (const Eigen::Vector3d& p : deep.filaments[0].points_m) {
+    const double y = camera.Project(p, 400, 300).y();
+    EXPECT_LE(std::abs(y - 150.0), 0.45 * 300.0 * (1.0 + 2e-3)) << p.z();
+  }
+  const WakeScene very_deep = column(20.0);
+  EXPECT_DOUBLE_EQ(
+      FitWakeExtent(ViewPreset::kSide, centre, 1.0, std::nullopt, {&very_deep, 1}, 400, 300), 3.0);
+}
+
 }  // namespace
 }  // namespace rotorwake::render

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,7 @@ struct WakeScene {
   std::optional<double> scalar_max;
   std::optional<double> time_s;  // stamped bottom left with `rev`
   std::optional<double> rev;
+  std::optional<double> bank_deg;  // body roll φ, stamped after the time when the case banks
   std::optional<GroundPlane> ground;  // absent: out of ground effect, nothing drawn
 };
 
@@ -82,6 +84,14 @@ std::pair<double, double> ScalarRange(const WakeScene& scene);
 // extents below the centre). The top view and scenes without ground keep WakeSnapshotCamera.
 Camera WakeSceneCamera(ViewPreset view, const Eigen::Vector3d& centre_m, double extent_m,
                        const std::optional<GroundPlane>& ground, const WorldAxes& axes = {});
+
+// The smallest extent ≥ `extent_m` whose WakeSceneCamera frame holds every filament point of
+// `scenes` within 90 % of a width_px × height_px image, capped at max_factor · extent_m: a long
+// hover or forward-flight wake is shown whole, at one scale for every frame of `scenes`.
+double FitWakeExtent(ViewPreset view, const Eigen::Vector3d& centre_m, double extent_m,
+                     const std::optional<GroundPlane>& ground, std::span<const WakeScene> scenes,
+                     int width_px, int height_px, const WorldAxes& axes = {},
+                     double max_factor = 3.0);
 
 // The ground plane drawn by DrawWakeScene: a square centred below the camera's target, its half
 // side the camera's half width (the larger of its half width and half height), so it is fixed

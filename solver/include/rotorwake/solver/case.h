@@ -149,6 +149,10 @@ struct CoreCase {
   CoreModel model = CoreModel::kVatistas2;
   double initial_radius_chords = 0.05;  // r_c0 / c
   double a1 = 2.0e-4;                   // Squire's parameter, seed eq. 2.79
+  // Desingularisation of a blade's Weissinger-L lattice in its own influence matrix, / c: a
+  // numerical cut-off, not the tip vortex's viscous core (seed §2.5.2). Unset: r_c0, which
+  // spikes the tip panel's Γ when r_c0 is wider than the tip panels (docs/rotor-coupling.md).
+  std::optional<double> lattice_radius_chords;
 };
 
 struct NumericsCase {
@@ -201,7 +205,10 @@ struct ProbeCase {
 };
 
 struct OutputCase {
-  double every_deg = 90.0;  // wake snapshots and spanwise loads cadence; a multiple of Δψ
+  double every_deg = 90.0;  // wake snapshots cadence; a multiple of Δψ
+  // spanwise.csv cadence (a multiple of Δψ; the loader sets it to every_deg when absent): every
+  // step gives the C_l M² disk map its full azimuthal resolution without a wake file per step.
+  double spanwise_every_deg = 90.0;
   bool bvi = false;
   // BVI detection and wave tracing (seed §2.7): the largest vertical miss distance that counts as
   // an interaction, and the observer plane's depth below the tip-path plane.
