@@ -344,6 +344,51 @@ cases:
       - {id: power, what: history, select: history_power, seed_figure: "4.22",
          caption: "Power coefficients through the PSP reversal."}
 
+  - name: free-roll
+    case: free-roll.yaml
+    title: Free-flight roll to starboard over 0.5 s
+    seed: "§4.3.1, figs 4.24–4.28"
+    description: >-
+      Bank angle and roll rate from a table (gallery/tables/free_roll.csv, a stand-in for the
+      seed's GENHEL histories): a 0.5 s roll into a 15° banked turn at μ = 0.093 with a 60 °/s
+      peak rate, an overshoot to 21° and the pilot's correction from the end of the 11th
+      revolution, which bundles the tip vortices on the advancing side.
+    quick: ["numerics.dpsi_deg=10", "numerics.dzeta_deg=10", "output.spanwise_every_deg=10"]
+    full: ["numerics.dpsi_deg=2.5", "numerics.dzeta_deg=5", "output.spanwise_every_deg=2.5"]
+    figures:
+      - {id: attitude, what: history, select: history_attitude, seed_figure: "4.24 (f)",
+         caption: "Bank angle from the table: the roll, the overshoot and the correction."}
+      - {id: wake-top-before, what: wake, view: top, rev: 0, seed_figure: "4.25 (a)",
+         caption: "Top view of the wake before the roll."}
+      - {id: wake-top-3rev, what: wake, view: top, rev: 3, seed_figure: "4.25 (c)",
+         caption: "Top view after 3 revolutions."}
+      - {id: wake-rear-correction, what: wake, view: rear, rev: 12, seed_figure: "4.26 (e)",
+         caption: "Rear view during the pilot's correction of the overshoot."}
+      - {id: lift-correction, what: lift, rev: 12, seed_figure: "4.27 (e)",
+         caption: "C_l M² over the disk in the revolution of the correction."}
+      - {id: thrust, what: history, select: history_thrust, seed_figure: "4.28 (a)",
+         caption: "Thrust coefficient through the roll."}
+      - {id: power, what: history, select: history_power, seed_figure: "4.28 (b)",
+         caption: "Power coefficients through the roll."}
+      - {id: blade-flapping, what: history, select: history_blade_flapping, seed_figure: "4.58",
+         caption: "Each blade's flapping angle through the roll."}
+
+  - name: free-roll-port
+    case: free-roll.yaml
+    title: Free-flight roll to port over 0.5 s
+    seed: "§4.3.1, figs 4.41–4.45"
+    description: The mirror roll to port (the table's port columns).
+    set: ["maneuver[0].table.column=phi_port_deg", "maneuver[1].table.column=p_port_deg_s"]
+    quick: ["numerics.dpsi_deg=10", "numerics.dzeta_deg=10", "output.spanwise_every_deg=10"]
+    full: ["numerics.dpsi_deg=2.5", "numerics.dzeta_deg=5", "output.spanwise_every_deg=2.5"]
+    figures:
+      - {id: wake-rear-correction, what: wake, view: rear, rev: 12, seed_figure: "4.43 (e)",
+         caption: "Rear view during the correction of the overshoot to port."}
+      - {id: lift-correction, what: lift, rev: 12, seed_figure: "4.44 (e)",
+         caption: "C_l M² over the disk in the revolution of the correction."}
+      - {id: power, what: history, select: history_power, seed_figure: "4.45 (b)",
+         caption: "Power coefficients through the port roll (compare the starboard roll)."}
+
   - name: quickstop
     case: quickstop.yaml
     title: Quickstop from a flight-dynamics table
