@@ -207,8 +207,8 @@ cases:
       From hover the collective is raised and lowered again in a 2° half-doublet over five
       revolutions while the helicopter's vertical motion is integrated (seed eqs. 4.2–4.3,
       fuselage vertical drag 30 ft²).
-    set: ["output.frames=[{what: wake, view: side, every_deg: 90}]"]
-    quick: ["numerics.dpsi_deg=10", "numerics.dzeta_deg=10", "output.frames[0].every_deg=180"]
+    set: ["output.frames=[{what: wake, view: side, every_deg: 90}, {what: lift, every_deg: 360}]"]
+    quick: ["numerics.dpsi_deg=10", "numerics.dzeta_deg=10", "output.frames[0].every_deg=360"]
     full: ["numerics.dpsi_deg=2.5", "numerics.dzeta_deg=5"]
     figures:
       - {id: controls, what: history, select: history_controls, seed_figure: "4.2 (a)",
@@ -226,16 +226,19 @@ cases:
       - {id: wake-after, what: wake, view: side, rev: 12.5, seed_figure: "4.3 (d)",
          caption: "7.5 revolutions after the maneuver."}
     animations:
-      - {id: wake-animation, file: figures/wake_side.mp4, seed_figure: "4.3",
-         caption: "Side view of the wake through the popup (a frame every 90° of azimuth; 180° in --quick)."}
+      - {id: wake-animation, file: figures/wake_side.mp4,
+         caption: "Side view of the wake through the maneuver (a frame every 90° of azimuth; one per revolution in --quick)."}
+      - {id: lift-animation, file: figures/lift_iso.mp4,
+         caption: "C_l M² over the disk through the maneuver, one frame per revolution."}
 
   - name: popdown
     case: popup.yaml
     title: Popdown
     seed: "§4.2.1, figs 4.4–4.5"
     description: The same maneuver with the collective lowered first (a −2° half-doublet).
-    set: ["maneuver[0].half_doublet.amplitude=-2"]
-    quick: ["numerics.dpsi_deg=10", "numerics.dzeta_deg=10"]
+    set: ["output.frames=[{what: wake, view: side, every_deg: 90}, {what: lift, every_deg: 360}]",
+          "maneuver[0].half_doublet.amplitude=-2"]
+    quick: ["numerics.dpsi_deg=10", "numerics.dzeta_deg=10", "output.frames[0].every_deg=360"]
     full: ["numerics.dpsi_deg=2.5", "numerics.dzeta_deg=5"]
     figures:
       - {id: height, what: history, select: history_height, seed_figure: "4.4 (b)",
@@ -246,6 +249,11 @@ cases:
          caption: "Side view of the wake at the minimum collective."}
       - {id: wake-after, what: wake, view: side, rev: 12.5, seed_figure: "4.5 (d)",
          caption: "7.5 revolutions after the maneuver."}
+    animations:
+      - {id: wake-animation, file: figures/wake_side.mp4,
+         caption: "Side view of the wake through the maneuver (a frame every 90° of azimuth; one per revolution in --quick)."}
+      - {id: lift-animation, file: figures/lift_iso.mp4,
+         caption: "C_l M² over the disk through the maneuver, one frame per revolution."}
 
   - name: roll
     case: roll.yaml
@@ -256,7 +264,7 @@ cases:
       (the one-degree-of-freedom roll of seed eqs. 4.4–4.7) while the collective is re-trimmed
       every quarter revolution to T = W / cos φ.
     set: ["output.frames=[{what: wake, view: rear, every_deg: 90}, {what: lift, every_deg: 360}]"]
-    quick: ["numerics.dpsi_deg=10", "numerics.dzeta_deg=10", "output.frames[0].every_deg=180",
+    quick: ["numerics.dpsi_deg=10", "numerics.dzeta_deg=10", "output.frames[0].every_deg=360",
             "output.spanwise_every_deg=10"]
     full: ["numerics.dpsi_deg=2.5", "numerics.dzeta_deg=5", "output.spanwise_every_deg=2.5"]
     figures:
@@ -281,18 +289,20 @@ cases:
       - {id: blade-flapping, what: history, select: history_blade_flapping, seed_figure: "4.58",
          caption: "Each blade's flapping angle: the blades flap independently during the roll."}
     animations:
-      - {id: wake-animation, file: figures/wake_rear.mp4, seed_figure: "4.8",
-         caption: "Rear view of the wake through the roll (a frame every 90° of azimuth; 180° in --quick)."}
-      - {id: lift-animation, file: figures/lift_iso.mp4, seed_figure: "4.9",
-         caption: "C_l M² over the disk, one frame per revolution."}
+      - {id: wake-animation, file: figures/wake_rear.mp4,
+         caption: "Rear view of the wake through the maneuver (a frame every 90° of azimuth; one per revolution in --quick)."}
+      - {id: lift-animation, file: figures/lift_iso.mp4,
+         caption: "C_l M² over the disk through the maneuver, one frame per revolution."}
 
   - name: roll-port
     case: roll.yaml
     title: Idealised port roll to 60° bank
     seed: "§4.2.2, figs 4.10–4.11, 4.13, 4.14"
     description: The same roll to port.
-    set: ["maneuver[0].roll.sequence=port"]
-    quick: ["numerics.dpsi_deg=10", "numerics.dzeta_deg=10", "output.spanwise_every_deg=10"]
+    set: ["output.frames=[{what: wake, view: rear, every_deg: 90}, {what: lift, every_deg: 360}]",
+          "maneuver[0].roll.sequence=port"]
+    quick: ["numerics.dpsi_deg=10", "numerics.dzeta_deg=10", "output.frames[0].every_deg=360",
+            "output.spanwise_every_deg=10"]
     full: ["numerics.dpsi_deg=2.5", "numerics.dzeta_deg=5", "output.spanwise_every_deg=2.5"]
     figures:
       - {id: wake-mid, what: wake, view: rear, rev: 5, seed_figure: "4.10",
@@ -303,6 +313,11 @@ cases:
          caption: "BVI locations and acoustic lines halfway through the port roll."}
       - {id: power, what: history, select: history_power, seed_figure: "4.14",
          caption: "Power coefficients during the port roll (compare the starboard roll)."}
+    animations:
+      - {id: wake-animation, file: figures/wake_rear.mp4,
+         caption: "Rear view of the wake through the maneuver (a frame every 90° of azimuth; one per revolution in --quick)."}
+      - {id: lift-animation, file: figures/lift_iso.mp4,
+         caption: "C_l M² over the disk through the maneuver, one frame per revolution."}
 
   - name: roll-sps
     case: roll.yaml
@@ -311,8 +326,10 @@ cases:
     description: >-
       Three legs of ten revolutions: a roll to starboard, the reversal to port at twice the rate,
       and the return, then six revolutions to settle.
-    set: ["maneuver[0].roll.sequence=sps", "run.revolutions=36"]
-    quick: ["numerics.dpsi_deg=10", "numerics.dzeta_deg=10", "output.spanwise_every_deg=10"]
+    set: ["output.frames=[{what: wake, view: rear, every_deg: 90}, {what: lift, every_deg: 360}]",
+          "maneuver[0].roll.sequence=sps", "run.revolutions=36"]
+    quick: ["numerics.dpsi_deg=10", "numerics.dzeta_deg=10", "output.frames[0].every_deg=360",
+            "output.spanwise_every_deg=10"]
     full: ["numerics.dpsi_deg=2.5", "numerics.dzeta_deg=5", "output.spanwise_every_deg=2.5"]
     figures:
       - {id: attitude, what: history, select: history_attitude, seed_figure: "4.15",
@@ -325,14 +342,21 @@ cases:
          caption: "BVI locations and acoustic lines during the reversal."}
       - {id: power, what: history, select: history_power, seed_figure: "4.22",
          caption: "Power coefficients through the SPS reversal."}
+    animations:
+      - {id: wake-animation, file: figures/wake_rear.mp4,
+         caption: "Rear view of the wake through the maneuver (a frame every 90° of azimuth; one per revolution in --quick)."}
+      - {id: lift-animation, file: figures/lift_iso.mp4,
+         caption: "C_l M² over the disk through the maneuver, one frame per revolution."}
 
   - name: roll-psp
     case: roll.yaml
     title: Roll reversal port–starboard–port
     seed: "§4.2.3, figs 4.19–4.22"
     description: The mirror sequence, starting to port.
-    set: ["maneuver[0].roll.sequence=psp", "run.revolutions=36"]
-    quick: ["numerics.dpsi_deg=10", "numerics.dzeta_deg=10", "output.spanwise_every_deg=10"]
+    set: ["output.frames=[{what: wake, view: rear, every_deg: 90}, {what: lift, every_deg: 360}]",
+          "maneuver[0].roll.sequence=psp", "run.revolutions=36"]
+    quick: ["numerics.dpsi_deg=10", "numerics.dzeta_deg=10", "output.frames[0].every_deg=360",
+            "output.spanwise_every_deg=10"]
     full: ["numerics.dpsi_deg=2.5", "numerics.dzeta_deg=5", "output.spanwise_every_deg=2.5"]
     figures:
       - {id: wake-reversal, what: wake, view: rear, rev: 15, seed_figure: "4.19 (c)",
@@ -343,6 +367,11 @@ cases:
          caption: "BVI locations and acoustic lines during the reversal."}
       - {id: power, what: history, select: history_power, seed_figure: "4.22",
          caption: "Power coefficients through the PSP reversal."}
+    animations:
+      - {id: wake-animation, file: figures/wake_rear.mp4,
+         caption: "Rear view of the wake through the maneuver (a frame every 90° of azimuth; one per revolution in --quick)."}
+      - {id: lift-animation, file: figures/lift_iso.mp4,
+         caption: "C_l M² over the disk through the maneuver, one frame per revolution."}
 
   - name: free-roll
     case: free-roll.yaml
@@ -353,7 +382,9 @@ cases:
       seed's GENHEL histories): a 0.5 s roll into a 15° banked turn at μ = 0.093 with a 60 °/s
       peak rate, an overshoot to 21° and the pilot's correction from the end of the 11th
       revolution, which bundles the tip vortices on the advancing side.
-    quick: ["numerics.dpsi_deg=10", "numerics.dzeta_deg=10", "output.spanwise_every_deg=10"]
+    set: ["output.frames=[{what: wake, view: rear, every_deg: 90}, {what: lift, every_deg: 360}]"]
+    quick: ["numerics.dpsi_deg=10", "numerics.dzeta_deg=10", "output.frames[0].every_deg=360",
+            "output.spanwise_every_deg=10"]
     full: ["numerics.dpsi_deg=2.5", "numerics.dzeta_deg=5", "output.spanwise_every_deg=2.5"]
     figures:
       - {id: attitude, what: history, select: history_attitude, seed_figure: "4.24 (f)",
@@ -372,14 +403,21 @@ cases:
          caption: "Power coefficients through the roll."}
       - {id: blade-flapping, what: history, select: history_blade_flapping, seed_figure: "4.58",
          caption: "Each blade's flapping angle through the roll."}
+    animations:
+      - {id: wake-animation, file: figures/wake_rear.mp4,
+         caption: "Rear view of the wake through the maneuver (a frame every 90° of azimuth; one per revolution in --quick)."}
+      - {id: lift-animation, file: figures/lift_iso.mp4,
+         caption: "C_l M² over the disk through the maneuver, one frame per revolution."}
 
   - name: free-roll-port
     case: free-roll.yaml
     title: Free-flight roll to port over 0.5 s
     seed: "§4.3.1, figs 4.41–4.45"
     description: The mirror roll to port (the table's port columns).
-    set: ["maneuver[0].table.column=phi_port_deg", "maneuver[1].table.column=p_port_deg_s"]
-    quick: ["numerics.dpsi_deg=10", "numerics.dzeta_deg=10", "output.spanwise_every_deg=10"]
+    set: ["output.frames=[{what: wake, view: rear, every_deg: 90}, {what: lift, every_deg: 360}]",
+          "maneuver[0].table.column=phi_port_deg", "maneuver[1].table.column=p_port_deg_s"]
+    quick: ["numerics.dpsi_deg=10", "numerics.dzeta_deg=10", "output.frames[0].every_deg=360",
+            "output.spanwise_every_deg=10"]
     full: ["numerics.dpsi_deg=2.5", "numerics.dzeta_deg=5", "output.spanwise_every_deg=2.5"]
     figures:
       - {id: wake-rear-correction, what: wake, view: rear, rev: 12, seed_figure: "4.43 (e)",
@@ -388,6 +426,11 @@ cases:
          caption: "C_l M² over the disk in the revolution of the correction."}
       - {id: power, what: history, select: history_power, seed_figure: "4.45 (b)",
          caption: "Power coefficients through the port roll (compare the starboard roll)."}
+    animations:
+      - {id: wake-animation, file: figures/wake_rear.mp4,
+         caption: "Rear view of the wake through the maneuver (a frame every 90° of azimuth; one per revolution in --quick)."}
+      - {id: lift-animation, file: figures/lift_iso.mp4,
+         caption: "C_l M² over the disk through the maneuver, one frame per revolution."}
 
   - name: quickstop
     case: quickstop.yaml
@@ -398,7 +441,7 @@ cases:
       (gallery/tables/quickstop.csv, a point-mass stand-in for the seed's GENHEL histories); the
       collective is re-trimmed to vertical balance. The rotor pitches up, decelerates into its own
       wake and the bundled tip vortices move downstream.
-    set: ["output.frames=[{what: wake, view: side, every_deg: 180}]"]
+    set: ["output.frames=[{what: wake, view: side, every_deg: 90}, {what: lift, every_deg: 360}]"]
     quick: ["numerics.dpsi_deg=10", "numerics.dzeta_deg=10", "output.frames[0].every_deg=360",
             "output.spanwise_every_deg=10"]
     full: ["numerics.dpsi_deg=2.5", "numerics.dzeta_deg=5", "output.spanwise_every_deg=2.5"]
@@ -416,5 +459,8 @@ cases:
       - {id: lift, what: lift, rev: 13, seed_figure: "4.71 (c)",
          caption: "C_l M² over the disk at the largest pitch-up."}
     animations:
-      - {id: wake-animation, file: figures/wake_side.mp4, seed_figure: "4.70",
-         caption: "Side view of the wake through the quickstop (a frame every half revolution; one per revolution in --quick)."}
+      - {id: wake-animation, file: figures/wake_side.mp4,
+         caption: "Side view of the wake through the maneuver (a frame every 90° of azimuth; one per revolution in --quick)."}
+      - {id: lift-animation, file: figures/lift_iso.mp4,
+         caption: "C_l M² over the disk through the maneuver, one frame per revolution."}
+
