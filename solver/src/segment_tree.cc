@@ -9,11 +9,19 @@
 // D_jl = Γ l_j m_l, Q_jlm = Γ l_j (m_l m_m + l_l l_m / 12), and at third order
 // O_jlmn = Σ Γ ∫ dl_j s_l s_m s_n = Γ l_j (m_l m_m m_n + (l_l l_m m_n + l_l m_m l_n + m_l l_m
 // l_n)/12) with the term −(1/6) ε_ijk O_jlmn ∂_l∂_m∂_n G_k.
+// Cores: the Scully segment formula (seed eq. 2.75, σ = r_c²) is exactly the Rosenhead–Moore
+// integral with G(r) = r/(|r|² + r_c²)^(3/2), whose derivatives are those of r/|r|³ with |r|²
+// → |r|² + r_c² in the powers of 1/|r| only; so its far field is the same expansion with that
+// replacement (δ² = the cell's mean r_c²). The other cores depend on the distance to each
+// segment's line, not to a point: their cells are far only ≥ κ core radii clear of the targets
+// (SegmentTreeOptions::core_clearance; Vatistas: 1 − K ≈ (r_c/h)⁴/2 ≤ 8e-4 at h = 5 r_c, which
+// kept the RMS error ≤ 4e-5 on the wakes of docs/PERFORMANCE.md "Tree code").
 #include "rotorwake/solver/segment_tree.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <initializer_list>
 #include <vector>
 
 #include "segment_block.h"
@@ -41,15 +49,23 @@ constexpr int Sym3(int l, int m, int n) {
 
 // Moments of one cell about its centre (see the file comment), plus the contractions the
 // evaluation needs: w_i = ε_ijk D_jk, T_j = Q_jll, U_jk = O_jkll and u_i = ε_ijk U_jk.
+// Constructed uninitialised (a 10⁶-segment tree holds 80 MB of them: zeroing them in one thread
+// before the parallel upward pass cost more than the pass); Clear() before use.
 struct Moments {
-  std::array<double, 3> m{};
-  std::array<double, 9> d{};   // d[3 j + l]
-  std::array<double, 18> q{};  // q[6 j + Sym(l, m)]
-  std::array<double, 30> o{};  // o[10 j + Sym3(l, m, n)]
-  std::array<double, 3> w{};
-  std::array<double, 3> t{};
-  std::array<double, 9> u3{};  // U_jk, u3[3 j + k]
-  std::array<double, 3> u{};
+  std::array<double, 3> m;
+  std::array<double, 9> d;   // d[3 j + l]
+  std::array<double, 18> q;  // q[6 j + Sym(l, m)]
+  std::array<double, 30> o;  // o[10 j + Sym3(l, m, n)]
+  std::array<double, 3> w;
+  std::array<double, 3> t;
+  std::array<double, 9> u3;  // U_jk, u3[3 j + k]
+  std::array<double, 3> u;
+
+  Moments() {}  // NOLINT: deliberately leaves the members uninitialised
+  void Clear() {
+    for (auto* a : {m.data(), w.data(), t.data(), u.data()}) std::fill(a, a + 3, 0.0);
+    d.fill(0.0), q.fill(0.0), o.fill(0.0), u3.fill(0.0);
+  }
 
   void AddSegment(double gamma, const double mid[3], const double l[3]) {
     for (int j = 0; j < 3; ++j) {
@@ -114,32 +130,86 @@ struct Node {
   int left = -1, right = -1;       // children (both or neither)
   double c[3] = {0, 0, 0};         // centre
   double radius = 0;               // every item (segment endpoint / target) within this of c
+  double core = 0;                 // largest core radius of the cell's segments (sources only)
+  double soft2 = 0;        // δ² of the far field's kernel r/(r² + δ²)^(3/2) (Scully only)
+  double soft_weight = 0;  // Σ |Γ| |l| behind soft2
   bool leaf() const { return left < 0; }
 };
+
+// Subtrees above this many items are built as OpenMP tasks (the build is O(N log N) and at 10⁶
+// segments a serial one was a quarter of the tree's CPU time, docs/PERFORMANCE.md).
+constexpr std::size_t kTaskItems = 16384;
 
 // k-d tree on the keys (x, y, z)[perm[k]]: median split along the longest extent of the keys'
 // box until a node holds ≤ leaf items. Nodes are numbered in depth-first pre-order (a child
 // after its parent), and a left-to-right walk visits the leaves in increasing `begin`.
 // nth_element with the index as tie-break: deterministic for given input. Depth ≈ log2(n/leaf).
+// Large subtrees are built by tasks into their own node lists, spliced in pre-order afterwards,
+// so the tree (numbering included) is the same for any thread count.
 class KdBuilder {
  public:
   KdBuilder(const std::vector<double>& x, const std::vector<double>& y,
             const std::vector<double>& z, std::size_t leaf, std::vector<std::size_t>* perm,
             std::vector<Node>* nodes)
-      : keys_{&x, &y, &z}, leaf_(std::max<std::size_t>(leaf, 1)), perm_(*perm), nodes_(*nodes) {
+      : keys_{&x, &y, &z}, leaf_(std::max<std::size_t>(leaf, 1)), perm_(*perm) {
     const std::size_t n = x.size();
     perm_.resize(n);
     for (std::size_t k = 0; k < n; ++k) perm_[k] = k;
-    nodes_.clear();
-    nodes_.reserve(4 * (n / leaf_ + 1));
-    if (n > 0) Build(0, n);
+    nodes->clear();
+    if (n == 0) return;
+#pragma omp parallel if (n > kTaskItems)
+#pragma omp single
+    *nodes = BuildSubtree(0, n);
   }
 
  private:
-  int Build(std::size_t begin, std::size_t end) {
-    const int id = static_cast<int>(nodes_.size());
-    nodes_.push_back(Node{begin, end});
-    if (end - begin <= leaf_) return id;
+  // The subtree over [begin, end), numbered from 0.
+  std::vector<Node> BuildSubtree(std::size_t begin, std::size_t end) {
+    std::vector<Node> out;
+    if (end - begin <= kTaskItems) {
+      out.reserve(4 * ((end - begin) / leaf_ + 1));
+      Build(begin, end, &out);
+      return out;
+    }
+    std::size_t mid = 0;
+    out.push_back(Node{begin, end});
+    if (!Split(begin, end, &mid)) return out;
+    std::vector<Node> left, right;
+#pragma omp task default(shared)
+    left = BuildSubtree(begin, mid);
+    right = BuildSubtree(mid, end);
+#pragma omp taskwait
+    out.reserve(1 + left.size() + right.size());
+    Append(left, 1, &out);
+    Append(right, static_cast<int>(1 + left.size()), &out);
+    out[0].left = 1;
+    out[0].right = static_cast<int>(1 + left.size());
+    return out;
+  }
+
+  static void Append(const std::vector<Node>& sub, int offset, std::vector<Node>* out) {
+    for (Node n : sub) {
+      if (!n.leaf()) n.left += offset, n.right += offset;
+      out->push_back(n);
+    }
+  }
+
+  // Serial build of [begin, end) into `out` (ids relative to out's start).
+  int Build(std::size_t begin, std::size_t end, std::vector<Node>* out) {
+    const int id = static_cast<int>(out->size());
+    out->push_back(Node{begin, end});
+    std::size_t mid = 0;
+    if (!Split(begin, end, &mid)) return id;
+    const int left = Build(begin, mid, out);
+    const int right = Build(mid, end, out);
+    (*out)[id].left = left;
+    (*out)[id].right = right;
+    return id;
+  }
+
+  // Median split of [begin, end) along the keys' longest extent; false for a leaf.
+  bool Split(std::size_t begin, std::size_t end, std::size_t* mid) {
+    if (end - begin <= leaf_) return false;
     double lo[3], hi[3];
     for (int a = 0; a < 3; ++a) lo[a] = hi[a] = (*keys_[a])[perm_[begin]];
     for (std::size_t k = begin; k < end; ++k) {
@@ -153,42 +223,48 @@ class KdBuilder {
     for (int a = 1; a < 3; ++a) {
       if (hi[a] - lo[a] > hi[axis] - lo[axis]) axis = a;
     }
-    if (!(hi[axis] > lo[axis])) return id;  // all keys coincide: one leaf
+    if (!(hi[axis] > lo[axis])) return false;  // all keys coincide: one leaf
     const std::vector<double>& key = *keys_[axis];
-    const std::size_t mid = begin + (end - begin) / 2;
+    *mid = begin + (end - begin) / 2;
     std::nth_element(perm_.begin() + static_cast<std::ptrdiff_t>(begin),
-                     perm_.begin() + static_cast<std::ptrdiff_t>(mid),
+                     perm_.begin() + static_cast<std::ptrdiff_t>(*mid),
                      perm_.begin() + static_cast<std::ptrdiff_t>(end),
                      [&key](std::size_t a, std::size_t b) {
                        return key[a] < key[b] || (key[a] == key[b] && a < b);
                      });
-    const int left = Build(begin, mid);
-    const int right = Build(mid, end);
-    nodes_[id].left = left;
-    nodes_[id].right = right;
-    return id;
+    return true;
   }
 
   const std::vector<double>* keys_[3];
   std::size_t leaf_;
   std::vector<std::size_t>& perm_;
-  std::vector<Node>& nodes_;
 };
 
-// Centre of the box of points [begin, end) of (x, y, z) and the largest distance from it.
-void BoundingSphere(const double* x, const double* y, const double* z, std::size_t begin,
-                    std::size_t end, Node* node) {
-  double lo[3] = {x[begin], y[begin], z[begin]}, hi[3] = {x[begin], y[begin], z[begin]};
-  for (std::size_t k = begin; k < end; ++k) {
-    lo[0] = std::min(lo[0], x[k]), hi[0] = std::max(hi[0], x[k]);
-    lo[1] = std::min(lo[1], y[k]), hi[1] = std::max(hi[1], y[k]);
-    lo[2] = std::min(lo[2], z[k]), hi[2] = std::max(hi[2], z[k]);
+// Coordinates of one point per item (a target, or one end of every segment).
+struct Points {
+  const double *x, *y, *z;
+};
+
+// Centre of the box of the items [begin, end) of every set in `sets` and the largest distance
+// from it (a segment's sphere must hold both of its ends).
+void BoundingSphere(std::initializer_list<Points> sets, std::size_t begin, std::size_t end,
+                    Node* node) {
+  const Points& p0 = *sets.begin();
+  double lo[3] = {p0.x[begin], p0.y[begin], p0.z[begin]}, hi[3] = {lo[0], lo[1], lo[2]};
+  for (const Points& p : sets) {
+    for (std::size_t k = begin; k < end; ++k) {
+      lo[0] = std::min(lo[0], p.x[k]), hi[0] = std::max(hi[0], p.x[k]);
+      lo[1] = std::min(lo[1], p.y[k]), hi[1] = std::max(hi[1], p.y[k]);
+      lo[2] = std::min(lo[2], p.z[k]), hi[2] = std::max(hi[2], p.z[k]);
+    }
   }
   for (int a = 0; a < 3; ++a) node->c[a] = 0.5 * (lo[a] + hi[a]);
   double r2 = 0;
-  for (std::size_t k = begin; k < end; ++k) {
-    const double dx = x[k] - node->c[0], dy = y[k] - node->c[1], dz = z[k] - node->c[2];
-    r2 = std::max(r2, dx * dx + dy * dy + dz * dz);
+  for (const Points& p : sets) {
+    for (std::size_t k = begin; k < end; ++k) {
+      const double dx = p.x[k] - node->c[0], dy = p.y[k] - node->c[1], dz = p.z[k] - node->c[2];
+      r2 = std::max(r2, dx * dx + dy * dy + dz * dz);
+    }
   }
   node->radius = std::sqrt(r2);
 }
@@ -240,7 +316,7 @@ ROTORWAKE_KERNEL_CLONES void AddFarField(const std::vector<Node>& nodes,
   for (const int id : cells) {
     const Node& n = nodes[id];
     const Moments& mo = moments[id];
-    const double cx = n.c[0], cy = n.c[1], cz = n.c[2];
+    const double cx = n.c[0], cy = n.c[1], cz = n.c[2], soft2 = n.soft2;
     const double mx = mo.m[0], my = mo.m[1], mz = mo.m[2];
     const double* d = mo.d.data();
     const double* q = mo.q.data();
@@ -252,7 +328,8 @@ ROTORWAKE_KERNEL_CLONES void AddFarField(const std::vector<Node>& nodes,
 #pragma omp simd
     for (std::size_t i = 0; i < nt; ++i) {
       const double rx = tx[i] - cx, ry = ty[i] - cy, rz = tz[i] - cz;
-      const double r2 = rx * rx + ry * ry + rz * rz;
+      // ρ² = r² + δ²: the powers of 1/ρ below are those of the (regularised) kernel's derivatives.
+      const double r2 = rx * rx + ry * ry + rz * rz + soft2;
       const double ir2 = 1.0 / r2;
       const double ir3 = ir2 / std::sqrt(r2);
       // order 0
@@ -338,13 +415,81 @@ struct SegmentTree::Impl {
   void Evaluate(const PointArrays& targets, VelocityArrays* out, SegmentTreeStats* stats) const;
 };
 
+namespace {
+
+// Bounding spheres, core radii and moments of every cell, children before parents (OpenMP tasks
+// over the large subtrees; each node depends only on its own subtree, so the bits do not depend
+// on the thread count).
+struct UpwardPass {
+  const SegmentArrays& sorted;  // the segments in tree order
+  bool soften;  // Scully: far field with the Rosenhead–Moore kernel (segment_tree.h)
+  std::vector<Node>& nodes;
+  std::vector<Moments>& moments;
+
+  void Run(int id) {
+    Node& node = nodes[id];
+    if (!node.leaf()) {
+      if (node.end - node.begin > kTaskItems) {
+#pragma omp task default(shared)
+        Run(node.left);
+        Run(node.right);
+#pragma omp taskwait
+      } else {
+        Run(node.left);
+        Run(node.right);
+      }
+    }
+    Finish(node, moments[id]);
+  }
+
+  void Finish(Node& node, Moments& mo) const {
+    mo.Clear();
+    BoundingSphere({{sorted.ax.data(), sorted.ay.data(), sorted.az.data()},
+                    {sorted.bx.data(), sorted.by.data(), sorted.bz.data()}},
+                   node.begin, node.end, &node);
+    double weighted_soft2 = 0;
+    if (node.leaf()) {
+      for (std::size_t k = node.begin; k < node.end; ++k) {
+        const double rc = sorted.core_radius_m[k];
+        const double l[3] = {sorted.bx[k] - sorted.ax[k], sorted.by[k] - sorted.ay[k],
+                             sorted.bz[k] - sorted.az[k]};
+        const double mid[3] = {0.5 * (sorted.ax[k] + sorted.bx[k]) - node.c[0],
+                               0.5 * (sorted.ay[k] + sorted.by[k]) - node.c[1],
+                               0.5 * (sorted.az[k] + sorted.bz[k]) - node.c[2]};
+        mo.AddSegment(sorted.gamma_m2_s[k], mid, l);
+        node.core = std::max(node.core, rc);
+        const double w =
+            std::abs(sorted.gamma_m2_s[k]) * std::sqrt(l[0] * l[0] + l[1] * l[1] + l[2] * l[2]);
+        node.soft_weight += w;
+        weighted_soft2 += w * rc * rc;
+      }
+    } else {
+      for (const int child : {node.left, node.right}) {
+        const Node& c = nodes[child];
+        const double delta[3] = {c.c[0] - node.c[0], c.c[1] - node.c[1], c.c[2] - node.c[2]};
+        mo.AddShifted(moments[child], delta);
+        node.core = std::max(node.core, c.core);
+        node.soft_weight += c.soft_weight;
+        weighted_soft2 += c.soft_weight * c.soft2;
+      }
+    }
+    mo.Finish();
+    // δ² = the |Γ| l-weighted mean r_c² of the cell (exact where the cell's cores are equal).
+    if (soften && node.soft_weight > 0) node.soft2 = weighted_soft2 / node.soft_weight;
+  }
+};
+
+}  // namespace
+
 SegmentTree::SegmentTree(const SegmentArrays& s, CoreModel model, const SegmentTreeOptions& options)
     : impl_(std::make_unique<Impl>()) {
   Impl& t = *impl_;
   t.model = model;
   t.options = options;
   const std::size_t n = s.size();
+  const bool parallel = n > kTaskItems;
   std::vector<double> mx(n), my(n), mz(n);
+#pragma omp parallel for if (parallel)
   for (std::size_t j = 0; j < n; ++j) {
     mx[j] = 0.5 * (s.ax[j] + s.bx[j]);
     my[j] = 0.5 * (s.ay[j] + s.by[j]);
@@ -353,43 +498,29 @@ SegmentTree::SegmentTree(const SegmentArrays& s, CoreModel model, const SegmentT
   std::vector<std::size_t> perm;
   KdBuilder(mx, my, mz, options.leaf_segments, &perm, &t.nodes);
   SegmentArrays sorted;
-  sorted.reserve(n);
+  for (auto* v : {&sorted.ax, &sorted.ay, &sorted.az, &sorted.bx, &sorted.by, &sorted.bz,
+                  &sorted.gamma_m2_s, &sorted.core_radius_m}) {
+    v->resize(n);
+  }
+#pragma omp parallel for if (parallel)
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t j = perm[k];
-    sorted.push_back({s.ax[j], s.ay[j], s.az[j]}, {s.bx[j], s.by[j], s.bz[j]}, s.gamma_m2_s[j],
-                     s.core_radius_m[j]);
+    sorted.ax[k] = s.ax[j];
+    sorted.ay[k] = s.ay[j];
+    sorted.az[k] = s.az[j];
+    sorted.bx[k] = s.bx[j];
+    sorted.by[k] = s.by[j];
+    sorted.bz[k] = s.bz[j];
+    sorted.gamma_m2_s[k] = s.gamma_m2_s[j];
+    sorted.core_radius_m[k] = s.core_radius_m[j];
   }
   t.segments = internal::PrepareSegments(sorted, model);
-  // Both endpoints of every segment, so that a cell's sphere holds its segments entirely.
-  std::vector<double> ex(2 * n), ey(2 * n), ez(2 * n);
-  for (std::size_t k = 0; k < n; ++k) {
-    ex[2 * k] = sorted.ax[k], ey[2 * k] = sorted.ay[k], ez[2 * k] = sorted.az[k];
-    ex[2 * k + 1] = sorted.bx[k], ey[2 * k + 1] = sorted.by[k], ez[2 * k + 1] = sorted.bz[k];
-  }
-  // Children are numbered after their parents: a reverse sweep finishes them first.
-  t.moments.assign(t.nodes.size(), Moments{});
-  for (std::size_t id = t.nodes.size(); id-- > 0;) {
-    Node& node = t.nodes[id];
-    BoundingSphere(ex.data(), ey.data(), ez.data(), 2 * node.begin, 2 * node.end, &node);
-    Moments& mo = t.moments[id];
-    if (node.leaf()) {
-      for (std::size_t k = node.begin; k < node.end; ++k) {
-        const double l[3] = {sorted.bx[k] - sorted.ax[k], sorted.by[k] - sorted.ay[k],
-                             sorted.bz[k] - sorted.az[k]};
-        const double mid[3] = {0.5 * (sorted.ax[k] + sorted.bx[k]) - node.c[0],
-                               0.5 * (sorted.ay[k] + sorted.by[k]) - node.c[1],
-                               0.5 * (sorted.az[k] + sorted.bz[k]) - node.c[2]};
-        mo.AddSegment(sorted.gamma_m2_s[k], mid, l);
-      }
-    } else {
-      for (const int child : {node.left, node.right}) {
-        const Node& c = t.nodes[child];
-        const double delta[3] = {c.c[0] - node.c[0], c.c[1] - node.c[1], c.c[2] - node.c[2]};
-        mo.AddShifted(t.moments[child], delta);
-      }
-    }
-    mo.Finish();
-  }
+  t.moments.resize(t.nodes.size());
+  if (t.nodes.empty()) return;
+  UpwardPass up{sorted, model == CoreModel::kScully, t.nodes, t.moments};
+#pragma omp parallel if (parallel)
+#pragma omp single
+  up.Run(0);
 }
 
 SegmentTree::~SegmentTree() = default;
@@ -425,10 +556,11 @@ void SegmentTree::Impl::Evaluate(const PointArrays& targets, VelocityArrays* out
   std::vector<Node> blocks;
   for (Node& n : tnodes) {
     if (!n.leaf()) continue;
-    BoundingSphere(sorted.x.data(), sorted.y.data(), sorted.z.data(), n.begin, n.end, &n);
+    BoundingSphere({{sorted.x.data(), sorted.y.data(), sorted.z.data()}}, n.begin, n.end, &n);
     blocks.push_back(n);
   }
   const double inv_theta = 1.0 / options.opening_angle;
+  const double clearance = options.core_clearance;  // κ (segment_tree.h)
   const int order = options.multipole_order;
   const std::size_t nblocks = blocks.size();
   double near_count = 0, far_count = 0;
@@ -453,7 +585,8 @@ void SegmentTree::Impl::Evaluate(const PointArrays& targets, VelocityArrays* out
         const Node& c = nodes[id];
         const double dx = c.c[0] - blk.c[0], dy = c.c[1] - blk.c[1], dz = c.c[2] - blk.c[2];
         const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
-        if (dist > c.radius * inv_theta + blk.radius) {
+        if (dist > c.radius * inv_theta + blk.radius &&
+            dist - c.radius - blk.radius >= clearance * c.core) {
           far.push_back(id);  // every target of the block sees the cell within θ
         } else if (c.leaf()) {
           if (!near.empty() && near.back().second == c.begin) {

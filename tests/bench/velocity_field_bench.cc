@@ -1,7 +1,12 @@
 // Throughput of EvaluateInducedVelocity (velocity_field.h) on the 4-bladed helical wake of
 // tests/solver/helical_wake.h, N = 10³ … 10⁶ segments, targets = the wake's markers:
 // direct double (1, 2 threads), direct single, and the tree code with its speed-up and RMS
-// relative error against direct (both measured once, outside the timed loop). Counters:
+// relative error against direct (both measured once, outside the timed loop). The tree's
+// scaling is measured on three wakes (argument `wake`): 0 = helical_wake.h's, which refines the
+// trailed sheet and Δζ together (1 → 15 trailers per blade: its structure changes with N);
+// 1 = the 4 tip vortices of its 10³-segment form, each segment cut into N/10³ (a wake at finer
+// Δζ, r_c = 0.01 R fixed, so below N ≈ 2·10⁴ the segments become shorter than the core);
+// 2 = the same with r_c ∝ Δζ (every length of the problem scales with the segments). Counters:
 // interactions_per_s = N_src · N_tgt / wall time; per_cpu_s and speedup_cpu use the process's
 // CPU time instead (robust on a shared machine). Figures: docs/PERFORMANCE.md "Tree code".
 // Run: build-dir/tests/bench/velocity_field_bench --benchmark_counters_tabular=true
@@ -9,7 +14,10 @@
 #include <omp.h>
 #include <time.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <functional>
 #include <map>
 #include <utility>
@@ -22,22 +30,57 @@ namespace rotorwake::solver {
 namespace {
 
 using testing::MakeHelicalWake;
-using testing::RandomSubset;
 
 constexpr std::size_t kMaxDirectTargets = 2000;  // direct sweeps above 10⁴ use a subset
 
 struct Problem {
   SegmentArrays sources;
   PointArrays markers;
-  PointArrays subset;  // ≤ 2000 markers, for direct timings and errors at large N
+  PointArrays subset;  // ≤ 2000 markers, evenly strided, for direct timings and errors at large N
+  std::size_t stride = 1;  // subset[i] = markers[i · stride]
 };
 
-const Problem& GetProblem(std::size_t n) {
-  static std::map<std::size_t, Problem> cache;
-  auto [it, inserted] = cache.try_emplace(n);
+enum Wake { kSheetAndDzeta = 0, kFinerDzeta = 1, kFinerDzetaScaledCore = 2 };
+
+// The 10³-segment tip-vortex wake (1 trailer per blade, Δζ = 11.5°) with every segment cut into
+// n/10³ equal pieces: the same filaments at finer Δζ (the pieces' field sums to the segment's,
+// seed eq. 2.3 is additive along a line). Markers: the pieces' start points. scale_core: r_c
+// shrinks with the pieces (0.01 R at 10³).
+void MakeFinerTipWake(std::size_t n, bool scale_core, SegmentArrays* s, PointArrays* markers) {
+  SegmentArrays base;
+  PointArrays base_markers;
+  MakeHelicalWake(1000, &base, &base_markers);
+  const std::size_t k = std::max<std::size_t>(1, n / base.size());
+  s->clear();
+  markers->clear();
+  s->reserve(k * base.size());
+  for (std::size_t j = 0; j < base.size(); ++j) {
+    const Eigen::Vector3d a(base.ax[j], base.ay[j], base.az[j]);
+    const Eigen::Vector3d l = Eigen::Vector3d(base.bx[j], base.by[j], base.bz[j]) - a;
+    const double rc = base.core_radius_m[j] / (scale_core ? static_cast<double>(k) : 1.0);
+    for (std::size_t i = 0; i < k; ++i) {
+      const Eigen::Vector3d p = a + l * (static_cast<double>(i) / static_cast<double>(k));
+      s->push_back(p, a + l * (static_cast<double>(i + 1) / static_cast<double>(k)),
+                   base.gamma_m2_s[j], rc);
+      markers->push_back(p);
+    }
+  }
+}
+
+const Problem& GetProblem(std::size_t n, long wake = kSheetAndDzeta) {
+  static std::map<std::pair<std::size_t, long>, Problem> cache;
+  auto [it, inserted] = cache.try_emplace({n, wake});
   if (inserted) {
-    MakeHelicalWake(n, &it->second.sources, &it->second.markers);
-    it->second.subset = RandomSubset(it->second.markers, kMaxDirectTargets);
+    Problem& p = it->second;
+    if (wake == kSheetAndDzeta) {
+      MakeHelicalWake(n, &p.sources, &p.markers);
+    } else {
+      MakeFinerTipWake(n, wake == kFinerDzetaScaledCore, &p.sources, &p.markers);
+    }
+    p.stride = std::max<std::size_t>(1, p.markers.size() / kMaxDirectTargets);
+    for (std::size_t i = 0; i < p.markers.size(); i += p.stride) {
+      p.subset.push_back(p.markers.at(i));
+    }
   }
   return it->second;
 }
@@ -95,19 +138,22 @@ void BM_Direct(benchmark::State& state) {
   state.counters["targets"] = static_cast<double>(t.size());
 }
 
-// The tree code (build + evaluation) on all N markers, 2 threads. Reference: the direct double
-// sweep over all markers for N ≤ 10⁵ (timed once); for 10⁶ the error is taken on the 2000-target
-// subset and the direct time is the subset's time × N / 2000.
+// The tree code (build + evaluation) on all N markers of wake range(2), range(1) threads.
+// Reference: the direct double sweep over all markers for N ≤ 10⁵ (timed once); for 10⁶ the error
+// is taken on the 2000-target subset — of the tree evaluated for all markers, since a tree
+// evaluated for the subset alone forms sparser target blocks and errs less — and the direct time
+// is the subset's time × N / 2000.
 void BM_Tree(benchmark::State& state) {
-  const Problem& p = GetProblem(static_cast<std::size_t>(state.range(0)));
+  const Problem& p = GetProblem(static_cast<std::size_t>(state.range(0)), state.range(2));
   FieldOptions o;
   o.method = FieldMethod::kTree;
   const int saved = omp_get_max_threads();
   omp_set_num_threads(static_cast<int>(state.range(1)));
   // Google Benchmark may call this function more than once per argument set: the reference
   // (seconds of the direct sweep, tree error) is computed once per N and thread count.
-  static std::map<std::pair<long, long>, std::pair<Timing, double>> reference;
-  auto [ref_it, fresh] = reference.try_emplace({state.range(0), state.range(1)});
+  static std::map<std::array<long, 3>, std::pair<Timing, double>> reference;
+  auto [ref_it, fresh] =
+      reference.try_emplace(std::array<long, 3>{state.range(0), state.range(1), state.range(2)});
   if (fresh) {
     FieldOptions direct;
     direct.method = FieldMethod::kDirect;
@@ -116,8 +162,13 @@ void BM_Tree(benchmark::State& state) {
     VelocityArrays ref;
     const Timing d = Time([&] { ref = Run(p.sources, check, direct); });
     const double scale = static_cast<double>(p.markers.size()) / static_cast<double>(check.size());
+    const VelocityArrays all = Run(p.sources, p.markers, o);
+    VelocityArrays tree_at_check;
+    for (std::size_t i = 0; i < all.size(); i += full ? 1 : p.stride) {
+      tree_at_check.push_back(all.at(i));
+    }
     ref_it->second = {{d.wall_s * scale, d.cpu_s * scale},
-                      testing::RmsRelativeError(Run(p.sources, check, o), ref)};
+                      testing::RmsRelativeError(tree_at_check, ref)};
   }
   const Timing direct_time = ref_it->second.first;
   const double error = ref_it->second.second;
@@ -150,6 +201,9 @@ void BM_Tree(benchmark::State& state) {
   state.counters["rms_error"] = error;
   state.counters["near_per_target"] = stats.near_interactions / m;
   state.counters["far_per_target"] = stats.far_interactions / m;
+  // CPU seconds per target / log2 N: constant when the cost grows like N log N.
+  state.counters["cpu_us_per_target_log2n"] =
+      1e6 * tree_time.cpu_s / iterations / m / std::log2(static_cast<double>(p.sources.size()));
 }
 
 void DirectArgs(benchmark::internal::Benchmark* b) {
@@ -162,9 +216,11 @@ void DirectArgs(benchmark::internal::Benchmark* b) {
 }
 
 void TreeArgs(benchmark::internal::Benchmark* b) {
-  for (long n : {1000L, 10000L, 100000L, 1000000L}) b->Args({n, 2});
-  b->Args({100000L, 1});
-  b->ArgNames({"segments", "threads"});
+  for (long wake : {kSheetAndDzeta, kFinerDzeta, kFinerDzetaScaledCore}) {
+    for (long n : {1000L, 10000L, 100000L, 1000000L}) b->Args({n, 2, wake});
+  }
+  b->Args({100000L, 1, kSheetAndDzeta});
+  b->ArgNames({"segments", "threads", "wake"});
   b->UseRealTime();
 }
 

@@ -144,24 +144,54 @@ TEST(SegmentTree, ErrorFallsWithThetaAndMeetsTheTargetAtTheDefault) {
   EXPECT_EQ(SegmentTreeOptions{}.opening_angle, 0.22);
 }
 
-TEST(SegmentTree, SameBitsForOneAndTwoThreads) {
-  // Determinism: every target's near ranges and far cells are summed in a fixed order by one
-  // thread, so 1 and 2 OpenMP threads give identical bits (double and float near field).
+TEST(SegmentTree, EveryCoreModelMeetsTheTargetWithCoresLargerThanCells) {
+  // Issue #9: RMS relative error ≤ 1e-4 on the wake's own markers for every core model (seed eqs.
+  // 2.74–2.76 and the Rankine core) when cells near the opening distance lie within a few core
+  // radii: 2e4 segments, r_c = 0.1 R (leaf radii ≈ 0.07–0.14 R; an old wake's grown cores).
+  // The expansions are of the core-free kernel (Scully: of the Rosenhead–Moore kernel with the
+  // cell's mean r_c², which is seed eq. 2.75's segment formula), so only cells ≥ κ = 5 core radii
+  // from every target may be far. Measured: 4.7e-5 (Vatistas), 1.6e-5 (Scully), 1.5e-5 (Lamb–
+  // Oseen, Rankine); with κ = 0 Vatistas errs by 1.9e-3 (checked below, so the test sees the
+  // criterion), and the former singular far field gave Scully 2.2e-2 (2000 markers).
+  SegmentArrays s;
+  PointArrays markers;
+  MakeHelicalWake(20000, &s, &markers);
+  for (double& rc : s.core_radius_m) rc = 0.1;
+  const PointArrays t = RandomSubset(markers, 3000);
+  for (CoreModel m :
+       {CoreModel::kVatistas2, CoreModel::kScully, CoreModel::kLambOseen, CoreModel::kRankine}) {
+    EXPECT_LE(RmsRelativeError(Tree(s, t, m, {}), Direct(s, t, m)), 1e-4) << static_cast<int>(m);
+  }
+  SegmentTreeOptions ignore_cores;
+  ignore_cores.core_clearance = 0.0;
+  EXPECT_GT(RmsRelativeError(Tree(s, t, CoreModel::kVatistas2, ignore_cores),
+                             Direct(s, t, CoreModel::kVatistas2)),
+            3e-4);
+}
+
+TEST(SegmentTree, SameBitsForAnyThreadCountAndRun) {
+  // Determinism: the tree (built by OpenMP tasks above 16384 items, spliced in a fixed order) and
+  // every target's sum (near ranges, then far cells, in a fixed order by one thread) do not depend
+  // on the thread count or the run: 1, 2 and 3 threads and a repeated 2-thread run give identical
+  // bits, double and float near field. 2.5e4 segments and all their markers, so that both the
+  // source and the target trees take the parallel build.
   SegmentArrays s;
   PointArrays t;
-  MakeHelicalWake(8000, &s, &t);
+  MakeHelicalWake(25000, &s, &t);
   for (bool single : {false, true}) {
     SegmentTreeOptions o;
     o.single_precision_near = single;
     const int saved = omp_get_max_threads();
     omp_set_num_threads(1);
     const VelocityArrays one = Tree(s, t, CoreModel::kVatistas2, o);
-    omp_set_num_threads(2);
-    const VelocityArrays two = Tree(s, t, CoreModel::kVatistas2, o);
+    for (int threads : {2, 3, 2}) {
+      omp_set_num_threads(threads);
+      const VelocityArrays v = Tree(s, t, CoreModel::kVatistas2, o);
+      EXPECT_EQ(one.x, v.x) << threads << " threads, single " << single;
+      EXPECT_EQ(one.y, v.y) << threads << " threads, single " << single;
+      EXPECT_EQ(one.z, v.z) << threads << " threads, single " << single;
+    }
     omp_set_num_threads(saved);
-    EXPECT_EQ(one.x, two.x);
-    EXPECT_EQ(one.y, two.y);
-    EXPECT_EQ(one.z, two.z);
   }
 }
 
