@@ -66,7 +66,10 @@ numerics:
   spanwise_panels: 12
   spacing: cosine_tip
   near_wake_deg: 30
-  core: {model: vatistas2, initial_radius_chords: 0.2, a1: 2.0e-4}   # as gallery/hover.yaml
+  # The lattice's own cut-off 0.02 c instead of r_c0 = 0.2 c: with the thick cut-off the tip panel's
+  # Γ spikes, the over-strong tip vortices of the two rotors pair and the wake blows up during the
+  # trim (docs/rotor-coupling.md "Known defect", docs/validation.md "Coaxial").
+  core: {model: vatistas2, initial_radius_chords: 0.2, lattice_radius_chords: 0.02, a1: 2.0e-4}
 run: {revolutions: 4}
 output:
   every_deg: 90

@@ -250,6 +250,8 @@ Json BuildCaseJson(const solver::Case& c) {
         {"core",
          {{"model", Name<Json>(n.core.model)},
           {"initial_radius_chords", n.core.initial_radius_chords},
+          {"lattice_radius_chords",
+           n.core.lattice_radius_chords.value_or(n.core.initial_radius_chords)},
           {"a1", n.core.a1}}},
         {"biot_savart",
          {{"method", Name<Json>(n.biot_savart.method)},

@@ -59,7 +59,7 @@ SegmentArrays FarWakeSegments(const WakeMarcher& wake, double near_wake_age_s) {
 // the chordwise vorticity of the section at c/4, and a near-wake trailer a spanwise strip of the
 // sheet; neither model holds within about half a chord, where a thin core would give a passing
 // tip-vortex marker hundreds of m/s in one step (observed: a blow-up in forward flight at
-// Δψ = 10°). Inside its own influence matrix the blade keeps the thin core (weissinger.h).
+// Δψ = 10°). Inside its own influence matrix the blade keeps its own cut-off (weissinger.h).
 double LatticeCoreRadius(const RotorCase& rotor) { return 0.5 * rotor.chord_m; }
 
 }  // namespace
@@ -516,11 +516,13 @@ std::optional<Simulation> Simulation::Create(const Case& c, std::string* error) 
     wo.near_wake_segment_deg = std::min(5.0, c.numerics.near_wake_deg);
     wo.reference_pitch_rad = base.collective_rad;
     wo.core_model = c.numerics.core.model;
-    // The lattice's own core is the wake's r_c0. Known defect (docs/rotor-coupling.md): with the
-    // thick cores a coarse wake needs (0.2 c) it spikes the tip panel's Γ, which the tip vortex
-    // carries; a thin lattice core (≤ 0.05 c) removes the spike but lifts the young tip vortex
-    // above the tip-path plane before the next blade passes (Landgrebe band exceeded).
-    wo.core_radius_m = c.numerics.core.initial_radius_chords * def.chord_m;
+    // The lattice's own cut-off (numerics.core.lattice_radius_chords), by default the wake's r_c0.
+    // Known defect (docs/rotor-coupling.md): with the thick cores a coarse wake needs (0.2 c) it
+    // spikes the tip panel's Γ, which the tip vortex carries; a thin lattice core (≤ 0.05 c)
+    // removes the spike but the young tip vortex then leaves the Landgrebe band in hover.
+    wo.core_radius_m =
+        c.numerics.core.lattice_radius_chords.value_or(c.numerics.core.initial_radius_chords) *
+        def.chord_m;
     auto blade = WeissingerBlade::Create(MakeRotorBladePlanform(po), wo, &why);
     if (!blade) return fail("rotors." + def.name + ": " + why);
 

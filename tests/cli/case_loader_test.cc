@@ -187,11 +187,13 @@ TEST(CaseLoader, EveryKeyParsesWithItsValue) {
   EXPECT_TRUE(n.root_vortex);
   EXPECT_EQ(n.core.model, solver::CoreModel::kLambOseen);
   EXPECT_EQ(n.core.initial_radius_chords, 0.1);
+  EXPECT_EQ(n.core.lattice_radius_chords, 0.02);
   EXPECT_EQ(n.core.a1, 1.0e-4);
   EXPECT_EQ(c.run.revolutions, 12.5);
 
   const solver::OutputCase& o = c.output;
   EXPECT_EQ(o.every_deg, 45.0);
+  EXPECT_EQ(o.spanwise_every_deg, 15.0);
   EXPECT_TRUE(o.bvi);
   ASSERT_EQ(o.frames.size(), 2u);
   EXPECT_EQ(o.frames[0].what, solver::FrameWhat::kLift);
@@ -261,9 +263,11 @@ TEST(CaseLoader, OmittedKeysTakeDocumentedDefaults) {
   EXPECT_FALSE(c.numerics.root_vortex);
   EXPECT_EQ(c.numerics.core.model, solver::CoreModel::kVatistas2);
   EXPECT_EQ(c.numerics.core.initial_radius_chords, 0.05);
+  EXPECT_FALSE(c.numerics.core.lattice_radius_chords.has_value());  // the simulation uses r_c0
   EXPECT_EQ(c.numerics.core.a1, 2.0e-4);
   EXPECT_EQ(c.run.revolutions, 10.0);
   EXPECT_EQ(c.output.every_deg, 90.0);
+  EXPECT_EQ(c.output.spanwise_every_deg, 90.0);  // = every_deg
   EXPECT_FALSE(c.output.bvi);
   EXPECT_TRUE(c.output.frames.empty());
   EXPECT_TRUE(c.output.probes.empty());

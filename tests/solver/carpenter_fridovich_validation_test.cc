@@ -176,7 +176,8 @@ TEST_F(CarpenterFridovich, OvershootGrowsWithTheRampRate) {
 
 // Seed fig. 3.7 (20 °/s): the ramp lasts 2.2 revolutions and the thrust rises to its final value
 // with little overshoot: peak ≤ 1.10 × final. DISABLED: not reproduced (measured 1.59, the free
-// wake overshoots at 20 °/s too and then settles lower; docs/validation.md). Run with
+// wake overshoots at 20 °/s too and then settles lower; 1.69 with a thin lattice cut-off of 0.02 c,
+// so the tip-panel Γ spike is not the cause; docs/validation.md). Run with
 // --gtest_also_run_disabled_tests.
 TEST_F(CarpenterFridovich, DISABLED_SlowRampHardlyOvershoots) {
   ASSERT_FALSE(slow_->ct.empty());
@@ -188,7 +189,8 @@ TEST_F(CarpenterFridovich, DISABLED_SlowRampHardlyOvershoots) {
 // per-revolution mean C_T within ±5 % of the final value for good no later than 4 revolutions
 // after the end of the ramp, and the same final C_T for both rates (±5 %). DISABLED: not
 // reproduced (measured 5.8 and 4.8 revolutions; finals 0.00456 and 0.00367: the hover wake of
-// this grid has no unique periodic state; docs/validation.md).
+// this grid has no unique periodic state; with a 0.02 c lattice cut-off 2.8 and 4.8, finals
+// 0.00466 and 0.00342; docs/validation.md).
 TEST_F(CarpenterFridovich, DISABLED_FinalThrustIsReachedWithinFourRevolutions) {
   ASSERT_FALSE(fast_->ct.empty());
   ASSERT_FALSE(slow_->ct.empty());

@@ -87,21 +87,32 @@ Power TrimmedPower(std::optional<double> height_over_radius) {
   return MeanPower(&*sim, 8);
 }
 
-// DISABLED: fails today (docs/validation.md "Hover in ground effect"): P_IGE/P_OGE is 0.999,
-// 0.992 and 0.778 at h/R = 3, 1.5 and 0.5, but 1.046 at h/R = 1.0 (1.035 at 1.0 and 1.5 with 8
-// wake turns), and the induced/profile split scatters by 10–30 % between runs.
-// Issue #5 stays open on it; run with --gtest_also_run_disabled_tests.
+// DISABLED: fails (docs/validation.md "Hover in ground effect"): P/P_OGE is 0.999, 0.992 and
+// 0.778 at h/R = 3, 1.5 and 0.5, but 1.046 at h/R = 1.0 (1.109 at Δψ = 5°). Not the images: the
+// previous blade's tip vortex passes the blade at r ≈ 0.87 R within a core radius (miss
+// 0.003 R OGE, Landgrebe 0.049 R), and at h/R = 1 the passage drops 0.02 R and steadies, which
+// raises the inflow of the loaded 0.87 R station. The fix is the young vortex's descent
+// (docs/rotor-coupling.md "Known defect"). Issue #5 stays open on it; run with
+// --gtest_also_run_disabled_tests.
 TEST(GroundEffect, DISABLED_PowerRatioFallsTowardTheGroundAndVanishesHigh) {
   const Power oge = TrimmedPower(std::nullopt);
   std::map<double, Power> ige;
   for (double h : {3.0, 1.5, 1.0, 0.5}) ige[h] = TrimmedPower(h);
   std::printf("OGE: C_T %.5f C_P %.6f C_Pi %.6f\n", oge.ct, oge.cp, oge.cpi);
+  // For diagnosis only (not asserted): both powers moved to C_T = 0.008 by momentum theory
+  // (C_Pi ∝ C_T^{3/2}, C_P0 held), which removes the residual trim error of the 8-rev means.
+  auto at_target = [](const Power& p) {
+    return p.cpi * std::pow(0.008 / p.ct, 1.5) + (p.cp - p.cpi);
+  };
   for (const auto& [h, p] : ige) {
-    std::printf("h/R %.1f: C_T %.5f  P/P_OGE %.4f  Pi/Pi_OGE %.4f  P0/P0_OGE %.4f\n", h, p.ct,
-                p.cp / oge.cp, p.cpi / oge.cpi, (p.cp - p.cpi) / (oge.cp - oge.cpi));
+    std::printf(
+        "h/R %.1f: C_T %.5f  P/P_OGE %.4f  Pi/Pi_OGE %.4f  P0/P0_OGE %.4f  (at C_T 0.008: "
+        "%.4f)\n",
+        h, p.ct, p.cp / oge.cp, p.cpi / oge.cpi, (p.cp - p.cpi) / (oge.cp - oge.cpi),
+        at_target(p) / at_target(oge));
   }
   for (const auto& [h, p] : ige) EXPECT_NEAR(p.ct, 0.008, 2.5e-4) << h;  // the trims hold C_T
-  // Within 2 % of out of ground effect at h/R = 3 (issue #5; seed fig. 3.17: → 1 above 2.5).
+  // Within 2 % of out of ground effect at h/R = 3 (issue #5; seed fig. 3.19a: → 1 above 2.5).
   EXPECT_NEAR(ige[3.0].cp / oge.cp, 1.0, 0.02);
   // Monotonic decrease as the ground comes closer (issue #5), by more than the 3 h/R point's
   // noise: strictly falling with each step down.

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "rotorwake/solver/frames.h"
@@ -270,6 +271,52 @@ TEST(Weissinger, EmittedSegmentsReproduceTheInfluenceMatrix) {
       EXPECT_NEAR((v.at(i) - want).norm(), 0.0, 1e-10 * want.norm()) << "cp " << i;
     }
   }
+}
+
+// Γ of an untwisted UH-60-like blade (R = 8.18 m, c = 0.527 m, R_c = 0.19 R, 12 tip-cosine
+// panels, eq. 2.6) at 9° pitch in its own rotation, Ω R = 221 m/s, with no far wake, for a lattice
+// cut-off of `core_chords` chords.
+Eigen::VectorXd RotorBladeGamma(double core_chords) {
+  RotorBladePlanformOptions ro;
+  ro.radius_m = 8.18;
+  ro.root_cutout = 0.19;
+  ro.root_chord_m = ro.tip_chord_m = 0.527;
+  WeissingerOptions o;
+  o.reference_pitch_rad = 9.0 * kDeg;
+  o.core_radius_m = core_chords * 0.527;
+  std::string error;
+  const auto blade = WeissingerBlade::Create(MakeRotorBladePlanform(ro), o, &error);
+  EXPECT_TRUE(blade) << error;
+  if (!blade) return {};
+  std::vector<Eigen::Vector3d> v;
+  for (const Eigen::Vector3d& cp : blade->lattice().control_point_m) {
+    v.emplace_back(0.0, -27.0 * cp.x(), 0.0);  // air moving aft at Ω r
+  }
+  return blade->SolveCirculation(v);
+}
+
+TEST(Weissinger, ThinLatticeCutOffLetsTheLoadingFallToTheTip) {
+  // Lifting-line theory: the trailed vorticity concentrated at the tip drives Γ toward zero there,
+  // so the outermost panel carries less than its neighbour. The trailers that bound the tip panel
+  // pass its control point at half the panel's width, 0.054 c here; a cut-off well inside that
+  // leaves their downwash (seed §2.5.2: the lattice needs only a numerical desingularisation) and
+  // Γ_tip / Γ_tip−1 < 1 (measured 0.61 at 0.02 c). A cut-off of r_c0 = 0.2 c, the wake core of the
+  // coarse cases, hides them and the tip panel spikes (measured 1.70: docs/rotor-coupling.md,
+  // "Known defect"). A cut-off well inside the half panel is immaterial: 0.02 c and none at all
+  // agree within 0.5 % of Γ_max on every panel (measured 0.07 %; 0.05 c already moves the tip
+  // panel by 2.4 %).
+  const Eigen::VectorXd thin = RotorBladeGamma(0.02), thick = RotorBladeGamma(0.2);
+  ASSERT_EQ(thin.size(), 12);
+  ASSERT_EQ(thick.size(), 12);
+  EXPECT_LT(thin[11], thin[10]);
+  EXPECT_GT(thick[11], thick[10]);
+  const Eigen::VectorXd uncut = RotorBladeGamma(0.0);
+  ASSERT_EQ(uncut.size(), 12);
+  for (int j = 0; j < 12; ++j) {
+    EXPECT_NEAR(uncut[j], thin[j], 0.005 * thin.maxCoeff()) << "panel " << j;
+  }
+  std::printf("tip ratio: thin %.3f thick %.3f; max |0 - 0.02c| / max %.4f\n", thin[11] / thin[10],
+              thick[11] / thick[10], (uncut - thin).cwiseAbs().maxCoeff() / thin.maxCoeff());
 }
 
 TEST(Weissinger, RejectsInvalidInput) {

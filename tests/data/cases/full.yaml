@@ -56,10 +56,11 @@ numerics:
   spacing: cosine
   near_wake_deg: 15
   root_vortex: true
-  core: {model: lamb_oseen, initial_radius_chords: 0.1, a1: 1.0e-4}
+  core: {model: lamb_oseen, initial_radius_chords: 0.1, lattice_radius_chords: 0.02, a1: 1.0e-4}
 run: {revolutions: 12.5}
 output:
   every_deg: 45
+  spanwise_every_deg: 15
   bvi: true
   frames:
     - {what: lift, view: top, every_deg: 15}

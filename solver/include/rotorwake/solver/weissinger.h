@@ -32,7 +32,10 @@ struct WeissingerOptions {
   // enters through the boundary-condition normal (SolveCirculation's pitch_offset_rad).
   double reference_pitch_rad = 0.0;
   CoreModel core_model = CoreModel::kVatistas2;
-  double core_radius_m = 0.0;  // of the blade's own segments in A (control points are off them)
+  // Cut-off of the blade's own segments in A, a numerical desingularisation (seed §2.5.2; the
+  // control points are off every segment, so 0 is the classical lattice). Keep it well inside half
+  // the narrowest panel: a wider one hides the tip trailers and spikes the tip panel's Γ.
+  double core_radius_m = 0.0;
 
   bool IsValid(std::string* error) const;
 };
