@@ -223,6 +223,86 @@ int Fail(std::ostream& err, int code, const std::string& message) {
   return code;
 }
 
+// The cases --only names (all when empty); false, with the message, for a name not in the
+// manifest.
+bool SelectCases(const GalleryManifest& manifest, const GalleryOptions& options, std::ostream& err,
+                 std::vector<const GalleryCase*>* selected) {
+  std::vector<std::string> names;
+  for (const GalleryCase& c : manifest.cases) names.push_back(c.name);
+  for (const std::string& name : options.only) {
+    if (std::find(names.begin(), names.end(), name) == names.end()) {
+      const std::optional<std::string> near = NearestName(name, names);
+      Fail(err, kExitBadInput,
+           "--only " + name + ": no such case in " + manifest.path.string() +
+               (near ? " (did you mean " + *near + "?)" : std::string()) + "; cases: " +
+               JoinNames(names));
+      return false;
+    }
+  }
+  for (const GalleryCase& c : manifest.cases) {
+    if (options.only.empty() ||
+        std::find(options.only.begin(), options.only.end(), c.name) != options.only.end()) {
+      selected->push_back(&c);
+    }
+  }
+  return true;
+}
+
+// Loads every selected case with its mode's overrides before anything runs (a typo fails in a
+// second, not after an hour) and fixes its fingerprint and folder.
+bool PrepareWork(const std::vector<const GalleryCase*>& selected, const GalleryManifest& manifest,
+                 const GalleryOptions& options, std::ostream& err, std::vector<CaseWork>* work) {
+  for (const GalleryCase* c : selected) {
+    CaseWork w;
+    w.c = c;
+    w.overrides = c->Overrides(options.quick);
+    const LoadedCase loaded = LoadCaseFile(c->case_file, w.overrides);
+    if (!loaded.ok()) {
+      for (const CaseError& e : loaded.errors) err << FormatCaseError(e) << '\n';
+      Fail(err, kExitBadInput, "case " + c->name + " (" + c->case_file.string() +
+                                   ") does not load with the gallery's overrides");
+      return false;
+    }
+    w.parameters = CaseParameters(loaded.resolved, w.overrides);
+    w.fingerprint = GalleryFingerprint(*c, options.quick, manifest.width_px, manifest.height_px);
+    w.dir = fs::path(options.out_dir) / c->name;
+    work->push_back(std::move(w));
+  }
+  return true;
+}
+
+// The record of a finished job: provenance, the outputs moved into place and checked, and the
+// status with the reason of a failure.
+GalleryCaseRecord FinishedRecord(const CaseWork& w, const ProcessJob& job,
+                                 const ProcessJobResult& result, const GalleryManifest& manifest,
+                                 const GalleryOptions& options) {
+  const fs::path gallery_dir = options.out_dir;
+  GalleryCaseRecord record;
+  record.name = w.c->name;
+  record.fingerprint = w.fingerprint;
+  record.quick = options.quick;
+  record.wall_s = result.wall_s;
+  record.built_at = FormatIso8601Utc(std::chrono::system_clock::now());
+  record.parameters = w.parameters;
+  record.log_file = fs::relative(w.dir / kLogFile, gallery_dir).string();
+  record.rank = solver::Rank();
+  for (const ProcessCommand& command : job.commands) {
+    record.commands.push_back(QuoteCommand(command.argv));
+  }
+  FillProvenance(w, &record);
+  if (!result.error.empty()) {
+    record.message = result.error;
+  } else if (result.exit_code != 0) {
+    record.message = fmt::format("`{}` exited with {} (see {})",
+                                 QuoteCommand(job.commands[result.failed_command].argv),
+                                 result.exit_code, (w.dir / kLogFile).string());
+  } else {
+    record.message = CollectOutputs(w, manifest, gallery_dir, &record);
+  }
+  record.status = record.message.empty() ? "complete" : "failed";
+  return record;
+}
+
 }  // namespace
 
 int RunGallery(const GalleryOptions& options, std::ostream& out, std::ostream& err) {
@@ -235,43 +315,13 @@ int RunGallery(const GalleryOptions& options, std::ostream& out, std::ostream& e
     return Fail(err, kExitBadInput, std::to_string(errors.size()) + " error(s) in " +
                                         manifest_path.string());
   }
-  std::vector<std::string> names;
-  for (const GalleryCase& c : manifest.cases) names.push_back(c.name);
   std::vector<const GalleryCase*> selected;
-  for (const GalleryCase& c : manifest.cases) {
-    if (options.only.empty() ||
-        std::find(options.only.begin(), options.only.end(), c.name) != options.only.end()) {
-      selected.push_back(&c);
-    }
-  }
-  for (const std::string& name : options.only) {
-    if (std::find(names.begin(), names.end(), name) == names.end()) {
-      const std::optional<std::string> near = NearestName(name, names);
-      return Fail(err, kExitBadInput,
-                  "--only " + name + ": no such case in " + manifest_path.string() +
-                      (near ? " (did you mean " + *near + "?)" : std::string()) +
-                      "; cases: " + JoinNames(names));
-    }
-  }
-
-  // Check every selected case before running any: a typo fails in a second, not after an hour.
-  const fs::path gallery_dir = options.out_dir;
   std::vector<CaseWork> work;
-  for (const GalleryCase* c : selected) {
-    CaseWork w;
-    w.c = c;
-    w.overrides = c->Overrides(options.quick);
-    const LoadedCase loaded = LoadCaseFile(c->case_file, w.overrides);
-    if (!loaded.ok()) {
-      for (const CaseError& e : loaded.errors) err << FormatCaseError(e) << '\n';
-      return Fail(err, kExitBadInput, "case " + c->name + " (" + c->case_file.string() +
-                                          ") does not load with the gallery's overrides");
-    }
-    w.parameters = CaseParameters(loaded.resolved, w.overrides);
-    w.fingerprint = GalleryFingerprint(*c, options.quick, manifest.width_px, manifest.height_px);
-    w.dir = gallery_dir / c->name;
-    work.push_back(std::move(w));
+  if (!SelectCases(manifest, options, err, &selected) ||
+      !PrepareWork(selected, manifest, options, err, &work)) {
+    return kExitBadInput;
   }
+  const fs::path gallery_dir = options.out_dir;
   std::error_code ec;
   fs::create_directories(gallery_dir, ec);
   if (ec) return Fail(err, kExitBadInput, "cannot create " + gallery_dir.string() + ": " + ec.message());
@@ -325,61 +375,38 @@ int RunGallery(const GalleryOptions& options, std::ostream& out, std::ostream& e
   };
   pool.on_finish = [&](std::size_t i, const ProcessJobResult& result) {
     const CaseWork& w = *mine[i];
-    GalleryCaseRecord record;
-    record.name = w.c->name;
-    record.fingerprint = w.fingerprint;
-    record.quick = options.quick;
-    record.wall_s = result.wall_s;
-    record.built_at = FormatIso8601Utc(std::chrono::system_clock::now());
-    record.parameters = w.parameters;
-    record.log_file = fs::relative(w.dir / kLogFile, gallery_dir).string();
-    record.rank = solver::Rank();
-    for (const ProcessCommand& command : process_jobs[i].commands) {
-      record.commands.push_back(QuoteCommand(command.argv));
-    }
-    FillProvenance(w, &record);
-    std::string message;
-    if (!result.error.empty()) {
-      message = result.error;
-    } else if (result.exit_code != 0) {
-      message = fmt::format("`{}` exited with {} (see {})",
-                            QuoteCommand(process_jobs[i].commands[result.failed_command].argv),
-                            result.exit_code, (w.dir / kLogFile).string());
-    } else {
-      message = CollectOutputs(w, manifest, gallery_dir, &record);
-    }
-    record.status = message.empty() ? "complete" : "failed";
-    record.message = message;
+    GalleryCaseRecord record = FinishedRecord(w, process_jobs[i], result, manifest, options);
     if (IoStatus s = WriteGalleryRecord(w.dir / kRecordFile, record); !s.ok()) {
       record.status = "failed";
-      message = s.message();
+      record.message = s.message();
     }
     ++done;
-    if (message.empty()) {
+    if (record.status == "complete") {
       spdlog::info("gallery: {}: complete in {:.1f} s ({} of {})", w.c->name, result.wall_s, done,
                    mine.size());
     } else {
       ++failed;
-      spdlog::error("gallery: {}: {}", w.c->name, message);
+      spdlog::error("gallery: {}: {}", w.c->name, record.message);
     }
   };
   RunProcessJobs(process_jobs, pool);
 
-  // Every rank's records are on disk (a shared file system under mpirun); rank 0 writes the page.
+  // Every rank's records are on disk (a shared file system under mpirun); rank 0 writes the page
+  // from them, listing every manifest case that has one (built now or before).
   solver::Barrier();
   if (solver::Rank() != 0) return failed == 0 ? kExitOk : kExitRunFailed;
   std::map<std::string, GalleryCaseRecord> records;
-  int complete = 0, total_failed = 0;
+  int complete = 0;
   for (const GalleryCase& c : manifest.cases) {
     GalleryCaseRecord record;
     if (!ReadGalleryRecord(gallery_dir / c.name / kRecordFile, &record)) continue;
-    const bool was_selected = std::any_of(work.begin(), work.end(),
-                                          [&](const CaseWork& w) { return w.c == &c; });
-    if (was_selected) (record.status == "complete" ? complete : total_failed) += 1;
+    const bool was_selected =
+        std::any_of(work.begin(), work.end(), [&](const CaseWork& w) { return w.c == &c; });
+    if (was_selected && record.status == "complete") ++complete;
     records[c.name] = std::move(record);
   }
-  // A selected case without a record failed before it could write one.
-  total_failed = static_cast<int>(work.size()) - complete;
+  // A selected case without a complete record failed (some before they could write one).
+  const int total_failed = static_cast<int>(work.size()) - complete;
   if (IoStatus s = WriteGalleryPage(manifest, records, gallery_dir); !s.ok()) {
     return Fail(err, kExitRunFailed, s.message());
   }
