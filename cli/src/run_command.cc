@@ -3,6 +3,7 @@
 #include <omp.h>
 #include <spdlog/spdlog.h>
 
+#include <array>
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -373,10 +374,21 @@ int RunRun(const RunOptions& options) {
       !s.ok()) {
     return Fail(dir, &writers, s.message(), summary);
   }
+  // Means over the last revolution (or the whole march when shorter): the instantaneous loads of
+  // the last step carry the blade-passage and step-to-step content, so the summary reports both.
+  const long mean_steps = std::min<long>(steps, sim->steps_per_revolution());
+  std::vector<std::array<double, 5>> mean(sim->rotors().size(), std::array<double, 5>{});
   Progress progress(steps, "march");
   for (long n = 1; n <= steps; ++n) {
     const solver::SimulationStatus st = sim->Step();
     if (!st.ok) return Fail(dir, &writers, "march step " + std::to_string(n) + ": " + st.message, summary);
+    if (n > steps - mean_steps) {
+      for (std::size_t r = 0; r < sim->rotors().size(); ++r) {
+        const solver::RotorLoads& l = sim->rotors()[r].loads;
+        const double values[5] = {l.ct, l.cp, l.cpi, l.cp0, l.lambda0};
+        for (int k = 0; k < 5; ++k) mean[r][k] += values[k] / static_cast<double>(mean_steps);
+      }
+    }
     const double time_s = sim->time_s() - t0;
     if (IoStatus s = write([&] { return writers.WriteStep(dir, *sim, time_s, n % every == 0,
                                                              n % spanwise_every == 0);
@@ -412,6 +424,16 @@ int RunRun(const RunOptions& options) {
                  writers.bvi().detection_seconds(), writers.bvi().total_seconds());
   }
   summary["final"] = rotors;
+  if (mean_steps > 0) {
+    nlohmann::json means = nlohmann::json::array();
+    for (std::size_t r = 0; r < mean.size(); ++r) {
+      means.push_back({{"name", c.rotors[r].name}, {"CT", mean[r][0]}, {"CP", mean[r][1]},
+                       {"CPi", mean[r][2]}, {"CP0", mean[r][3]}, {"lambda0", mean[r][4]}});
+      spdlog::info("last {} steps, {}: mean C_T {:.5f}, C_P {:.6f} (C_Pi {:.6f}, C_P0 {:.6f})",
+                   mean_steps, c.rotors[r].name, mean[r][0], mean[r][1], mean[r][2], mean[r][3]);
+    }
+    summary["last_revolution_mean"] = means;
+  }
   ManifestEnd end;
   end.status = RunStatus::kComplete;
   end.summary = summary;

@@ -294,6 +294,21 @@ TEST_F(RunCommandTest, BladesCsvHasFlapAndWrappedAzimuthPerBlade) {
   }
 }
 
+// docs/output-files.md: the summary's last_revolution_mean is the mean of the last revolution's
+// history rows (here the whole one-revolution march, rows 1…18), to round-off.
+TEST_F(RunCommandTest, SummaryMeansTheLastRevolutionOfTheHistory) {
+  RunTiny(Out());
+  const nlohmann::json m = Manifest(Out());
+  ASSERT_TRUE(m["summary"].contains("last_revolution_mean")) << m.dump();
+  const nlohmann::json& mean = m["summary"]["last_revolution_mean"][0];
+  EXPECT_EQ(mean["name"], "main");
+  const std::vector<double> ct = Column(ReadCsv(Out() / "history.csv"), "main.CT");
+  ASSERT_EQ(ct.size(), static_cast<std::size_t>(kSteps + 1));
+  double sum = 0.0;
+  for (std::size_t i = 1; i < ct.size(); ++i) sum += ct[i];
+  EXPECT_NEAR(mean["CT"].get<double>(), sum / kSteps, 1e-12 * std::abs(sum));
+}
+
 // output.spanwise_every_deg (docs/case-files.md): spanwise rows at their own cadence, here every
 // step, while the wake snapshots keep output.every_deg.
 TEST_F(RunCommandTest, SpanwiseCadenceIsIndependentOfTheWakeSnapshots) {
