@@ -721,7 +721,7 @@ SimulationStatus Simulation::Step() {
   };
   SolveBlades(t1, beta_pred, rate_pred, wake_field, false);
   const Transforms next = BladeGeometry(t1, beta_pred);
-  const SegmentArrays bound_next = BoundVortices(next);
+  SegmentArrays bound_next = BoundVortices(next);
   // What the wake feels of the blades at either level: bound vortices and their images.
   SegmentArrays blades_now = bound_now_, blades_next = bound_next;
   AppendImages(time_s_, bound_now_, &blades_now);
@@ -745,7 +745,24 @@ SimulationStatus Simulation::Step() {
     EvaluateInducedVelocity(bound, pts, core, case_.numerics.biot_savart, v);
   };
   input.motion = [this](double time_s) { return MotionAt(time_s); };
-  const WakeStatus ws = wake_.Step(input);
+  // Coupling corrector (docs/rotor-coupling.md "Odd-even thrust"): the PC2B corrector averages
+  // the four cell corners (seed eq. 2.69), so the bound vortices at the new level must carry the
+  // blades' circulation at that level, i.e. in the new wake, not the predictor's Γ from the old
+  // wake. The wake step is taken once with the predictor's Γ, the blades are solved in that
+  // predicted wake, and the step is repeated from the old wake with their Γ at the new level
+  // (the shed segment keeps the predictor's Γ_max). With the predictor's Γ alone the lag drives
+  // the scheme's undamped (−1)^{n+j} mode: C_T alternated by ±15 % in gallery/hover.yaml.
+  const WakeMarcher wake_old = wake_;
+  WakeStatus ws = wake_.Step(input);
+  if (!ws.ok()) return {false, "wake: " + ws.message};
+  wake_segments = FarWakeSegments(wake_, near_wake_age_s);
+  AppendBladeFieldImages(t1, bound_next, &wake_segments);
+  SolveBlades(t1, beta_pred, rate_pred, wake_field, false);
+  bound_next = BoundVortices(next);
+  blades_next = bound_next;
+  AppendImages(t1, bound_next, &blades_next);
+  wake_ = wake_old;
+  ws = wake_.Step(input);
   if (!ws.ok()) return {false, "wake: " + ws.message};
 
   // Final blade solution in the new wake: loads, flap moments, indicial states.
