@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "csv_reader.h"
+#include "manifest.h"
 #include "number_format.h"
 #include "run_directory.h"
 
@@ -34,15 +35,14 @@ struct RotorInfo {
   double rotation_sign = 1.0;
 };
 
-IoStatus RotorsFromManifest(const fs::path& path, std::map<std::string, RotorInfo>* rotors) {
-  std::ifstream in(path);
-  if (!in) return IoStatus::Error(StrCat("no ", Quoted(path), " (not a run directory?)"));
-  const nlohmann::json manifest = nlohmann::json::parse(in, nullptr, false);
-  if (manifest.is_discarded() || !manifest.contains("case") || !manifest["case"].is_object() ||
-      !manifest["case"].contains("rotors") || !manifest["case"]["rotors"].is_array()) {
+IoStatus RotorsFromManifest(const fs::path& dir, std::map<std::string, RotorInfo>* rotors) {
+  const fs::path path = dir / "manifest.json";
+  nlohmann::json c;
+  if (IoStatus s = ReadManifestCase(dir, &c); !s.ok()) return s;
+  if (!c.contains("rotors") || !c["rotors"].is_array()) {
     return IoStatus::Error(StrCat(Quoted(path), " has no case.rotors array"));
   }
-  for (const nlohmann::json& r : manifest["case"]["rotors"]) {
+  for (const nlohmann::json& r : c["rotors"]) {
     if (!r.is_object() || !r.contains("radius_m") || !r["radius_m"].is_number()) {
       return IoStatus::Error(StrCat(Quoted(path), ": a rotor of case.rotors has no radius_m"));
     }
@@ -181,7 +181,7 @@ IoStatus LoadDirectivityFigures(const fs::path& dir, const DirectivityRequest& r
     selected.push_back(steps.rbegin()->first);
   }
   std::map<std::string, RotorInfo> info;
-  if (IoStatus s = RotorsFromManifest(dir / "manifest.json", &info); !s.ok()) return s;
+  if (IoStatus s = RotorsFromManifest(dir, &info); !s.ok()) return s;
   for (const std::int64_t step : selected) {
     if (IoStatus s = LoadStep(dir, step, steps.at(step), info, case_name, figures); !s.ok()) {
       return s;

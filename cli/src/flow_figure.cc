@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "csv_reader.h"
+#include "manifest.h"
 #include "rotorwake/solver/frames.h"
 #include "rotorwake/solver/probes.h"
 #include "rotorwake/solver/schedule.h"
@@ -92,14 +93,10 @@ Eigen::Vector3d Vector(const nlohmann::json& j, const char* key) {
 // What a flow figure needs of the resolved case in DIR/manifest.json (case_printer.cc's
 // layout): rotors (name, radius, hub, shaft tilt, Ω, sense), Δψ, ground, the flight attitude
 // (constant channels; a scheduled one is taken as 0) and the probes.
-IoStatus CaseFromManifest(const fs::path& path, solver::Case* c) {
-  std::ifstream in(path);
-  if (!in) return IoStatus::Error(StrCat("no ", Quoted(path), " (not a run directory?)"));
-  const nlohmann::json manifest = nlohmann::json::parse(in, nullptr, false);
-  if (manifest.is_discarded() || !manifest.contains("case") || !manifest["case"].is_object()) {
-    return IoStatus::Error(StrCat(Quoted(path), " has no \"case\" object"));
-  }
-  const nlohmann::json& j = manifest["case"];
+IoStatus CaseFromManifest(const fs::path& dir, solver::Case* c) {
+  const fs::path path = dir / "manifest.json";  // for messages
+  nlohmann::json j;
+  if (IoStatus s = ReadManifestCase(dir, &j); !s.ok()) return s;
   if (j.contains("rotors") && j["rotors"].is_array()) {
     for (const nlohmann::json& r : j["rotors"]) {
       solver::RotorCase rotor;
@@ -214,7 +211,7 @@ void AddSurroundings(const FlowSurroundings& s, solver::ProbeFrame frame,
 IoStatus LoadFlowFigures(const fs::path& dir, const FlowFigureRequest& request,
                          const std::string& case_name, std::vector<FlowFigure>* figures) {
   solver::Case c;
-  if (IoStatus s = CaseFromManifest(dir / "manifest.json", &c); !s.ok()) return s;
+  if (IoStatus s = CaseFromManifest(dir, &c); !s.ok()) return s;
   std::vector<std::string> planes, all;
   for (const solver::ProbeCase& p : c.output.probes) {
     all.push_back(p.name);

@@ -93,6 +93,20 @@ IoStatus ReadManifest(const std::filesystem::path& manifest_path, nlohmann::json
   return IoStatus::Ok();
 }
 
+IoStatus ReadManifestCase(const std::filesystem::path& run_dir, nlohmann::json* case_json) {
+  const std::filesystem::path path = run_dir / "manifest.json";
+  if (!std::filesystem::exists(path)) {
+    return IoStatus::Error(StrCat("no ", Quoted(path), " (not a run directory?)"));
+  }
+  nlohmann::json manifest;
+  if (IoStatus s = ReadManifest(path, &manifest); !s.ok()) return s;
+  if (!manifest.contains("case") || !manifest["case"].is_object()) {
+    return IoStatus::Error(StrCat(Quoted(path), " has no \"case\" object"));
+  }
+  *case_json = std::move(manifest["case"]);
+  return IoStatus::Ok();
+}
+
 IoStatus WriteManifestStart(const std::filesystem::path& manifest_path,
                             const ManifestStart& start) {
   OrderedJson manifest;

@@ -43,6 +43,11 @@ IoStatus WriteManifestEnd(const std::filesystem::path& manifest_path, const Mani
 // Reads and parses a manifest (or any JSON file); the message names the path.
 IoStatus ReadManifest(const std::filesystem::path& manifest_path, nlohmann::json* manifest);
 
+// The resolved case (case_printer.cc's layout) of the run directory `run_dir`, from its
+// manifest.json: the one reader the figures of a finished run use. Errors: no manifest
+// ("not a run directory?"), invalid JSON, no "case" object.
+IoStatus ReadManifestCase(const std::filesystem::path& run_dir, nlohmann::json* case_json);
+
 // argv as a vector, for ManifestStart::command_line.
 std::vector<std::string> CommandLineFromArgv(int argc, const char* const* argv);
 

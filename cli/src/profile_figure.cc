@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "csv_reader.h"
+#include "manifest.h"
 #include "number_format.h"
 #include "png_metadata.h"
 #include "rotorwake/analysis/harmonic.h"
@@ -130,13 +131,8 @@ IoStatus FitSpanwiseHarmonic(std::span<const double> time_s,
 IoStatus LoadProfileFigure(const fs::path& dir, const ProfileRequest& request,
                            const std::string& case_name, ProfileFigure* figure) {
   const fs::path manifest_path = dir / "manifest.json";
-  std::ifstream in(manifest_path);
-  if (!in) return IoStatus::Error(StrCat("no ", Quoted(manifest_path), " (not a run directory?)"));
-  const nlohmann::json manifest = nlohmann::json::parse(in, nullptr, false);
-  if (manifest.is_discarded() || !manifest.contains("case") || !manifest["case"].is_object()) {
-    return IoStatus::Error(StrCat(Quoted(manifest_path), " has no \"case\" object"));
-  }
-  const nlohmann::json& c = manifest["case"];
+  nlohmann::json c;
+  if (IoStatus s = ReadManifestCase(dir, &c); !s.ok()) return s;
   // The line probe.
   std::vector<std::string> lines;
   const nlohmann::json* probe = nullptr;

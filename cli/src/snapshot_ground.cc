@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "csv_reader.h"
+#include "manifest.h"
 #include "rotorwake/solver/frames.h"
 #include "rotorwake/solver/probes.h"
 #include "rotorwake/solver/simulation.h"
@@ -36,13 +37,8 @@ std::optional<render::GroundPlane> GroundFromSimulation(const solver::Simulation
 IoStatus RunGround::Read(const fs::path& dir, RunGround* ground) {
   *ground = RunGround();
   // Snapshots render without a manifest (or with one from an older run): no ground then.
-  std::ifstream in(dir / "manifest.json");
-  if (!in) return IoStatus::Ok();
-  const nlohmann::json manifest = nlohmann::json::parse(in, nullptr, false);
-  if (manifest.is_discarded() || !manifest.contains("case") || !manifest["case"].is_object()) {
-    return IoStatus::Ok();
-  }
-  const nlohmann::json& c = manifest["case"];
+  nlohmann::json c;
+  if (!ReadManifestCase(dir, &c).ok()) return IoStatus::Ok();
   if (!c.contains("ground") || !c["ground"].is_object()) return IoStatus::Ok();
   const nlohmann::json& g = c["ground"];
   if (!g.contains("height_m") || !g["height_m"].is_number()) {
