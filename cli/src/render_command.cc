@@ -112,6 +112,37 @@ class RevLookup {
     const std::optional<std::size_t> i = Row(time_s);
     return i ? std::optional<double>(rev_[*i]) : std::nullopt;
   }
+  // The revolution of history rows ending at the row nearest `rev` (default: the last row; at
+  // least one revolution from the start): its first and last times.
+  struct Window {
+    double start_s = 0.0;
+    double end_s = 0.0;
+    double rev_end = 0.0;
+  };
+  std::optional<Window> RevolutionEnding(std::optional<double> rev) const {
+    if (time_s_.empty()) return std::nullopt;
+    Window w;
+    w.rev_end = rev_.back();
+    w.end_s = time_s_.back();
+    if (rev) {
+      std::size_t best = 0;
+      for (std::size_t i = 1; i < rev_.size(); ++i) {
+        if (std::abs(rev_[i] - *rev) < std::abs(rev_[best] - *rev)) best = i;
+      }
+      w.rev_end = std::max(rev_[best], std::min(1.0, rev_.back()));
+      for (std::size_t i = 0; i < rev_.size(); ++i) {
+        if (rev_[i] <= w.rev_end + 1e-9) w.end_s = time_s_[i];
+      }
+    }
+    w.start_s = w.end_s;
+    for (std::size_t i = 0; i < rev_.size(); ++i) {
+      if (rev_[i] > w.rev_end - 1.0 + 1e-9) {
+        w.start_s = time_s_[i];
+        break;
+      }
+    }
+    return w;
+  }
   std::optional<double> BankAt(std::optional<double> time_s) const {
     const std::optional<std::size_t> i = Row(time_s);
     return i && !phi_deg_.empty() ? std::optional<double>(phi_deg_[*i]) : std::nullopt;
@@ -473,31 +504,10 @@ int RenderLift(Context& c) {
   double t_end = *std::max_element(time_s.begin(), time_s.end());
   double t_start = -INFINITY;
   double rev_end = NAN;
-  {
-    CsvTable history;
-    std::vector<double> h_time, h_rev;
-    if (CsvTable::Read(c.dir / "history.csv", &history).ok() &&
-        history.Column("time_s", &h_time).ok() && history.Column("rev", &h_rev).ok() &&
-        !h_rev.empty()) {
-      rev_end = h_rev.back();
-      if (c.options.rev) {
-        // The revolution that ends nearest --rev (a whole revolution of loads before it).
-        std::size_t best = 0;
-        for (std::size_t i = 1; i < h_rev.size(); ++i) {
-          if (std::abs(h_rev[i] - *c.options.rev) < std::abs(h_rev[best] - *c.options.rev)) best = i;
-        }
-        rev_end = std::max(h_rev[best], std::min(1.0, h_rev.back()));
-        for (std::size_t i = 0; i < h_rev.size(); ++i) {
-          if (h_rev[i] <= rev_end + 1e-9) t_end = h_time[i];
-        }
-      }
-      for (std::size_t i = 0; i < h_rev.size(); ++i) {
-        if (h_rev[i] > rev_end - 1.0 + 1e-9) {
-          t_start = h_time[i];
-          break;
-        }
-      }
-    }
+  if (const std::optional<RevLookup::Window> w = RevLookup(c.dir).RevolutionEnding(c.options.rev)) {
+    t_start = w->start_s;
+    if (c.options.rev) t_end = w->end_s;
+    rev_end = w->rev_end;
   }
   std::vector<std::string> rotors;
   for (const std::string& name : rotor) {
