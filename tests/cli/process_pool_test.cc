@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 #include <stdlib.h>
 
-#include <chrono>
+#include <filesystem>
 
 #include "process_pool.h"
 #include "scratch_dir.h"
@@ -36,16 +36,30 @@ TEST_F(ProcessPoolTest, CommandsRunInOrderAndStopAtTheFirstFailure) {
   EXPECT_EQ(ReadText(dir() / "fails.log").find("never"), std::string::npos);
 }
 
+// Two slots run two jobs at once: each job announces itself with a file and succeeds only if
+// it sees the other's within 3 s, which a pool running one job at a time can never give; one
+// slot makes the first job fail that way (no timing is asserted).
 TEST_F(ProcessPoolTest, JobsRunSideBySide) {
-  // Two jobs of 0.6 s each take about 0.6 s with two slots and 1.2 s with one.
-  std::vector<ProcessJob> jobs = {{"a", {Shell("sleep 0.6")}, dir() / "a.log"},
-                                  {"b", {Shell("sleep 0.6")}, dir() / "b.log"}};
-  ProcessPoolOptions options;
-  options.max_parallel = 2;
-  const auto start = std::chrono::steady_clock::now();
-  RunProcessJobs(jobs, options);
-  const double both = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  EXPECT_LT(both, 1.1);
+  auto waits_for = [&](const std::string& me, const std::string& other) {
+    const std::string mine = (dir() / me).string(), theirs = (dir() / other).string();
+    return Shell("touch '" + mine + "'; i=0; while [ $i -lt 30 ]; do [ -f '" + theirs +
+                 "' ] && exit 0; sleep 0.1; i=$((i+1)); done; exit 7");
+  };
+  std::vector<ProcessJob> jobs = {{"a", {waits_for("a", "b")}, dir() / "a.log"},
+                                  {"b", {waits_for("b", "a")}, dir() / "b.log"}};
+  ProcessPoolOptions two;
+  two.max_parallel = 2;
+  for (const ProcessJobResult& r : RunProcessJobs(jobs, two)) EXPECT_EQ(r.exit_code, 0);
+
+  std::filesystem::remove(dir() / "a");
+  std::filesystem::remove(dir() / "b");
+  jobs = {{"c", {waits_for("c", "d")}, dir() / "c.log"},
+          {"d", {waits_for("d", "c")}, dir() / "d.log"}};
+  ProcessPoolOptions one;
+  one.max_parallel = 1;
+  const std::vector<ProcessJobResult> serial = RunProcessJobs(jobs, one);
+  EXPECT_EQ(serial[0].exit_code, 7);  // d had not started while c waited
+  EXPECT_EQ(serial[1].exit_code, 0);  // c's file was there when d looked
 }
 
 TEST_F(ProcessPoolTest, DroppedEnvironmentPrefixesDoNotReachTheChildren) {
