@@ -27,13 +27,24 @@ long WholeMultiple(double x, double unit) {
 bool AllFinite(const Eigen::Vector3d& v) { return v.allFinite(); }
 
 // Backward time difference at the cell's ψ + Δψ/2 in units of 1/Δψ: Σ_m a[m] r(ψ + Δψ − mΔψ).
-// Seed eq. 2.71 once two past levels exist; the first two steps use the two-level central
-// difference (r^{n+1} − r^n)/Δψ, which needs no history (docs/wake-core.md §4).
+// Seed eq. 2.71, a = (3, −1, −3, 1)/4, plus a tenth of the third difference (1, −3, 3, −1):
+// with eq. 2.71 alone Σ a_m (−1)^m = 0, and eq. 2.70 and the four-corner mean (2.69) average
+// levels n and n + 1, so r_j = (−1)^n f_j solves every cell for any f — an undamped odd-even mode
+// that the wake carried at ±6 cm on the collective ramp and the blades felt as 2Δt "grass" in the
+// thrust. The added term is O(Δψ³)/Δψ, so the scheme stays second order (its leading time error
+// −5/24 r''' Δψ² of eq. 2.72 becomes −13/120 r''' Δψ²); it damps that mode to |G| ≤ 0.80 per
+// step and keeps eq. 2.71's damping of short physical waves (|G| 0.935 against 0.918 at kΔζ = 1;
+// the third-order weights (23, −21, −3, 1)/24 would damp the mode more but the short waves far
+// less, and the μ = 0.1 trim then scattered). docs/wake-core.md §4. The first two steps use the
+// two-level difference (r^{n+1} − r^n)/Δψ, which needs no history.
 struct TimeStencil {
   double a[4];
   int levels;  // how many past levels (beyond n) it reads
 };
-constexpr TimeStencil kPc2b = {{0.75, -0.25, -0.75, 0.25}, 2};
+constexpr double kOddEvenDamping = 0.1;  // weight of the third difference added to eq. 2.71
+constexpr TimeStencil kPc2b = {{0.75 + kOddEvenDamping, -0.25 - 3.0 * kOddEvenDamping,
+                                -0.75 + 3.0 * kOddEvenDamping, 0.25 - kOddEvenDamping},
+                               2};
 constexpr TimeStencil kTwoLevel = {{1.0, -1.0, 0.0, 0.0}, 0};
 
 }  // namespace

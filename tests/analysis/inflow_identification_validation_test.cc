@@ -39,11 +39,13 @@ solver::Case RampCase() {
 }
 
 // 5 revolutions before the ramp (the starting wake leaves the rotor in 4–6 revs, seed §3.1.1);
-// the fit window is the first 2 revolutions of the response: the thrust overshoot and inflow
-// build-up that a first-order model describes. Later the free wake's ring dynamics (vortex
-// bundling, seed §3.1.1) add slower, non-first-order motion.
+// the fit window is the first revolution of the response: the thrust overshoot and inflow
+// build-up that a first-order model describes. From about 0.8 rev the free wake's ring dynamics
+// (vortex bundling, seed §3.1.1) take over: C_T falls from 0.0075 to 0.0040 while λ0 still
+// rises, which no first-order lag of C_T can follow (over 2 revolutions the fitted τ was 0.74 s
+// ± 0.54, undetermined; docs/inflow-identification.md).
 constexpr int kSettleSteps = 5 * kStepsPerRev;
-constexpr int kResponseSteps = 2 * kStepsPerRev;
+constexpr int kResponseSteps = 1 * kStepsPerRev;
 
 InflowSeries MarchRamp() {
   std::string error;
@@ -88,7 +90,7 @@ TEST(InflowIdentificationValidation, FreeWakeCollectiveRampTimeConstant) {
   ASSERT_TRUE(rb.ok) << rb.message;
   const ParameterEstimate& tau = Find(ra, "tau_s");
   // Positive and determined by the data: the 95 % interval excludes 0. (The gain K is much less
-  // well determined by a 2-rev window: it is reported, not asserted.)
+  // well determined by a 1-rev window: it is reported, not asserted.)
   EXPECT_GT(tau.value, 0.0);
   EXPECT_GT(tau.ci95_low, 0.0);
   // Reproducible: the march and the fit are deterministic, so the same run gives the same τ.

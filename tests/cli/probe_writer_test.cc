@@ -34,7 +34,7 @@ rotors:
 controls:
   main: {collective_deg: 10, cyclic_c_deg: 0, cyclic_s_deg: 0}
 trim: {mode: none}
-numerics: {dpsi_deg: 20, dzeta_deg: 20, wake_turns: 1, spanwise_panels: 6,
+numerics: {dpsi_deg: 20, dzeta_deg: 20, wake_turns: 2, spanwise_panels: 6,
            core: {initial_radius_chords: 0.2}}
 run: {revolutions: 2}
 output:
@@ -119,7 +119,10 @@ TEST_F(ProbeWriterTest, PointBelowTheRotorSeesDownwash) {
   const auto w = Column(point, "w_m_s");
   double mean = 0.0;
   for (int s = kSteps - kStepsPerRev + 1; s <= kSteps; ++s) mean += w[s] / kStepsPerRev;
-  EXPECT_LT(mean, -1.0);  // tiny_hover: C_T ≈ 0.003, v_h = ΩR sqrt(C_T/2) ≈ 4 m/s
+  // tiny_hover: C_T ≈ 0.003, v_h = ΩR sqrt(C_T/2) ≈ 4 m/s. Two wake turns, so that the point
+  // 0.5 R below lies inside the wake (measured −2.1 m/s; with one turn it sits at the wake's cut
+  // end and sees −1.0, with three −3.0).
+  EXPECT_LT(mean, -1.0);
 }
 
 // The mean file: a row per point per completed revolution; revolution k is the equal-weight mean

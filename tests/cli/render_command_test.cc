@@ -372,7 +372,9 @@ TEST_F(RenderFlowTest, NoPlaneProbeNamesTheProbes) {
 }
 
 // `--what directivity` on a real BVI run: gallery/resolution-study.yaml coarsened to Δψ = 10°,
-// untrimmed (its controls are the trimmed ones), one revolution, snapshots every 90°. Every
+// untrimmed (its controls are the trimmed ones), two revolutions, snapshots every 90°: the
+// advancing-side BVIs with a supersonic trace Mach number (acoustic lines) appear after 1–1.75
+// revolutions from the prescribed start wake (steps 36–63 of the march). Every
 // bvi/<step>.csv gets figures/directivity_<step>.png with the PNG metadata; the run has BVIs and
 // acoustic lines to draw; an unknown step and a run without bvi/ are exit 2 with a reason.
 TEST_F(RenderCommandTest, DirectivityMapsOfABviRun) {
@@ -383,7 +385,7 @@ TEST_F(RenderCommandTest, DirectivityMapsOfABviRun) {
                                   "/gallery/resolution-study.yaml' --out '" +
                          run.string() +
                          "' --set numerics.dpsi_deg=10 --set numerics.dzeta_deg=10 --set "
-                         "trim.mode=none --set run.revolutions=1" + quiet)
+                         "trim.mode=none --set run.revolutions=2" + quiet)
                             .c_str()),
             0);
   std::vector<std::string> steps;
@@ -396,7 +398,7 @@ TEST_F(RenderCommandTest, DirectivityMapsOfABviRun) {
     bvi_rows += bvi.num_rows();
     line_rows += lines.num_rows();
   }
-  ASSERT_EQ(steps.size(), 5u);  // steps 0, 9, 18, 27, 36 of the march
+  ASSERT_EQ(steps.size(), 9u);  // steps 0, 9, …, 72 of the march
   EXPECT_GT(bvi_rows, 0u);
   EXPECT_GT(line_rows, 0u);
 

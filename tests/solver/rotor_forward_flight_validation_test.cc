@@ -35,7 +35,15 @@ TEST_P(ForwardFlightTrim, ConvergesToThrustWithLevelDisk) {
   auto sim = Simulation::Create(c, &error);
   ASSERT_TRUE(sim) << error;
   const TrimSummary summary = TrimThrust(&*sim, TrimOptions::FromCase(c.trim));
-  ASSERT_TRUE(summary.converged()) << summary.message;
+  std::string log;  // the iterations, shown when the trim fails
+  for (const TrimIteration& it : summary.iterations) {
+    char line[160];
+    std::snprintf(line, sizeof line, "\n  %2d: CT %.6f beta1c %+.4f beta1s %+.4f deg%s", it.iteration,
+                  it.measured[0].ct, it.measured[0].beta1c_rad * kRadToDeg,
+                  it.measured[0].beta1s_rad * kRadToDeg, it.jacobian_rebuilt ? " (Jacobian)" : "");
+    log += line;
+  }
+  ASSERT_TRUE(summary.converged()) << summary.message << log;
   const TrimIteration& last = summary.iterations.back();
   EXPECT_LE(std::abs(last.measured[0].ct - 0.008), 1e-5);
   EXPECT_LE(std::abs(last.measured[0].beta1c_rad) * kRadToDeg, 0.05);

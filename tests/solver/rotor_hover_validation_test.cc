@@ -2,6 +2,7 @@
 // (issue "Rotor aerodynamics"; REFERENCE.md "Momentum theory" and "Prescribed-wake geometry").
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -18,7 +19,9 @@ constexpr double kPi = std::numbers::pi;
 class Hover : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    Case c = testing::Uh60Case(10.0);
+    // Δψ = Δζ = 5°: the contraction band below is a grid-converged comparison only from 5° (at
+    // 10° the wake contracts to 0.783 R at 270° of age against 0.792 R at 5°; docs/wake-core.md §4).
+    Case c = testing::Uh60Case(5.0);
     c.controls[0].collective_deg.base = 20.0;  // θ75 = 11.0°: C_T ≈ 0.007 (C_T/σ ≈ 0.085)
     std::string error;
     auto sim = Simulation::Create(c, &error);
@@ -70,22 +73,27 @@ TEST_F(Hover, InducedPowerFactorIsPhysical) {
   EXPECT_GT(cp_ - cpi_, 0.0);
 }
 
-// Tip-vortex contraction r/R = A + (1 − A) e^{−Λζ}, A = 0.78, Λ = 0.145 + 27 C_T, and axial descent
-// z/R = k1 ζ (ζ ≤ 2π/N_b), then k1 2π/N_b + k2 (ζ − 2π/N_b) (Landgrebe 1972, REFERENCE.md). Band:
-// Landgrebe's fits scatter about ±0.02 R in contraction and the 10° wake adds its own error, so
-// ±0.05 R in r and ±0.05 R in z over the first 270° of age, before the hover wake's own instability
-// (seed §3.1.1) takes over. z is measured from the tip-path plane (the ζ = 0 marker: coning).
-TEST_F(Hover, TipVortexFollowsLandgrebe) {
-  const Case& c = sim_->case_definition();
+// Landgrebe's tip-vortex geometry (Landgrebe 1972, REFERENCE.md): contraction r/R = A + (1 − A)
+// e^{−Λζ}, A = 0.78, Λ = 0.145 + 27 C_T, and axial descent z/R = k1 ζ (ζ ≤ 2π/N_b), then
+// k1 2π/N_b + k2 (ζ − 2π/N_b). Band: Landgrebe's fits scatter about ±0.02 R in contraction and
+// the 5° wake adds its own error, so ±0.05 R over the first 270° of age, before the hover wake's
+// own instability (seed §3.1.1) takes over. z is measured from the tip-path plane (the ζ = 0
+// marker: coning). Blade 0's filament is printed every 30° of age.
+struct LandgrebeDeviation {
+  double max_dz = 0.0, max_dr = 0.0;
+};
+LandgrebeDeviation CompareWithLandgrebe(const Simulation& sim, double ct) {
+  const Case& c = sim.case_definition();
   const double radius = c.rotors[0].radius_m;
   const double sigma = c.rotors[0].solidity;
   const double twist = c.rotors[0].twist_deg;
-  const double k1 = -0.25 * (ct_ / sigma + 0.001 * twist);
-  const double k2 = -(1.41 + 0.0141 * twist) * std::sqrt(ct_ / 2.0);
-  const double a = 0.78, lambda = 0.145 + 27.0 * ct_;
+  const double k1 = -0.25 * (ct / sigma + 0.001 * twist);
+  const double k2 = -(1.41 + 0.0141 * twist) * std::sqrt(ct / 2.0);
+  const double a = 0.78, lambda = 0.145 + 27.0 * ct;
   const double zeta_b = 2.0 * kPi / c.rotors[0].blades;
+  LandgrebeDeviation d;
   for (int f = 0; f < c.rotors[0].blades; ++f) {
-    const VortexFilament& fil = sim_->wake().filaments()[f];
+    const VortexFilament& fil = sim.wake().filaments()[f];
     const double z0 = -fil.position_m[0].z();  // inertial z is down
     for (std::size_t j = 1; j * c.numerics.dpsi_deg <= 270.0; ++j) {
       const double zeta = j * c.numerics.dpsi_deg * kPi / 180.0;
@@ -94,10 +102,27 @@ TEST_F(Hover, TipVortexFollowsLandgrebe) {
       const double z = (-p.z() - z0) / radius;
       const double r_l = a + (1.0 - a) * std::exp(-lambda * zeta);
       const double z_l = zeta <= zeta_b ? k1 * zeta : k1 * zeta_b + k2 * (zeta - zeta_b);
-      EXPECT_NEAR(r, r_l, 0.05) << "filament " << f << " age " << zeta * 180 / kPi << " deg";
-      EXPECT_NEAR(z, z_l, 0.05) << "filament " << f << " age " << zeta * 180 / kPi << " deg";
+      d.max_dz = std::max(d.max_dz, std::abs(z - z_l));
+      d.max_dr = std::max(d.max_dr, std::abs(r - r_l));
+      if (f == 0 && std::lround(zeta * 180 / kPi) % 30 == 0) {
+        std::printf("age %3.0f deg: z/R %+.3f (Landgrebe %+.3f)  r/R %.3f (%.3f)\n",
+                    zeta * 180 / kPi, z, z_l, r, r_l);
+      }
     }
   }
+  std::printf("max |dz| %.3f R, max |dr| %.3f R\n", d.max_dz, d.max_dr);
+  return d;
+}
+
+TEST_F(Hover, TipVortexDescendsAsLandgrebe) {
+  EXPECT_LE(CompareWithLandgrebe(*sim_, ct_).max_dz, 0.05);
+}
+
+// At Δψ = 5° max |Δr| is 0.039 R (0.792 against 0.829 at 270°: the model contracts faster than
+// Landgrebe from about 200° of age); before the odd-even damping of the wake's time stencil
+// (docs/wake-core.md §4) it was 0.056 R at 5° and 0.048 R at 10°.
+TEST_F(Hover, TipVortexContractsAsLandgrebe) {
+  EXPECT_LE(CompareWithLandgrebe(*sim_, ct_).max_dr, 0.05);
 }
 
 // In hover every blade sees the same flow: the four flap angles agree and the disk is not

@@ -61,7 +61,8 @@ struct BviPoint {
   int vortex_blade = 0;  // blade that shed the vortex
   int vortex_segment = 0;
   double psi_deg = 0.0;
-  double r_R = 0.0;
+  double r_R = 0.0;  // radius of the blade point in the reference plane / R (coning: the root
+                     // station projects to r_root cos β)
   double miss_distance_m = 0.0;  // vortex height − blade height, + above
   double gamma_deg = 0.0;        // interaction angle in the plane, [0, 90], 0 = parallel
   double vortex_gamma_m2_s = 0.0;
