@@ -247,6 +247,7 @@ Json BuildCaseJson(const solver::Case& c) {
         {"spacing", Name<Json>(n.spacing)},
         {"near_wake_deg", n.near_wake_deg},
         {"root_vortex", n.root_vortex},
+        {"coupling_corrector", n.coupling_corrector},
         {"core",
          {{"model", Name<Json>(n.core.model)},
           {"initial_radius_chords", n.core.initial_radius_chords},

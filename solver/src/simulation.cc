@@ -7,6 +7,7 @@
 #include <functional>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 namespace rotorwake::solver {
 namespace {
@@ -745,25 +746,30 @@ SimulationStatus Simulation::Step() {
     EvaluateInducedVelocity(bound, pts, core, case_.numerics.biot_savart, v);
   };
   input.motion = [this](double time_s) { return MotionAt(time_s); };
-  // Coupling corrector (docs/rotor-coupling.md "Odd-even thrust"): the PC2B corrector averages
-  // the four cell corners (seed eq. 2.69), so the bound vortices at the new level must carry the
-  // blades' circulation at that level, i.e. in the new wake, not the predictor's Γ from the old
-  // wake. The wake step is taken once with the predictor's Γ, the blades are solved in that
-  // predicted wake, and the step is repeated from the old wake with their Γ at the new level
-  // (the shed segment keeps the predictor's Γ_max). With the predictor's Γ alone the lag drives
-  // the scheme's undamped (−1)^{n+j} mode: C_T alternated by ±15 % in gallery/hover.yaml.
-  const WakeMarcher wake_old = wake_;
+  // Optional coupling corrector (numerics.coupling_corrector; docs/rotor-coupling.md "Odd-even
+  // thrust"): the PC2B corrector averages the four cell corners (seed eq. 2.69), so the bound
+  // vortices at the new level would ideally carry the blades' circulation in the new wake, not
+  // the predictor's Γ from the old wake. The wake step is taken once with the predictor's Γ, the
+  // blades are solved in that predicted wake, and the step is repeated from the old wake with
+  // their Γ at the new level (the shed segment keeps the predictor's Γ_max). It was needed while
+  // the wake's time stencil left the odd-even mode undamped (C_T alternated by ±15 % in
+  // gallery/hover.yaml); with the damped stencil (wake_marcher.cc) it changes little and doubles
+  // the wake work, so it is off by default.
+  std::optional<WakeMarcher> wake_old;
+  if (case_.numerics.coupling_corrector) wake_old = wake_;
   WakeStatus ws = wake_.Step(input);
   if (!ws.ok()) return {false, "wake: " + ws.message};
-  wake_segments = FarWakeSegments(wake_, near_wake_age_s);
-  AppendBladeFieldImages(t1, bound_next, &wake_segments);
-  SolveBlades(t1, beta_pred, rate_pred, wake_field, false);
-  bound_next = BoundVortices(next);
-  blades_next = bound_next;
-  AppendImages(t1, bound_next, &blades_next);
-  wake_ = wake_old;
-  ws = wake_.Step(input);
-  if (!ws.ok()) return {false, "wake: " + ws.message};
+  if (wake_old) {
+    wake_segments = FarWakeSegments(wake_, near_wake_age_s);
+    AppendBladeFieldImages(t1, bound_next, &wake_segments);
+    SolveBlades(t1, beta_pred, rate_pred, wake_field, false);
+    bound_next = BoundVortices(next);
+    blades_next = bound_next;
+    AppendImages(t1, bound_next, &blades_next);
+    wake_ = *std::move(wake_old);
+    ws = wake_.Step(input);
+    if (!ws.ok()) return {false, "wake: " + ws.message};
+  }
 
   // Final blade solution in the new wake: loads, flap moments, indicial states.
   wake_segments = FarWakeSegments(wake_, near_wake_age_s);

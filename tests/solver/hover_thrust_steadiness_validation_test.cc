@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "rotor_cases.h"
@@ -15,9 +16,12 @@
 namespace rotorwake::solver {
 namespace {
 
-TEST(HoverThrust, DoesNotAlternateFromStepToStep) {
+class HoverThrust : public ::testing::TestWithParam<bool> {};  // coupling corrector on / off
+
+TEST_P(HoverThrust, DoesNotAlternateFromStepToStep) {
   Case c = testing::Uh60Case(10.0);
   c.controls[0].collective_deg.base = 22.65;
+  c.numerics.coupling_corrector = GetParam();
   std::string error;
   auto sim = Simulation::Create(c, &error);
   ASSERT_TRUE(sim) << error;
@@ -38,15 +42,22 @@ TEST(HoverThrust, DoesNotAlternateFromStepToStep) {
     odd_even = std::max(odd_even, std::abs(ct[i] - 0.5 * (ct[i - 1] + ct[i + 1])));
   }
   const auto [lo, hi] = std::minmax_element(ct.begin(), ct.end());
-  // Measured (seed of this test): with the predictor's Γ at the wake's new level, 11.8 % of the
-  // mean step to step and a range of 18.7 %; with the coupling corrector 2.6 % and 6.6 %. The
-  // residual is the wake scheme's undamped (−1)^{n+j} mode excited by the previous blade's tip
-  // vortex passing 0.05–0.17 m under the blade (docs/rotor-coupling.md), so the bounds sit at
-  // about twice the corrected values and well below the uncorrected ones.
-  EXPECT_LT(odd_even / mean, 0.05) << "C_T alternates step to step";
-  EXPECT_LT((*hi - *lo) / mean, 0.10) << "C_T range over the last revolution";
-  EXPECT_GT(mean, 0.005);  // the rotor carries its load (measured mean 0.0068)
+  std::printf("coupling corrector %s: C_T over the last revolution: mean %.5f, odd-even %.2f %%, "
+              "range %.2f %%\n",
+              GetParam() ? "on" : "off", mean, 100.0 * odd_even / mean, 100.0 * (*hi - *lo) / mean);
+  // Measured (the history of this test): with eq. 2.71's weights in the wake's time stencil and
+  // the predictor's Γ at the wake's new level, 11.8 % of the mean step to step and a range of
+  // 18.7 %; with the coupling corrector 2.6 % and 6.6 %. With the damped stencil
+  // (docs/wake-core.md §4) 0.23 % / 4.6 % (corrector on) and 0.22 % / 4.0 % (off). The bounds
+  // (1 % and 8 %) sit at about twice the measured values and far below the undamped ones; the
+  // range includes the hover wake's own slow unsteadiness (seed §3.1.1).
+  EXPECT_LT(odd_even / mean, 0.01) << "C_T alternates step to step";
+  EXPECT_LT((*hi - *lo) / mean, 0.08) << "C_T range over the last revolution";
+  EXPECT_GT(mean, 0.005);  // the rotor carries its load (measured mean 0.0067)
 }
+
+INSTANTIATE_TEST_SUITE_P(CouplingCorrector, HoverThrust, ::testing::Bool(),
+                         [](const auto& info) { return info.param ? "On" : "Off"; });
 
 }  // namespace
 }  // namespace rotorwake::solver

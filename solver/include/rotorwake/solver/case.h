@@ -163,6 +163,10 @@ struct NumericsCase {
   SpanwiseSpacing spacing = SpanwiseSpacing::kCosineTip;
   double near_wake_deg = 30.0;
   bool root_vortex = false;  // trail −Γ_max from the blade root as well as Γ_max from the tip
+  // Repeat each wake step with the blades' Γ solved in the predicted wake on the new level's
+  // bound vortices (docs/rotor-coupling.md "Odd-even thrust"): +1 wake step per step; since the
+  // wake's time stencil damps the odd-even mode it changes hover C_T by < 1 %.
+  bool coupling_corrector = false;
   CoreCase core;
   FieldOptions biot_savart;  // induced-velocity method: direct / tree, double / single
 };
