@@ -330,9 +330,7 @@ cases:
           "maneuver[0].roll.sequence=sps", "run.revolutions=36"]
     quick: ["numerics.dpsi_deg=10", "numerics.dzeta_deg=10", "output.frames[0].every_deg=360",
             "output.spanwise_every_deg=10"]
-    # Δψ = 2.5°, Δζ = 5° blows up in this case's far wake (docs/maneuvers.md "Fine grids"), so
-    # the full set runs the case file's Δψ = 5°, Δζ = 10° with spanwise loads every step.
-    full: ["output.spanwise_every_deg=5"]
+    full: ["numerics.dpsi_deg=2.5", "numerics.dzeta_deg=5", "output.spanwise_every_deg=2.5"]
     figures:
       - {id: attitude, what: history, select: history_attitude, seed_figure: "4.15",
          caption: "Bank angle through the SPS reversal."}
@@ -359,9 +357,7 @@ cases:
           "maneuver[0].roll.sequence=psp", "run.revolutions=36"]
     quick: ["numerics.dpsi_deg=10", "numerics.dzeta_deg=10", "output.frames[0].every_deg=360",
             "output.spanwise_every_deg=10"]
-    # Δψ = 2.5°, Δζ = 5° blows up in this case's far wake (docs/maneuvers.md "Fine grids"), so
-    # the full set runs the case file's Δψ = 5°, Δζ = 10° with spanwise loads every step.
-    full: ["output.spanwise_every_deg=5"]
+    full: ["numerics.dpsi_deg=2.5", "numerics.dzeta_deg=5", "output.spanwise_every_deg=2.5"]
     figures:
       - {id: wake-reversal, what: wake, view: rear, rev: 15, seed_figure: "4.19 (c)",
          caption: "Rear view of the wake as the rotor reverses toward starboard."}
@@ -389,9 +385,7 @@ cases:
     set: ["output.frames=[{what: wake, view: rear, every_deg: 90}, {what: lift, every_deg: 360}]"]
     quick: ["numerics.dpsi_deg=10", "numerics.dzeta_deg=10", "output.frames[0].every_deg=360",
             "output.spanwise_every_deg=10"]
-    # Δψ = 2.5°, Δζ = 5° blows up in this case's far wake (docs/maneuvers.md "Fine grids"), so
-    # the full set runs the case file's Δψ = 5°, Δζ = 10° with spanwise loads every step.
-    full: ["output.spanwise_every_deg=5"]
+    full: ["numerics.dpsi_deg=2.5", "numerics.dzeta_deg=5", "output.spanwise_every_deg=2.5"]
     figures:
       - {id: attitude, what: history, select: history_attitude, seed_figure: "4.24 (f)",
          caption: "Bank angle from the table: the roll, the overshoot and the correction."}
@@ -424,9 +418,7 @@ cases:
           "maneuver[0].table.column=phi_port_deg", "maneuver[1].table.column=p_port_deg_s"]
     quick: ["numerics.dpsi_deg=10", "numerics.dzeta_deg=10", "output.frames[0].every_deg=360",
             "output.spanwise_every_deg=10"]
-    # Δψ = 2.5°, Δζ = 5° blows up in this case's far wake (docs/maneuvers.md "Fine grids"), so
-    # the full set runs the case file's Δψ = 5°, Δζ = 10° with spanwise loads every step.
-    full: ["output.spanwise_every_deg=5"]
+    full: ["numerics.dpsi_deg=2.5", "numerics.dzeta_deg=5", "output.spanwise_every_deg=2.5"]
     figures:
       - {id: wake-rear-correction, what: wake, view: rear, rev: 12, seed_figure: "4.43 (e)",
          caption: "Rear view during the correction of the overshoot to port."}
@@ -452,9 +444,7 @@ cases:
     set: ["output.frames=[{what: wake, view: side, every_deg: 90}, {what: lift, every_deg: 360}]"]
     quick: ["numerics.dpsi_deg=10", "numerics.dzeta_deg=10", "output.frames[0].every_deg=360",
             "output.spanwise_every_deg=10"]
-    # Δψ = 2.5°, Δζ = 5° blows up in this case's far wake (docs/maneuvers.md "Fine grids"), so
-    # the full set runs the case file's Δψ = 5°, Δζ = 10° with spanwise loads every step.
-    full: ["output.spanwise_every_deg=5"]
+    full: ["numerics.dpsi_deg=2.5", "numerics.dzeta_deg=5", "output.spanwise_every_deg=2.5"]
     figures:
       - {id: attitude, what: history, select: history_attitude, seed_figure: "4.67 (c)",
          caption: "Pitch attitude of the quickstop (from the table)."}
