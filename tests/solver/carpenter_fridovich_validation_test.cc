@@ -175,10 +175,11 @@ TEST_F(CarpenterFridovich, OvershootGrowsWithTheRampRate) {
 }
 
 // Seed fig. 3.7 (20 °/s): the ramp lasts 2.2 revolutions and the thrust rises to its final value
-// with little overshoot: peak ≤ 1.10 × final. DISABLED: not reproduced (measured 1.59, the free
-// wake overshoots at 20 °/s too and then settles lower; 1.69 with a thin lattice cut-off of 0.02 c,
-// so the tip-panel Γ spike is not the cause; docs/validation.md). Run with
-// --gtest_also_run_disabled_tests.
+// with little overshoot: peak ≤ 1.10 × final. DISABLED: not reproduced (measured 1.55 with the
+// damped wake stencil of docs/wake-core.md §4, 1.59 before; 1.69 with a thin lattice cut-off of
+// 0.02 c, so the tip-panel Γ spike is not the cause): the free wake's thrust rises with the pitch
+// to about the blade-element value and then falls by a third as the wake's inflow builds up over
+// revolutions 3–5 (docs/validation.md). Run with --gtest_also_run_disabled_tests.
 TEST_F(CarpenterFridovich, DISABLED_SlowRampHardlyOvershoots) {
   ASSERT_FALSE(slow_->ct.empty());
   const double peak = *std::max_element(slow_->ct.begin(), slow_->ct.end());
@@ -187,10 +188,12 @@ TEST_F(CarpenterFridovich, DISABLED_SlowRampHardlyOvershoots) {
 
 // Seed §3.1.1: "reaches its final value in about two to four rotor revolutions". Tolerance: the
 // per-revolution mean C_T within ±5 % of the final value for good no later than 4 revolutions
-// after the end of the ramp, and the same final C_T for both rates (±5 %). DISABLED: not
-// reproduced (measured 5.8 and 4.8 revolutions; finals 0.00456 and 0.00367: the hover wake of
-// this grid has no unique periodic state; with a 0.02 c lattice cut-off 2.8 and 4.8, finals
-// 0.00466 and 0.00342; docs/validation.md).
+// after the end of the ramp, and the same final C_T for both rates (±5 %). DISABLED: half
+// reproduced. With the damped wake stencil (docs/wake-core.md §4) the finals agree (0.00374 and
+// 0.00379; before 0.00456 and 0.00367) and the 20 °/s ramp settles in 3.8 revolutions, but the
+// 200 °/s ramp takes 6.8 (4.8 with the coupling corrector): its per-revolution C_T stays 25 %
+// above the final in revolutions 3–4 after the ramp and drops in the 5th, with 4, 6 or 8 wake
+// turns alike, then wanders by about 5 % (docs/validation.md).
 TEST_F(CarpenterFridovich, DISABLED_FinalThrustIsReachedWithinFourRevolutions) {
   ASSERT_FALSE(fast_->ct.empty());
   ASSERT_FALSE(slow_->ct.empty());
