@@ -27,9 +27,7 @@ flight:
   attitude_deg: [0, 0, 0]
   rates_deg_s: [0, 0, 0]
 ground: {height_m: 1.0}
-# The ground vortex makes the wake unsteady: consecutive 2-revolution means of C_T scatter by
-# about 1e-4 (1.3 %) at nearly the same controls, so the trim stops at that noise level.
-trim: {mode: thrust, thrust_coefficient: 0.008, tolerance: 2.0e-4, flapping_tolerance_deg: 0.1}
+trim: {mode: thrust, thrust_coefficient: 0.008, tolerance: 2.0e-5, flapping_tolerance_deg: 0.1}
 numerics:
   dpsi_deg: 10
   dzeta_deg: 10
