@@ -16,6 +16,19 @@
 // segment's line, not to a point: their cells are far only ≥ κ core radii clear of the targets
 // (SegmentTreeOptions::core_clearance; Vatistas: 1 − K ≈ (r_c/h)⁴/2 ≤ 8e-4 at h = 5 r_c, which
 // kept the RMS error ≤ 4e-5 on the wakes of docs/PERFORMANCE.md "Tree code").
+// Error bound (SegmentTreeOptions::tolerance; after Salmon & Warren 1994, with the kernel's
+// gradient): G = −∇_r φ with φ(r − s) = 1/|r − s| = Σ_n |s|^n P_n(cos γ)/|r|^(n+1) (|P_n| ≤ 1);
+// the order-n term of G is the gradient of an n-th solid harmonic, ≤ (n + 1)|s|^n/|r|^(n+2). So
+// the remainder after order p is ≤ Σ_(n>p) (n+1) ρ^n/d^(n+2) ≤ (p + 2) ρ^(p+1)/(d − ρ)^(p+3)
+// for |s| ≤ ρ < d, and with |dl × ΔG| ≤ |dl| |ΔG| a cell's error at distance d is at most
+// (p + 2)/(4π) Σ |Γ_i| l_i ρ_i^(p+1) / (d − ρ_cell)^(p+3). The Scully kernel's softened
+// derivatives are smaller (|r|² + δ² ≥ |r|²), so the bound holds for it too.
+// The Vatistas core adds the expansion's kernel error: its segment formula is the same integral
+// with |r|² → |r|² + σ, σ = √(h⁴ + r_c⁴) − h² ≤ min(r_c², r_c⁴/(2h²)), h the distance to the
+// segment's line (not to the segment: a target beside a filament is at h ≈ its offset from every
+// piece of it, however far along). With |dl × r| = l h, 1 − (1 + σ/|r|²)^(−3/2) ≤ 1.5 σ/|r|² and
+// h σ ≤ r_c³/√2, a cell errs by a further ≤ (1.5/√2)/(4π) Σ |Γ_i| l_i r_c,i³ / gap⁵. Lamb–Oseen's
+// σ ∝ exp(−α h²/r_c²) and Rankine's σ = 0 outside r_c are negligible beyond κ = 5 core radii.
 #include "rotorwake/solver/segment_tree.h"
 
 #include <algorithm>
@@ -133,6 +146,8 @@ struct Node {
   double core = 0;                 // largest core radius of the cell's segments (sources only)
   double soft2 = 0;        // δ² of the far field's kernel r/(r² + δ²)^(3/2) (Scully only)
   double soft_weight = 0;  // Σ |Γ| |l| behind soft2
+  double bound = 0;        // B_(p+1) = Σ |Γ| l ρ^(p+1) about c (ρ: a segment's farther end)
+  double core_bound = 0;   // Σ |Γ| l r_c³ (Vatistas only: the core's far-field error)
   bool leaf() const { return left < 0; }
 };
 
@@ -386,6 +401,11 @@ ROTORWAKE_KERNEL_CLONES void AddFarField(const std::vector<Node>& nodes,
   }
 }
 
+// The order AddFarFieldOrder evaluates for options.multipole_order.
+int ExpansionOrder(int multipole_order) {
+  return multipole_order >= 0 && multipole_order <= 2 ? multipole_order : 3;
+}
+
 void AddFarFieldOrder(int order, const std::vector<Node>& nodes,
                       const std::vector<Moments>& moments, const std::vector<int>& cells,
                       const double* tx, const double* ty, const double* tz, std::size_t nt,
@@ -413,6 +433,18 @@ struct SegmentTree::Impl {
 
   template <typename T>
   void Evaluate(const PointArrays& targets, VelocityArrays* out, SegmentTreeStats* stats) const;
+  // The evaluation proper: `error_bound` is 4π ε V (the unscaled far field's allowed truncation
+  // bound per cell; 0: θ alone), `block` the targets per block.
+  template <typename T>
+  void EvaluateWith(const PointArrays& targets, VelocityArrays* out, SegmentTreeStats* stats,
+                    double error_bound, std::size_t block) const;
+  // V of SegmentTreeOptions::tolerance: the RMS speed the sources induce at the midpoints of
+  // kSpeedSample evenly strided segments (input order), evaluated at θ alone, one target a block
+  // (≪ 1 % of an evaluation). A property of the sources, not of the targets, so that any split
+  // of the targets (MPI ranks, separate calls) sees the same cells.
+  double ReferenceSpeed(const std::vector<double>& mx, const std::vector<double>& my,
+                        const std::vector<double>& mz) const;
+  double error_bound = 0;  // 4π ε V, unscaled like the far field (0: θ alone)
 };
 
 namespace {
@@ -421,8 +453,12 @@ namespace {
 // over the large subtrees; each node depends only on its own subtree, so the bits do not depend
 // on the thread count).
 struct UpwardPass {
-  const SegmentArrays& sorted;  // the segments in tree order
-  bool soften;  // Scully: far field with the Rosenhead–Moore kernel (segment_tree.h)
+  const SegmentArrays& sorted;        // the segments in tree order
+  const std::vector<double>& weight;  // |Γ| l of each, tree order
+  int order;                          // p of the expansion (B_(p+1) for the error bound)
+  bool bounds;                        // form B_(p+1) (SegmentTreeOptions::tolerance > 0)
+  bool soften;      // Scully: far field with the Rosenhead–Moore kernel (segment_tree.h)
+  bool core_error;  // Vatistas: bound the core's far-field error (file comment)
   std::vector<Node>& nodes;
   std::vector<Moments>& moments;
 
@@ -447,6 +483,18 @@ struct UpwardPass {
     BoundingSphere({{sorted.ax.data(), sorted.ay.data(), sorted.az.data()},
                     {sorted.bx.data(), sorted.by.data(), sorted.bz.data()}},
                    node.begin, node.end, &node);
+    // B_(p+1) over the cell's own segments (max |s| on a segment is at one of its ends).
+    for (std::size_t k = node.begin; bounds && k < node.end; ++k) {
+      auto dist2 = [&node](double x, double y, double z) {
+        return (x - node.c[0]) * (x - node.c[0]) + (y - node.c[1]) * (y - node.c[1]) +
+               (z - node.c[2]) * (z - node.c[2]);
+      };
+      const double r2 = std::max(dist2(sorted.ax[k], sorted.ay[k], sorted.az[k]),
+                                 dist2(sorted.bx[k], sorted.by[k], sorted.bz[k]));
+      double rp = (order % 2 == 0) ? std::sqrt(r2) : 1.0;  // ρ^(p+1) = (ρ²)^((p+1)/2)
+      for (int e = 0; e < (order + 1) / 2; ++e) rp *= r2;
+      node.bound += weight[k] * rp;
+    }
     double weighted_soft2 = 0;
     if (node.leaf()) {
       for (std::size_t k = node.begin; k < node.end; ++k) {
@@ -458,10 +506,10 @@ struct UpwardPass {
                                0.5 * (sorted.az[k] + sorted.bz[k]) - node.c[2]};
         mo.AddSegment(sorted.gamma_m2_s[k], mid, l);
         node.core = std::max(node.core, rc);
-        const double w =
-            std::abs(sorted.gamma_m2_s[k]) * std::sqrt(l[0] * l[0] + l[1] * l[1] + l[2] * l[2]);
+        const double w = weight[k];
         node.soft_weight += w;
         weighted_soft2 += w * rc * rc;
+        if (core_error) node.core_bound += w * rc * rc * rc;
       }
     } else {
       for (const int child : {node.left, node.right}) {
@@ -470,6 +518,7 @@ struct UpwardPass {
         mo.AddShifted(moments[child], delta);
         node.core = std::max(node.core, c.core);
         node.soft_weight += c.soft_weight;
+        node.core_bound += c.core_bound;
         weighted_soft2 += c.soft_weight * c.soft2;
       }
     }
@@ -515,12 +564,27 @@ SegmentTree::SegmentTree(const SegmentArrays& s, CoreModel model, const SegmentT
     sorted.core_radius_m[k] = s.core_radius_m[j];
   }
   t.segments = internal::PrepareSegments(sorted, model);
+  std::vector<double> weight(n);
+#pragma omp parallel for if (parallel)
+  for (std::size_t k = 0; k < n; ++k) {
+    weight[k] = std::abs(sorted.gamma_m2_s[k]) * std::sqrt(t.segments.l2[k]);
+  }
   t.moments.resize(t.nodes.size());
   if (t.nodes.empty()) return;
-  UpwardPass up{sorted, model == CoreModel::kScully, t.nodes, t.moments};
+  UpwardPass up{sorted,
+                weight,
+                ExpansionOrder(options.multipole_order),
+                options.tolerance > 0,
+                model == CoreModel::kScully,
+                model == CoreModel::kVatistas2,
+                t.nodes,
+                t.moments};
 #pragma omp parallel if (parallel)
 #pragma omp single
   up.Run(0);
+  if (options.tolerance > 0) {
+    t.error_bound = options.tolerance * t.ReferenceSpeed(mx, my, mz) / internal::kInv4Pi;
+  }
 }
 
 SegmentTree::~SegmentTree() = default;
@@ -536,16 +600,44 @@ void SegmentTree::AddInducedVelocity(const PointArrays& targets, VelocityArrays*
   }
 }
 
+// Targets in the sample behind SegmentTreeOptions::tolerance's reference speed.
+constexpr std::size_t kSpeedSample = 256;
+
+double SegmentTree::Impl::ReferenceSpeed(const std::vector<double>& mx,
+                                         const std::vector<double>& my,
+                                         const std::vector<double>& mz) const {
+  const std::size_t n = mx.size(), ns = std::min(n, kSpeedSample);
+  PointArrays sample;
+  sample.resize(ns);
+  for (std::size_t i = 0; i < ns; ++i) {
+    const std::size_t j = i * n / ns;
+    sample.x[i] = mx[j], sample.y[i] = my[j], sample.z[i] = mz[j];
+  }
+  VelocityArrays v;
+  v.resize(ns);
+  EvaluateWith<double>(sample, &v, nullptr, 0.0, 1);
+  double sum = 0;
+  for (std::size_t i = 0; i < ns; ++i) sum += v.x[i] * v.x[i] + v.y[i] * v.y[i] + v.z[i] * v.z[i];
+  return std::sqrt(sum / static_cast<double>(ns));
+}
+
 template <typename T>
 void SegmentTree::Impl::Evaluate(const PointArrays& targets, VelocityArrays* out,
                                  SegmentTreeStats* stats) const {
-  const std::size_t nt = targets.size();
   if (stats) *stats = SegmentTreeStats{};
-  if (nt == 0 || segments.size() == 0) return;
+  if (targets.size() == 0 || segments.size() == 0) return;
+  EvaluateWith<T>(targets, out, stats, error_bound, options.target_block);
+}
+
+template <typename T>
+void SegmentTree::Impl::EvaluateWith(const PointArrays& targets, VelocityArrays* out,
+                                     SegmentTreeStats* stats, double error_bound,
+                                     std::size_t block) const {
+  const std::size_t nt = targets.size();
   // Target blocks: leaves of a k-d tree on the targets, copied contiguously in block order.
   std::vector<std::size_t> perm;
   std::vector<Node> tnodes;
-  KdBuilder(targets.x, targets.y, targets.z, options.target_block, &perm, &tnodes);
+  KdBuilder(targets.x, targets.y, targets.z, block, &perm, &tnodes);
   PointArrays sorted;
   sorted.resize(nt);
   for (std::size_t k = 0; k < nt; ++k) {
@@ -561,7 +653,11 @@ void SegmentTree::Impl::Evaluate(const PointArrays& targets, VelocityArrays* out
   }
   const double inv_theta = 1.0 / options.opening_angle;
   const double clearance = options.core_clearance;  // κ (segment_tree.h)
-  const int order = options.multipole_order;
+  const int order = ExpansionOrder(options.multipole_order);
+  // Cell c is far if (p + 2) B_(p+1)/gap^(p+3) + (1.5/√2) Σ|Γ|l r_c³/gap⁵ ≤ error_bound,
+  // gap = d_min − ρ_c (file comment).
+  constexpr double kCoreBound = 1.0606601717798212;  // 1.5/√2
+  const bool bounded = error_bound > 0;
   const std::size_t nblocks = blocks.size();
   double near_count = 0, far_count = 0;
   const bool parallel = static_cast<double>(segments.size()) * static_cast<double>(nt) > 1e5;
@@ -585,8 +681,17 @@ void SegmentTree::Impl::Evaluate(const PointArrays& targets, VelocityArrays* out
         const Node& c = nodes[id];
         const double dx = c.c[0] - blk.c[0], dy = c.c[1] - blk.c[1], dz = c.c[2] - blk.c[2];
         const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
-        if (dist > c.radius * inv_theta + blk.radius &&
-            dist - c.radius - blk.radius >= clearance * c.core) {
+        const double gap = dist - c.radius - blk.radius;  // d_min − ρ_c
+        bool within_bound = true;
+        if (bounded && gap > 0) {
+          const double ig2 = 1.0 / (gap * gap);
+          double ig_p3 = ig2 / gap;  // gap^−(p+3)
+          for (int e = 0; e < order; ++e) ig_p3 /= gap;
+          within_bound =
+              (order + 2) * c.bound * ig_p3 + kCoreBound * c.core_bound * ig2 * ig2 / gap <=
+              error_bound;
+        }
+        if (dist > c.radius * inv_theta + blk.radius && gap >= clearance * c.core && within_bound) {
           far.push_back(id);  // every target of the block sees the cell within θ
         } else if (c.leaf()) {
           if (!near.empty() && near.back().second == c.begin) {

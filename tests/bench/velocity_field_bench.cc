@@ -6,7 +6,9 @@
 // trailed sheet and Δζ together (1 → 15 trailers per blade: its structure changes with N);
 // 1 = the 4 tip vortices of its 10³-segment form, each segment cut into N/10³ (a wake at finer
 // Δζ, r_c = 0.01 R fixed, so below N ≈ 2·10⁴ the segments become shorter than the core);
-// 2 = the same with r_c ∝ Δζ (every length of the problem scales with the segments). Counters:
+// 2 = the same with r_c ∝ Δζ (every length of the problem scales with the segments). Errors on two
+// target sets: the markers (on the filaments, inside their own cores: what the wake marcher
+// evaluates) and the issue's "targets outside the cores" (OffCoreTargets). Counters:
 // interactions_per_s = N_src · N_tgt / wall time; per_cpu_s and speedup_cpu use the process's
 // CPU time instead (robust on a shared machine). Figures: docs/PERFORMANCE.md "Tree code".
 // Run: build-dir/tests/bench/velocity_field_bench --benchmark_counters_tabular=true
@@ -14,6 +16,7 @@
 #include <omp.h>
 #include <time.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -21,6 +24,7 @@
 #include <functional>
 #include <map>
 #include <utility>
+#include <vector>
 
 #include "../solver/helical_wake.h"
 #include "rotorwake/solver/segment_tree.h"
@@ -65,6 +69,38 @@ void MakeFinerTipWake(std::size_t n, bool scale_core, SegmentArrays* s, PointArr
       markers->push_back(p);
     }
   }
+}
+
+// Issue #9's targets outside the cores: every marker moved 3 of its segment's core radii off the
+// filament, alternately to either side along l × ẑ (radially out or in on these helices: the
+// next turn lies ≈ 0.03 R below, so a vertical step would land on it), where the near field, the
+// core clearance and the far field all matter. Points that still come within 2 r_c of any
+// segment (a neighbouring trailer of wake 0's sheet) are left out of the error by ClearOfCores.
+PointArrays OffCoreTargets(const SegmentArrays& s) {
+  PointArrays t;
+  for (std::size_t j = 0; j < s.size(); ++j) {
+    const Eigen::Vector3d a(s.ax[j], s.ay[j], s.az[j]);
+    const Eigen::Vector3d l = Eigen::Vector3d(s.bx[j], s.by[j], s.bz[j]) - a;
+    Eigen::Vector3d n = l.cross(Eigen::Vector3d::UnitZ());
+    if (n.norm() < 1e-6 * l.norm()) n = l.cross(Eigen::Vector3d::UnitX());
+    const double side = j % 2 == 0 ? 1.0 : -1.0;
+    t.push_back(a + side * 3.0 * s.core_radius_m[j] * n.normalized());
+  }
+  return t;
+}
+
+// Whether p keeps ≥ 2 core radii from every segment (brute force: only for the checked points).
+bool ClearOfCores(const SegmentArrays& s, const Eigen::Vector3d& p) {
+  for (std::size_t j = 0; j < s.size(); ++j) {
+    const Eigen::Vector3d a(s.ax[j], s.ay[j], s.az[j]);
+    const Eigen::Vector3d l = Eigen::Vector3d(s.bx[j], s.by[j], s.bz[j]) - a;
+    const double t =
+        l.squaredNorm() > 0 ? std::clamp((p - a).dot(l) / l.squaredNorm(), 0.0, 1.0) : 0.0;
+    if ((a + t * l - p).squaredNorm() < 4.0 * s.core_radius_m[j] * s.core_radius_m[j]) {
+      return false;
+    }
+  }
+  return true;
 }
 
 const Problem& GetProblem(std::size_t n, long wake = kSheetAndDzeta) {
@@ -138,22 +174,27 @@ void BM_Direct(benchmark::State& state) {
   state.counters["targets"] = static_cast<double>(t.size());
 }
 
-// The tree code (build + evaluation) on all N markers of wake range(2), range(1) threads.
+// The tree code (build + evaluation) on all N markers of wake range(2), range(1) threads, with
+// FieldOptions' defaults or, where range(3) > 0, the opening angle θ = range(3)/1000 as the hard
+// bound of the tolerance criterion (SegmentTreeOptions::tolerance).
 // Reference: the direct double sweep over all markers for N ≤ 10⁵ (timed once); for 10⁶ the error
 // is taken on the 2000-target subset — of the tree evaluated for all markers, since a tree
 // evaluated for the subset alone forms sparser target blocks and errs less — and the direct time
-// is the subset's time × N / 2000.
+// is the subset's time × N / 2000. Off-core error (rms_error_offcore): the tree evaluated for all
+// N OffCoreTargets, compared with direct at those of the subset's indices (all for N ≤ 10⁴) that
+// are clear of every core.
 void BM_Tree(benchmark::State& state) {
   const Problem& p = GetProblem(static_cast<std::size_t>(state.range(0)), state.range(2));
   FieldOptions o;
   o.method = FieldMethod::kTree;
+  if (state.range(3) > 0) o.tree_opening_angle = 1e-3 * static_cast<double>(state.range(3));
   const int saved = omp_get_max_threads();
   omp_set_num_threads(static_cast<int>(state.range(1)));
   // Google Benchmark may call this function more than once per argument set: the reference
   // (seconds of the direct sweep, tree error) is computed once per N and thread count.
-  static std::map<std::array<long, 3>, std::pair<Timing, double>> reference;
-  auto [ref_it, fresh] =
-      reference.try_emplace(std::array<long, 3>{state.range(0), state.range(1), state.range(2)});
+  static std::map<std::array<long, 4>, std::pair<Timing, std::array<double, 3>>> reference;
+  auto [ref_it, fresh] = reference.try_emplace(
+      std::array<long, 4>{state.range(0), state.range(1), state.range(2), state.range(3)});
   if (fresh) {
     FieldOptions direct;
     direct.method = FieldMethod::kDirect;
@@ -167,15 +208,33 @@ void BM_Tree(benchmark::State& state) {
     for (std::size_t i = 0; i < all.size(); i += full ? 1 : p.stride) {
       tree_at_check.push_back(all.at(i));
     }
-    ref_it->second = {{d.wall_s * scale, d.cpu_s * scale},
-                      testing::RmsRelativeError(tree_at_check, ref)};
+    const PointArrays off = OffCoreTargets(p.sources);
+    const VelocityArrays off_tree = Run(p.sources, off, o);
+    PointArrays off_check;
+    VelocityArrays off_tree_at_check;
+    const std::size_t off_stride = p.sources.size() <= 10000 ? 1 : p.stride;
+    std::vector<char> clear((off.size() + off_stride - 1) / off_stride);
+#pragma omp parallel for schedule(dynamic, 16)
+    for (std::size_t k = 0; k < clear.size(); ++k) {
+      clear[k] = ClearOfCores(p.sources, off.at(k * off_stride));
+    }
+    for (std::size_t k = 0; k < clear.size(); ++k) {
+      if (!clear[k]) continue;
+      off_check.push_back(off.at(k * off_stride));
+      off_tree_at_check.push_back(off_tree.at(k * off_stride));
+    }
+    ref_it->second = {
+        {d.wall_s * scale, d.cpu_s * scale},
+        {testing::RmsRelativeError(tree_at_check, ref),
+         testing::RmsRelativeError(off_tree_at_check, Run(p.sources, off_check, direct)),
+         static_cast<double>(off_check.size())}};
   }
   const Timing direct_time = ref_it->second.first;
-  const double error = ref_it->second.second;
+  const auto [error, error_offcore, offcore_checked] = ref_it->second.second;
   SegmentTreeStats stats;
   SegmentTreeOptions tree;
   tree.opening_angle = o.tree_opening_angle;
-  tree.multipole_order = o.multipole_order;
+  tree.multipole_order = o.multipole_order;  // tolerance: the default, as in the solver
   Timing tree_time;
   for (auto _ : state) {
     const Timing t = Time([&] {
@@ -199,6 +258,8 @@ void BM_Tree(benchmark::State& state) {
   state.counters["speedup_cpu"] = direct_time.cpu_s * iterations / tree_time.cpu_s;
   state.counters["tree_cpu_s"] = tree_time.cpu_s / iterations;
   state.counters["rms_error"] = error;
+  state.counters["rms_error_offcore"] = error_offcore;
+  state.counters["offcore_checked"] = offcore_checked;
   state.counters["near_per_target"] = stats.near_interactions / m;
   state.counters["far_per_target"] = stats.far_interactions / m;
   // CPU seconds per target / log2 N: constant when the cost grows like N log N.
@@ -216,11 +277,13 @@ void DirectArgs(benchmark::internal::Benchmark* b) {
 }
 
 void TreeArgs(benchmark::internal::Benchmark* b) {
-  for (long wake : {kSheetAndDzeta, kFinerDzeta, kFinerDzetaScaledCore}) {
-    for (long n : {1000L, 10000L, 100000L, 1000000L}) b->Args({n, 2, wake});
+  for (long theta_milli : {0L, 500L}) {
+    for (long wake : {kSheetAndDzeta, kFinerDzeta, kFinerDzetaScaledCore}) {
+      for (long n : {1000L, 10000L, 100000L, 1000000L}) b->Args({n, 2, wake, theta_milli});
+    }
   }
-  b->Args({100000L, 1, kSheetAndDzeta});
-  b->ArgNames({"segments", "threads", "wake"});
+  b->Args({100000L, 1, kSheetAndDzeta, 0});
+  b->ArgNames({"segments", "threads", "wake", "theta_milli"});
   b->UseRealTime();
 }
 

@@ -6,8 +6,11 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <utility>
 
 #include "helical_wake.h"
 #include "rotorwake/solver/biot_savart.h"
@@ -52,12 +55,13 @@ TEST(SegmentTree, ExpansionErrorFallsWithTheExpectedPower) {
   // segments), θ = 1 so a single target at d ≥ 8 sees the expansion only. Measured over
   // d = 8 → 16 → 32 along an oblique direction, the log2 of the error ratio must lie within ±0.4
   // of p + 1 (the next term's coefficient varies with d only at higher order), which fails for
-  // any wrong sign or index in a term of order ≤ p.
+  // any wrong sign or index in a term of order ≤ p. θ alone decides (tolerance 0).
   const SegmentArrays s = Cluster();
   const Eigen::Vector3d dir = Eigen::Vector3d(0.3, -0.8, 0.52).normalized();
   for (int order = 0; order <= 3; ++order) {
     SegmentTreeOptions o;
     o.opening_angle = 1.0;
+    o.tolerance = 0.0;
     o.multipole_order = order;
     o.leaf_segments = 64;
     double previous = 0;
@@ -87,6 +91,7 @@ TEST(SegmentTree, ShiftedMomentsEqualDirectMoments) {
   t.push_back({6.0, 5.0, -4.0});
   SegmentTreeOptions one, many;
   one.opening_angle = many.opening_angle = 1.0;
+  one.tolerance = many.tolerance = 0.0;  // θ alone: the root is far
   one.leaf_segments = 64;
   many.leaf_segments = 2;
   SegmentTreeStats st;
@@ -120,11 +125,12 @@ TEST(SegmentTree, AllNearEqualsDirectForEveryCore) {
   }
 }
 
-TEST(SegmentTree, ErrorFallsWithThetaAndMeetsTheTargetAtTheDefault) {
-  // Issue #9: RMS relative error ≤ 1e-4 at the default θ = 0.22, order 3, on a 4-bladed helical
-  // wake of 2e4 segments (2 trailers per blade, 8 turns), 3000 of its markers as targets; the
-  // error must fall monotonically as θ decreases (truncation ∝ θ^4). Measured on all 2e4
-  // markers: θ = 0.3: 2.5e-4, 0.25: 1.2e-4, 0.22: 7.8e-5.
+TEST(SegmentTree, ErrorFallsWithThetaAndMeetsTheTargetAtTheta022) {
+  // Issue #9: RMS relative error ≤ 1e-4 at θ = 0.22 alone (tolerance 0: the geometric criterion
+  // without the error bound; the defaults, θ ≤ 0.5 with ε = 1e-4, are tested below), order 3, on
+  // a 4-bladed helical wake of 2e4 segments (2 trailers per blade, 8 turns), 3000 of its markers
+  // as targets; the error must fall monotonically as θ decreases (truncation ∝ θ^4). Measured on
+  // all 2e4 markers: θ = 0.3: 2.5e-4, 0.25: 1.2e-4, 0.22: 7.8e-5.
   SegmentArrays s;
   PointArrays markers;
   MakeHelicalWake(20000, &s, &markers);
@@ -134,6 +140,7 @@ TEST(SegmentTree, ErrorFallsWithThetaAndMeetsTheTargetAtTheDefault) {
   for (double theta : {0.6, 0.4, 0.22}) {
     SegmentTreeOptions o;
     o.opening_angle = theta;
+    o.tolerance = 0.0;
     SegmentTreeStats st;
     const double err = RmsRelativeError(Tree(s, t, CoreModel::kVatistas2, o, &st), ref);
     EXPECT_LT(err, previous) << "theta " << theta;
@@ -141,7 +148,6 @@ TEST(SegmentTree, ErrorFallsWithThetaAndMeetsTheTargetAtTheDefault) {
     previous = err;
   }
   EXPECT_LE(previous, 1e-4);
-  EXPECT_EQ(SegmentTreeOptions{}.opening_angle, 0.22);
 }
 
 TEST(SegmentTree, EveryCoreModelMeetsTheTargetWithCoresLargerThanCells) {
@@ -150,9 +156,11 @@ TEST(SegmentTree, EveryCoreModelMeetsTheTargetWithCoresLargerThanCells) {
   // radii: 2e4 segments, r_c = 0.1 R (leaf radii ≈ 0.07–0.14 R; an old wake's grown cores).
   // The expansions are of the core-free kernel (Scully: of the Rosenhead–Moore kernel with the
   // cell's mean r_c², which is seed eq. 2.75's segment formula), so only cells ≥ κ = 5 core radii
-  // from every target may be far. Measured: 4.7e-5 (Vatistas), 1.6e-5 (Scully), 1.5e-5 (Lamb–
-  // Oseen, Rankine); with κ = 0 Vatistas errs by 1.9e-3 (checked below, so the test sees the
-  // criterion), and the former singular far field gave Scully 2.2e-2 (2000 markers).
+  // from every target may be far, and the tolerance bounds the Vatistas core's far-field error
+  // (segment_tree.cc). Measured at θ = 0.22, ε = 1e-4: 4.0e-5 (Vatistas), 9.4e-6 (Scully), 9.1e-6
+  // (Lamb–Oseen), 9.6e-6 (Rankine). Each mechanism is checked alone below: with κ = 0 and the
+  // geometric θ alone Vatistas errs by 1.9e-3; with κ = 0 the tolerance's core term alone keeps
+  // it ≤ 1e-4 (8.4e-5). The former singular far field gave Scully 2.2e-2 (2000 markers).
   SegmentArrays s;
   PointArrays markers;
   MakeHelicalWake(20000, &s, &markers);
@@ -162,11 +170,75 @@ TEST(SegmentTree, EveryCoreModelMeetsTheTargetWithCoresLargerThanCells) {
        {CoreModel::kVatistas2, CoreModel::kScully, CoreModel::kLambOseen, CoreModel::kRankine}) {
     EXPECT_LE(RmsRelativeError(Tree(s, t, m, {}), Direct(s, t, m)), 1e-4) << static_cast<int>(m);
   }
-  SegmentTreeOptions ignore_cores;
-  ignore_cores.core_clearance = 0.0;
-  EXPECT_GT(RmsRelativeError(Tree(s, t, CoreModel::kVatistas2, ignore_cores),
-                             Direct(s, t, CoreModel::kVatistas2)),
-            3e-4);
+  const VelocityArrays ref = Direct(s, t, CoreModel::kVatistas2);
+  SegmentTreeOptions no_clearance;
+  no_clearance.core_clearance = 0.0;
+  EXPECT_LE(RmsRelativeError(Tree(s, t, CoreModel::kVatistas2, no_clearance), ref), 1e-4);
+  SegmentTreeOptions ignore_cores = no_clearance;
+  ignore_cores.tolerance = 0.0;
+  EXPECT_GT(RmsRelativeError(Tree(s, t, CoreModel::kVatistas2, ignore_cores), ref), 3e-4);
+}
+
+// Points drawn uniformly in the box of the wake's segments (grown by 0.1 R), kept only ≥ 2 core
+// radii from every segment (brute force): issue #9's "targets outside the cores".
+PointArrays OffCorePoints(const SegmentArrays& s, std::size_t count) {
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+  for (std::size_t j = 0; j < s.size(); ++j) {
+    lo = lo.cwiseMin(Eigen::Vector3d(s.ax[j], s.ay[j], s.az[j]));
+    hi = hi.cwiseMax(Eigen::Vector3d(s.ax[j], s.ay[j], s.az[j]));
+  }
+  lo.array() -= 0.1, hi.array() += 0.1;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  PointArrays t;
+  while (t.size() < count) {
+    const Eigen::Vector3d p = lo + (hi - lo).cwiseProduct(Eigen::Vector3d(u(rng), u(rng), u(rng)));
+    bool clear = true;
+    for (std::size_t j = 0; j < s.size() && clear; ++j) {
+      const Eigen::Vector3d a(s.ax[j], s.ay[j], s.az[j]);
+      const Eigen::Vector3d l = Eigen::Vector3d(s.bx[j], s.by[j], s.bz[j]) - a;
+      const double f = std::clamp((p - a).dot(l) / l.squaredNorm(), 0.0, 1.0);
+      clear = (a + f * l - p).norm() >= 2.0 * s.core_radius_m[j];
+    }
+    if (clear) t.push_back(p);
+  }
+  return t;
+}
+
+TEST(SegmentTree, ToleranceMeetsTheTargetOnAndOffTheCores) {
+  // Issue #9: RMS relative error ≤ 1e-4 at the default options (θ ≤ 0.5, ε = 1e-4), both at
+  // 3000 of the wake's markers (inside their own cores) and at 2000 points outside every core,
+  // on the 2e4-segment helical wake. With θ = 0.5 as the hard bound, the error must fall as ε
+  // does (ε = 1e-3 → 1e-4 → 1e-5) and ε must be what holds it: the same θ with ε = 0 (the
+  // geometric criterion alone) errs by more than 1e-4 at the markers. Measured: θ = 0.22 with
+  // ε = 1e-4: markers 2.0e-5, off-core 8.6e-6; θ = 0.5, ε = 1e-3, 1e-4 (the default), 1e-5, 0:
+  // markers 8.6e-5, 2.0e-5, 4.9e-6, 8.7e-4; off-core 3.2e-5, 8.8e-6, 2.1e-6, 3.8e-4.
+  SegmentArrays s;
+  PointArrays markers;
+  MakeHelicalWake(20000, &s, &markers);
+  const PointArrays on = RandomSubset(markers, 3000), off = OffCorePoints(s, 2000);
+  const VelocityArrays ref_on = Direct(s, on, CoreModel::kVatistas2);
+  const VelocityArrays ref_off = Direct(s, off, CoreModel::kVatistas2);
+  const SegmentTreeOptions defaults;
+  EXPECT_GT(defaults.tolerance, 0.0);
+  auto errors = [&](double theta, double eps) {
+    SegmentTreeOptions o;
+    o.opening_angle = theta;
+    o.tolerance = eps;
+    return std::pair{RmsRelativeError(Tree(s, on, CoreModel::kVatistas2, o), ref_on),
+                     RmsRelativeError(Tree(s, off, CoreModel::kVatistas2, o), ref_off)};
+  };
+  const auto [on_default, off_default] = errors(defaults.opening_angle, defaults.tolerance);
+  EXPECT_LE(on_default, 1e-4);
+  EXPECT_LE(off_default, 1e-4);
+  double previous_on = 1.0, previous_off = 1.0;
+  for (double eps : {1e-3, 1e-4, 1e-5}) {
+    const auto [e_on, e_off] = errors(0.5, eps);
+    EXPECT_LT(e_on, previous_on) << eps;
+    EXPECT_LT(e_off, previous_off) << eps;
+    previous_on = e_on, previous_off = e_off;
+  }
+  EXPECT_GT(errors(0.5, 0.0).first, 1e-4);
 }
 
 TEST(SegmentTree, SameBitsForAnyThreadCountAndRun) {
