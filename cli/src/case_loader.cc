@@ -311,6 +311,7 @@ void ReadNumerics(MapReader& top, Context& ctx) {
   field.ReadEnumKey("precision", &n.biot_savart.precision);
   field.Read("tree_opening_angle", &n.biot_savart.tree_opening_angle,
              NumberRange::AboveUpTo(0.0, 1.0));
+  field.Read("tree_tolerance", &n.biot_savart.tree_tolerance, NumberRange::FromBelow(0.0, 1.0));
   field.Read("multipole_order", &n.biot_savart.multipole_order, IntRange{0, 3});
   field.Finish();
   // The wake grid (seed §2.5.1): whole steps per revolution, Δζ a whole number of Δψ so the wake

@@ -258,6 +258,7 @@ Json BuildCaseJson(const solver::Case& c) {
          {{"method", Name<Json>(n.biot_savart.method)},
           {"precision", Name<Json>(n.biot_savart.precision)},
           {"tree_opening_angle", n.biot_savart.tree_opening_angle},
+          {"tree_tolerance", n.biot_savart.tree_tolerance},
           {"multipole_order", n.biot_savart.multipole_order}}}}},
       {"run", {{"revolutions", c.run.revolutions}}},
       {"output",

@@ -16,6 +16,8 @@ bool FieldOptions::IsValid(std::string* error) const {
   if (!(tree_opening_angle > 0.0 && tree_opening_angle <= 1.0)) {
     msg << "numerics.biot_savart.tree_opening_angle = " << tree_opening_angle
         << " must be in (0, 1]";
+  } else if (!(tree_tolerance >= 0.0 && tree_tolerance < 1.0)) {
+    msg << "numerics.biot_savart.tree_tolerance = " << tree_tolerance << " must be in [0, 1)";
   } else if (multipole_order < 0 || multipole_order > 3) {
     msg << "numerics.biot_savart.multipole_order = " << multipole_order << " must be 0, 1, 2 or 3";
   } else {
@@ -101,6 +103,7 @@ void EvaluateInducedVelocity(const SegmentArrays& sources, const PointArrays& ta
   }
   SegmentTreeOptions tree;
   tree.opening_angle = options.tree_opening_angle;
+  tree.tolerance = options.tree_tolerance;
   tree.multipole_order = options.multipole_order;
   tree.single_precision_near = single;
   SegmentTree(sources, model, tree).AddInducedVelocity(targets, out);

@@ -569,12 +569,13 @@ TEST(CaseLoader, BiotSavartOptionsAreReadAndChecked) {
   LoadedCase loaded = Load(Replace(
       kValid, "  dzeta_deg: 10\n",
       "  dzeta_deg: 10\n  biot_savart: {method: tree, precision: single, tree_opening_angle: 0.4, "
-      "multipole_order: 2}\n"));
+      "tree_tolerance: 5.0e-5, multipole_order: 2}\n"));
   ASSERT_TRUE(loaded.ok()) << AllErrors(loaded);
   const solver::FieldOptions& f = loaded.resolved.numerics.biot_savart;
   EXPECT_EQ(f.method, solver::FieldMethod::kTree);
   EXPECT_EQ(f.precision, solver::FieldPrecision::kSingle);
   EXPECT_EQ(f.tree_opening_angle, 0.4);
+  EXPECT_EQ(f.tree_tolerance, 5.0e-5);
   EXPECT_EQ(f.multipole_order, 2);
   loaded = Load(kValid);
   ASSERT_TRUE(loaded.ok()) << AllErrors(loaded);
@@ -585,6 +586,10 @@ TEST(CaseLoader, BiotSavartOptionsAreReadAndChecked) {
             "expected one of auto, direct, tree, got `fmm`");
   EXPECT_EQ(ErrorAt(loaded, "numerics.biot_savart.tree_opening_angle").message,
             "expected a number in (0, 1], got 0");
+  loaded = Load(Replace(kValid, "  dzeta_deg: 10\n",
+                        "  dzeta_deg: 10\n  biot_savart: {tree_tolerance: 1.5}\n"));
+  EXPECT_EQ(ErrorAt(loaded, "numerics.biot_savart.tree_tolerance").message,
+            "expected a number in [0, 1), got 1.5");
 }
 
 }  // namespace

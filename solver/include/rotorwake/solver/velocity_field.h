@@ -24,12 +24,16 @@ enum class FieldPrecision {
 struct FieldOptions {
   FieldMethod method = FieldMethod::kAuto;
   FieldPrecision precision = FieldPrecision::kDouble;
-  // Barnes–Hut opening angle θ: a source cell of radius ρ is taken as its multipole expansion
-  // for targets farther than ρ/θ from its centre. Truncation error ∝ θ^(order+1).
-  double tree_opening_angle = 0.22;
+  // Barnes–Hut opening angle θ, the geometric bound: a source cell of radius ρ may act through
+  // its multipole expansion only for targets farther than ρ/θ from its centre.
+  double tree_opening_angle = 0.5;
+  // ε, the tree's accuracy parameter: a cell acts through its expansion only where the bound on
+  // its error (truncation plus the core model, segment_tree.h) is ≤ ε × the sources' RMS speed.
+  // 0: θ alone. Defaults θ = 0.5, ε = 1e-4: RMS relative error 0.3–0.75 ε on and off the cores
+  // of the helical wakes of docs/PERFORMANCE.md "Tree code" (tests/solver/segment_tree_test.cc).
+  double tree_tolerance = 1e-4;
   // Order of the multipole expansion of Γ·dl about the cell centre: 0 (Σ Γ l), 1 (+ first
-  // moments), 2 (+ second), 3 (+ third). Defaults: ≤ 1e-4 RMS on helical wakes of 2e4–1e5
-  // segments (tests/solver/segment_tree_test.cc, docs/PERFORMANCE.md).
+  // moments), 2 (+ second), 3 (+ third).
   int multipole_order = 3;
   // kAuto: the direct sweep while N_src · N_tgt is below this (the tree's build and its error do
   // not pay for smaller sums; docs/PERFORMANCE.md "Tree code").
