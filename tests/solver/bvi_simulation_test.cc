@@ -53,7 +53,8 @@ TEST(BviSimulation, FindsAdvancingAndRetreatingSideInteractionsAtMu01) {
   EXPECT_GT(advancing, 0);
   EXPECT_GT(retreating, 0);
   EXPECT_GT(supersonic, 0);
-  std::printf("mu 0.1, 6 deg descent, last revolution: %d advancing-side, %d retreating-side BVIs, %d supersonic\n",
+  std::printf("mu 0.1, 6 deg descent, last revolution: %d advancing-side, %d retreating-side "
+              "BVIs, %d supersonic\n",
               advancing, retreating, supersonic);
 }
 

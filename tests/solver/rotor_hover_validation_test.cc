@@ -19,8 +19,9 @@ constexpr double kPi = std::numbers::pi;
 class Hover : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    // Δψ = Δζ = 5°: the contraction band below is a grid-converged comparison only from 5° (at
-    // 10° the wake contracts to 0.783 R at 270° of age against 0.792 R at 5°; docs/wake-core.md §4).
+    // Δψ = Δζ = 5°: the contraction band below is a grid-converged comparison only from 5°
+    // (at 10° the wake contracts to 0.783 R at 270° of age, at 5° to 0.792 R;
+    // docs/wake-core.md §4).
     Case c = testing::Uh60Case(5.0);
     c.controls[0].collective_deg.base = 20.0;  // θ75 = 11.0°: C_T ≈ 0.007 (C_T/σ ≈ 0.085)
     std::string error;
