@@ -32,7 +32,10 @@ flight:
   velocity_m_s: [21.97, 0, -2.309]
   attitude_deg: [0, 0, 0]
   rates_deg_s: [0, 0, 0]
-trim: {mode: thrust, thrust_coefficient: 0.00575, tolerance: 5.0e-5, flapping_tolerance_deg: 0.1}
+# In this descent the BVIs make the loads unsteady: at fixed controls consecutive 2-revolution
+# means of C_T scatter by 6.5e-5 (s.d., 1.2 %) and β1c, β1s by 0.1–0.13° (Δψ = 5°, 14
+# revolutions), so the trim stops at about twice that noise.
+trim: {mode: thrust, thrust_coefficient: 0.00575, tolerance: 1.5e-4, flapping_tolerance_deg: 0.2}
 numerics:
   dpsi_deg: 5
   dzeta_deg: 5

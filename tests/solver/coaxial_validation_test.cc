@@ -11,9 +11,12 @@
 // |β1c|, |β1s| ≤ 0.1° on both rotors (the thrust and flapping tolerances of gallery/hover.yaml's
 // coarse hover wake).
 //
-// Known to fail today (docs/validation.md "Coaxial"): on this grid one revolution's mean ΣC_Q
-// scatters by more than 1e-6, and the pair's wake blows up (a marker above 5ΩR) before the trim
-// converges. Kept strict: the issue's criterion, not a tolerance the grid happens to meet.
+// Known to fail today (docs/validation.md "Coaxial"): the pair's wake settles into a limit
+// cycle of about 5 revolutions (lower-rotor C_T 0.0057–0.0073 at fixed controls, h/R = 0.1) in
+// which one revolution's mean C_Qu − C_Ql swings by ±1.1e-4 and even 10-revolution means scatter
+// by 1e-5, ten times the issue's 1e-6. (The far-wake blow-up that used to end the trim is gone
+// since the wake's time stencil damps its odd-even mode: 138 revolutions ran.) Kept strict: the
+// issue's criterion, not a tolerance the grid happens to meet.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -75,8 +78,8 @@ CoaxialResult TrimCoaxial(double spacing_over_radius) {
   return out;
 }
 
-// DISABLED: fails today for the reason in the header (wake blow-up before the torque-balance trim
-// converges on this grid; ΣC_Q scatter above 1e-6). Run it with --gtest_also_run_disabled_tests;
+// DISABLED: fails today for the reason in the header (ΣC_Q scatter above 1e-6 from the pair's
+// limit cycle). Run it with --gtest_also_run_disabled_tests;
 // issue #5 stays open on it (docs/validation.md "Coaxial").
 TEST(CoaxialValidation, DISABLED_TorqueBalanceShiftsThrustToTheUpperRotor) {
   const double seed_upper[2] = {0.0083, 0.0088}, seed_lower[2] = {0.0077, 0.0072};

@@ -87,8 +87,8 @@ Power TrimmedPower(std::optional<double> height_over_radius) {
   return MeanPower(&*sim, 8);
 }
 
-// DISABLED: fails (docs/validation.md "Hover in ground effect"): P/P_OGE is 0.999, 0.992 and
-// 0.778 at h/R = 3, 1.5 and 0.5, but 1.046 at h/R = 1.0 (1.109 at Δψ = 5°). Not the images: the
+// DISABLED: fails (docs/validation.md "Hover in ground effect"): P/P_OGE is 1.000, 0.998 and
+// 0.785 at h/R = 3, 1.5 and 0.5, but 1.040 at h/R = 1.0 (1.121 at Δψ = 5°). Not the images: the
 // previous blade's tip vortex passes the blade at r ≈ 0.87 R within a core radius (miss
 // 0.003 R OGE, Landgrebe 0.049 R), and at h/R = 1 the passage drops 0.02 R and steadies, which
 // raises the inflow of the loaded 0.87 R station. The fix is the young vortex's descent
