@@ -28,6 +28,9 @@ maneuver:
   # start_s = 2 revolutions = 2 · 2π / 23.04 s.
   - {channel: main.collective_deg, ramp: {from: 0, to: 12, rate_deg_s: 200, start_s: 0.5454}}
 numerics:
+  # As the validation test: the wake markers feel the blades' near-wake trailers (seed eq. 2.66;
+  # docs/validation.md).
+  near_wake_on_markers: true
   dpsi_deg: 10
   dzeta_deg: 10
   wake_turns: 4

@@ -27,6 +27,9 @@ flight:
 ground: {height_m: 1.0}
 trim: {mode: thrust, thrust_coefficient: 0.008, tolerance: 2.0e-5, flapping_tolerance_deg: 0.05}
 numerics:
+  # As the validation test: the wake markers feel the blades' near-wake trailers (seed eq. 2.66;
+  # docs/validation.md).
+  near_wake_on_markers: true
   dpsi_deg: 10
   dzeta_deg: 10
   wake_turns: 4

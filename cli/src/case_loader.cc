@@ -295,6 +295,7 @@ void ReadNumerics(MapReader& top, Context& ctx) {
   m.Read("near_wake_deg", &n.near_wake_deg, NumberRange::FromBelow(0.0, 360.0));
   m.Read("root_vortex", &n.root_vortex);
   m.Read("coupling_corrector", &n.coupling_corrector);
+  m.Read("near_wake_on_markers", &n.near_wake_on_markers);
   MapReader core(m.Find("core"), m.KeyPath("core"), ctx.diagnostics);
   core.ReadEnumKey("model", &n.core.model);
   core.Read("initial_radius_chords", &n.core.initial_radius_chords,

@@ -248,6 +248,7 @@ Json BuildCaseJson(const solver::Case& c) {
         {"near_wake_deg", n.near_wake_deg},
         {"root_vortex", n.root_vortex},
         {"coupling_corrector", n.coupling_corrector},
+        {"near_wake_on_markers", n.near_wake_on_markers},
         {"core",
          {{"model", Name<Json>(n.core.model)},
           {"initial_radius_chords", n.core.initial_radius_chords},

@@ -172,7 +172,7 @@ Simulation::PerBlade Simulation::FlapRates() const {
   return out;
 }
 
-SegmentArrays Simulation::BoundVortices(const Transforms& transforms) const {
+SegmentArrays Simulation::BladeVortices(const Transforms& transforms) const {
   SegmentArrays out;
   for (std::size_t r = 0; r < rotors_.size(); ++r) {
     const RotorState& rs = rotors_[r];
@@ -181,6 +181,10 @@ SegmentArrays Simulation::BoundVortices(const Transforms& transforms) const {
       const Eigen::Affine3d& t = transforms[r][k];
       // Γ is a pseudo-scalar: a mirrored (clockwise) blade frame flips it (weissinger.h).
       const double sign = t.linear().determinant() < 0.0 ? -1.0 : 1.0;
+      if (case_.numerics.near_wake_on_markers) {
+        rs.blade.AppendSegments(rs.blades[k].gamma, t, LatticeCoreRadius(rs.def), &out);
+        continue;
+      }
       for (int j = 0; j < rs.blade.panels(); ++j) {
         out.push_back(t * lattice.bound_start_m[j], t * lattice.bound_end_m[j],
                       sign * rs.blades[k].gamma[j], LatticeCoreRadius(rs.def));
@@ -654,7 +658,7 @@ std::optional<Simulation> Simulation::Create(const Case& c, std::string* error) 
   // The state at t = 0 with the real wake: loads, flap moments, indicial states from rest.
   const double near_wake_age_s = c.numerics.near_wake_deg * kDegToRad / omega;
   SegmentArrays wake_segments = FarWakeSegments(sim.wake_, near_wake_age_s);
-  sim.AppendBladeFieldImages(0.0, sim.BoundVortices(sim.BladeGeometry(0.0, flap)),
+  sim.AppendBladeFieldImages(0.0, sim.BladeVortices(sim.BladeGeometry(0.0, flap)),
                              &wake_segments);
   auto wake_field = [&](const PointArrays& pts, VelocityArrays* v) {
     EvaluateInducedVelocity(wake_segments, pts, c.numerics.core.model, c.numerics.biot_savart, v);
@@ -666,7 +670,7 @@ std::optional<Simulation> Simulation::Create(const Case& c, std::string* error) 
     }
   }
   sim.RecordFlap();
-  sim.bound_now_ = sim.BoundVortices(sim.BladeGeometry(0.0, flap));
+  sim.bound_now_ = sim.BladeVortices(sim.BladeGeometry(0.0, flap));
   return sim;
 }
 
@@ -722,7 +726,7 @@ SimulationStatus Simulation::Step() {
   };
   SolveBlades(t1, beta_pred, rate_pred, wake_field, false);
   const Transforms next = BladeGeometry(t1, beta_pred);
-  SegmentArrays bound_next = BoundVortices(next);
+  SegmentArrays bound_next = BladeVortices(next);
   // What the wake feels of the blades at either level: bound vortices and their images.
   SegmentArrays blades_now = bound_now_, blades_next = bound_next;
   AppendImages(time_s_, bound_now_, &blades_now);
@@ -763,7 +767,7 @@ SimulationStatus Simulation::Step() {
     wake_segments = FarWakeSegments(wake_, near_wake_age_s);
     AppendBladeFieldImages(t1, bound_next, &wake_segments);
     SolveBlades(t1, beta_pred, rate_pred, wake_field, false);
-    bound_next = BoundVortices(next);
+    bound_next = BladeVortices(next);
     blades_next = bound_next;
     AppendImages(t1, bound_next, &blades_next);
     wake_ = *std::move(wake_old);
@@ -798,7 +802,7 @@ SimulationStatus Simulation::Step() {
     vertical_.climb_now_m_s = vertical_.climb_next_m_s;
   }
   RecordFlap();
-  bound_now_ = BoundVortices(BladeGeometry(t1, FlapAngles()));
+  bound_now_ = BladeVortices(BladeGeometry(t1, FlapAngles()));
   return {};
 }
 

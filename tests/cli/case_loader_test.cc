@@ -186,6 +186,7 @@ TEST(CaseLoader, EveryKeyParsesWithItsValue) {
   EXPECT_EQ(n.near_wake_deg, 15.0);
   EXPECT_TRUE(n.root_vortex);
   EXPECT_TRUE(n.coupling_corrector);
+  EXPECT_TRUE(n.near_wake_on_markers);
   EXPECT_EQ(n.core.model, solver::CoreModel::kLambOseen);
   EXPECT_EQ(n.core.initial_radius_chords, 0.1);
   EXPECT_EQ(n.core.lattice_radius_chords, 0.02);
@@ -263,6 +264,7 @@ TEST(CaseLoader, OmittedKeysTakeDocumentedDefaults) {
   EXPECT_EQ(c.numerics.near_wake_deg, 30.0);
   EXPECT_FALSE(c.numerics.root_vortex);
   EXPECT_FALSE(c.numerics.coupling_corrector);
+  EXPECT_FALSE(c.numerics.near_wake_on_markers);
   EXPECT_EQ(c.numerics.core.model, solver::CoreModel::kVatistas2);
   EXPECT_EQ(c.numerics.core.initial_radius_chords, 0.05);
   EXPECT_FALSE(c.numerics.core.lattice_radius_chords.has_value());  // the simulation uses r_c0

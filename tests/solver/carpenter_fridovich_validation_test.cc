@@ -5,8 +5,9 @@
 // 20 °/s, reaching the final value 2–4 revolutions after the input, with the flapping following
 // the thrust. Coarse numerics (Δψ = Δζ = 10°, 4 wake turns, r_c0 = 0.2 c). The ramps start from
 // a θ0 = 0 state: two revolutions of the untwisted, symmetric-section rotor at zero pitch, whose
-// wake carries no circulation. Three of the seed's statements are not reproduced on this grid (the
-// two DISABLED_ tests below, with the measured numbers; docs/validation.md).
+// wake carries no circulation. One of the seed's statements, the slow ramp's small overshoot, is
+// not reproduced on this grid (the DISABLED_ test below, with the measured numbers;
+// docs/validation.md).
 //
 // Unknowns of the experiment, chosen and stated: Lock number 8 (the case default; not given in the
 // seed), root cut-out 0.2 R, NACA 0012 sections (the NACA 23015 of the experiment has no model
@@ -43,6 +44,10 @@ Case CarpenterFridovichCase(double rate_deg_s) {
   r.flap_frequency = 1.0;
   Case c = testing::SingleRotorCase(r, 10.0, 4.0);
   c.name = "carpenter_fridovich";
+  // The wake markers feel the blades' near-wake trailers (seed eq. 2.66; docs/validation.md):
+  // without them the final hover state carries a third less thrust than blade-element theory
+  // and the 200 °/s ramp settles only after 6.8 revolutions.
+  c.numerics.near_wake_on_markers = true;
   ChannelScheduleCase ramp;
   ramp.channel.name = "main.collective_deg";
   ramp.channel.quantity = ChannelQuantity::kCollectiveDeg;
@@ -175,11 +180,10 @@ TEST_F(CarpenterFridovich, OvershootGrowsWithTheRampRate) {
 }
 
 // Seed fig. 3.7 (20 °/s): the ramp lasts 2.2 revolutions and the thrust rises to its final value
-// with little overshoot: peak ≤ 1.10 × final. DISABLED: not reproduced (measured 1.55 with the
-// damped wake stencil of docs/wake-core.md §4, 1.59 before; 1.69 with a thin lattice cut-off of
-// 0.02 c, so the tip-panel Γ spike is not the cause): the free wake's thrust rises with the pitch
-// to about the blade-element value and then falls by a third as the wake's inflow builds up over
-// revolutions 3–5 (docs/validation.md). Run with --gtest_also_run_disabled_tests.
+// with little overshoot: peak ≤ 1.10 × final. DISABLED: not reproduced, measured 1.20 (peak
+// 0.00600 at the end of the ramp, final 0.00501); 1.55 without the near-wake trailers on the
+// markers, 1.59 before the wake stencil's odd-even damping (docs/validation.md). Run with
+// --gtest_also_run_disabled_tests.
 TEST_F(CarpenterFridovich, DISABLED_SlowRampHardlyOvershoots) {
   ASSERT_FALSE(slow_->ct.empty());
   const double peak = *std::max_element(slow_->ct.begin(), slow_->ct.end());
@@ -188,13 +192,11 @@ TEST_F(CarpenterFridovich, DISABLED_SlowRampHardlyOvershoots) {
 
 // Seed §3.1.1: "reaches its final value in about two to four rotor revolutions". Tolerance: the
 // per-revolution mean C_T within ±5 % of the final value for good no later than 4 revolutions
-// after the end of the ramp, and the same final C_T for both rates (±5 %). DISABLED: half
-// reproduced. With the damped wake stencil (docs/wake-core.md §4) the finals agree (0.00374 and
-// 0.00379; before 0.00456 and 0.00367) and the 20 °/s ramp settles in 3.8 revolutions, but the
-// 200 °/s ramp takes 6.8 (4.8 with the coupling corrector): its per-revolution C_T stays 25 %
-// above the final in revolutions 3–4 after the ramp and drops in the 5th, with 4, 6 or 8 wake
-// turns alike, then wanders by about 5 % (docs/validation.md).
-TEST_F(CarpenterFridovich, DISABLED_FinalThrustIsReachedWithinFourRevolutions) {
+// after the end of the ramp, and the same final C_T for both rates (±5 %). Measured: 2.8
+// revolutions (200 °/s) and 0.8 (20 °/s), finals 0.00495 and 0.00501. Without the near-wake
+// trailers on the markers the 200 °/s ramp took 6.8 revolutions, and before the wake stencil's
+// odd-even damping the two finals differed by 24 % (docs/validation.md).
+TEST_F(CarpenterFridovich, FinalThrustIsReachedWithinFourRevolutions) {
   ASSERT_FALSE(fast_->ct.empty());
   ASSERT_FALSE(slow_->ct.empty());
   EXPECT_LE(SettlingRevs(*fast_, kSteps), 4.0);

@@ -23,7 +23,10 @@ struct Power {
 };
 
 // The seed's rotor on R = 1 m, ΩR = 100 m/s; coarse numerics (Δψ = 10°, 4 wake turns, r_c0 = 0.2 c):
-// the wake reaches 1.5–2 R below the disk, past the lowest ground plane.
+// the wake reaches 1.5–2 R below the disk, past the lowest ground plane. The wake markers feel the
+// blades' near-wake trailers (numerics.near_wake_on_markers, seed eq. 2.66): without them the
+// young tip vortex hardly descends before the next blade passes over it, and h/R = 1 costs 4 %
+// more power than OGE (docs/validation.md "Hover in ground effect").
 Case IgeRotor() {
   RotorCase r;
   r.blades = 3;
@@ -36,6 +39,7 @@ Case IgeRotor() {
   r.lock_number = 6.0;
   Case c = testing::SingleRotorCase(r, 10.0, 4.0);
   c.numerics.spanwise_panels = 10;
+  c.numerics.near_wake_on_markers = true;
   c.trim.mode = TrimMode::kThrust;
   c.trim.thrust_coefficient = 0.008;
   c.trim.tolerance = 2e-5;
@@ -87,14 +91,10 @@ Power TrimmedPower(std::optional<double> height_over_radius) {
   return MeanPower(&*sim, 8);
 }
 
-// DISABLED: fails (docs/validation.md "Hover in ground effect"): P/P_OGE is 1.000, 0.998 and
-// 0.785 at h/R = 3, 1.5 and 0.5, but 1.040 at h/R = 1.0 (1.121 at Δψ = 5°). Not the images: the
-// previous blade's tip vortex passes the blade at r ≈ 0.87 R within a core radius (miss
-// 0.003 R OGE, Landgrebe 0.049 R), and at h/R = 1 the passage drops 0.02 R and steadies, which
-// raises the inflow of the loaded 0.87 R station. The fix is the young vortex's descent
-// (docs/rotor-coupling.md "Known defect"). Issue #5 stays open on it; run with
-// --gtest_also_run_disabled_tests.
-TEST(GroundEffect, DISABLED_PowerRatioFallsTowardTheGroundAndVanishesHigh) {
+// Seed fig. 3.19 and issue #5. Measured (Δψ = 10°): P/P_OGE 0.988, 0.979, 0.950, 0.716 at
+// h/R = 3, 1.5, 1, 0.5 (seed, read: ≈ 1, 0.97, 0.93, 0.8); the induced power carries the drop.
+// Without the near-wake trailers on the markers h/R = 1 gave 1.040 (the test was disabled).
+TEST(GroundEffect, PowerRatioFallsTowardTheGroundAndVanishesHigh) {
   const Power oge = TrimmedPower(std::nullopt);
   std::map<double, Power> ige;
   for (double h : {3.0, 1.5, 1.0, 0.5}) ige[h] = TrimmedPower(h);

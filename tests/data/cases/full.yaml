@@ -57,6 +57,7 @@ numerics:
   near_wake_deg: 15
   root_vortex: true
   coupling_corrector: true
+  near_wake_on_markers: true
   core: {model: lamb_oseen, initial_radius_chords: 0.1, lattice_radius_chords: 0.02, a1: 1.0e-4}
 run: {revolutions: 12.5}
 output:

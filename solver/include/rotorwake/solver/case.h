@@ -167,6 +167,11 @@ struct NumericsCase {
   // bound vortices (docs/rotor-coupling.md "Odd-even thrust"): +1 wake step per step; since the
   // wake's time stencil damps the odd-even mode it changes hover C_T by < 1 %.
   bool coupling_corrector = false;
+  // Let the free-wake markers feel the blades' near-wake trailers as well as their bound vortices
+  // (seed eq. 2.66). Off by default until the checks it moves are re-validated; on, the hover
+  // ground-effect power ratio falls monotonically and the collective ramps settle within 3
+  // revolutions (docs/rotor-coupling.md "Near wake vs. far wake", docs/validation.md).
+  bool near_wake_on_markers = false;
   CoreCase core;
   FieldOptions biot_savart;  // induced-velocity method: direct / tree, double / single
 };

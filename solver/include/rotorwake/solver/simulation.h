@@ -134,11 +134,10 @@ class Simulation {
 
   // Wake-frame transforms of every blade at time t with flap angles `flap_rad`.
   Transforms BladeGeometry(double t_s, const PerBlade& flap_rad) const;
-  // Bound vortices of every blade of every rotor with their current Γ: what the wake and the
-  // flow field feel of the blades. Their trailed vorticity is the wake's own tip (root)
-  // vortices; adding the near-wake trailers too would count the young tip vortex twice
-  // (docs/rotor-coupling.md).
-  SegmentArrays BoundVortices(const Transforms& transforms) const;
+  // What the wake markers and the flow field feel of the blades, with their current Γ: the bound
+  // vortices, and with numerics.near_wake_on_markers also the near-wake trailers of the lattice
+  // (seed eq. 2.66: every vortex element induces on the markers; docs/rotor-coupling.md).
+  SegmentArrays BladeVortices(const Transforms& transforms) const;
   // Bound circulation of every blade at t (seed eq. 2.11) into BladeState::gamma; with
   // `final_solve` also the section and rotor loads and the indicial states (one per step).
   void SolveBlades(double t_s, const PerBlade& flap_rad, const PerBlade& flap_rate_rad_s,
