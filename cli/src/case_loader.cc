@@ -264,6 +264,11 @@ void ReadTrim(MapReader& top, Context& ctx) {
   m.Read("flapping_tolerance_deg", &t.flapping_tolerance_deg, NumberRange::Positive());
   m.Read("max_iterations", &t.max_iterations, IntRange{1, 1000});
   m.Read("revolutions_per_iteration", &t.revolutions_per_iteration, IntRange{1, 100});
+  if (m.Read("measured_revolutions", &t.measured_revolutions, IntRange{1, 100}) &&
+      t.measured_revolutions > t.revolutions_per_iteration) {
+    m.Error("measured_revolutions", "must not exceed revolutions_per_iteration (" +
+                                        std::to_string(t.revolutions_per_iteration) + ")");
+  }
   m.ReadEnumKey("during_maneuver", &t.during_maneuver);
   m.Read("retrim_every_deg", &t.retrim_every_deg, NumberRange::AboveUpTo(0.0, 3600.0));
   const std::vector<solver::RotorCase>& rotors = ctx.result->rotors;

@@ -236,6 +236,7 @@ Json BuildCaseJson(const solver::Case& c) {
         {"flapping_tolerance_deg", t.flapping_tolerance_deg},
         {"max_iterations", t.max_iterations},
         {"revolutions_per_iteration", t.revolutions_per_iteration},
+        {"measured_revolutions", t.measured_revolutions},
         {"during_maneuver", Name<Json>(t.during_maneuver)},
         {"retrim_every_deg", t.retrim_every_deg}}},
       {"maneuver", std::move(maneuver)},

@@ -114,7 +114,7 @@ bool BuildJacobian(const Simulation& sim, const TrimResidual& residual, const Tr
     Simulation probe = sim;
     SetControlVector(x, &probe);
     std::vector<TrimMeasurement> m;
-    if (!RunAndMeasure(&probe, revs, &m, error)) return false;
+    if (!RunAndMeasure(&probe, revs, &m, error, o.measured_revolutions)) return false;
     *revolutions_run += revs;
     *y = residual(m);
     return true;
@@ -163,6 +163,7 @@ TrimOptions TrimOptions::FromCase(const TrimCase& c) {
   o.flapping_tolerance_rad = c.flapping_tolerance_deg * kDegToRad;
   o.max_iterations = c.max_iterations;
   o.revolutions_per_iteration = c.revolutions_per_iteration;
+  o.measured_revolutions = c.measured_revolutions;
   return o;
 }
 
@@ -178,6 +179,9 @@ bool TrimOptions::IsValid(std::string* error) const {
   }
   if (max_iterations < 1 || revolutions_per_iteration < 1) {
     return fail("max_iterations and revolutions_per_iteration must be >= 1");
+  }
+  if (measured_revolutions < 1 || measured_revolutions > revolutions_per_iteration) {
+    return fail("measured_revolutions must be in [1, revolutions_per_iteration]");
   }
   if (!(perturbation_rad > 0.0)) return fail("perturbation_rad must be > 0");
   return true;
@@ -199,8 +203,9 @@ SystemCoefficients SumOverRotors(const Case& c, const std::vector<TrimMeasuremen
 }
 
 bool RunAndMeasure(Simulation* sim, int revolutions, std::vector<TrimMeasurement>* measured,
-                   std::string* error) {
+                   std::string* error, int measured_revolutions) {
   const int n = sim->steps_per_revolution();
+  const int averaged = std::clamp(measured_revolutions, 1, std::max(revolutions, 1));
   const std::size_t rotors = sim->rotors().size();
   std::vector<double> ct_sum(rotors, 0.0), cq_sum(rotors, 0.0);
   for (int s = 0; s < revolutions * n; ++s) {
@@ -209,7 +214,7 @@ bool RunAndMeasure(Simulation* sim, int revolutions, std::vector<TrimMeasurement
       if (error) *error = st.message;
       return false;
     }
-    if (s >= (revolutions - 1) * n) {
+    if (s >= (revolutions - averaged) * n) {
       for (std::size_t r = 0; r < rotors; ++r) {
         ct_sum[r] += sim->rotors()[r].loads.ct;
         cq_sum[r] += sim->rotors()[r].loads.cq;
@@ -219,8 +224,8 @@ bool RunAndMeasure(Simulation* sim, int revolutions, std::vector<TrimMeasurement
   measured->assign(rotors, {});
   for (std::size_t r = 0; r < rotors; ++r) {
     const RotorOutput& o = sim->rotors()[r];
-    (*measured)[r].ct = ct_sum[r] / n;
-    (*measured)[r].cq = cq_sum[r] / n;
+    (*measured)[r].ct = ct_sum[r] / (averaged * n);
+    (*measured)[r].cq = cq_sum[r] / (averaged * n);
     (*measured)[r].beta1s_rad = o.flap.beta1s_rad;
     (*measured)[r].beta1c_rad = o.flap.beta1c_rad;
   }
@@ -256,7 +261,7 @@ TrimSummary Trim(Simulation* sim, const TrimOptions& options,
     for (std::size_t r = 0; r < rotors; ++r) {
       rec.controls.push_back(sim->base_controls(static_cast<int>(r)));
     }
-    if (!RunAndMeasure(sim, revs, &rec.measured, &error)) {
+    if (!RunAndMeasure(sim, revs, &rec.measured, &error, options.measured_revolutions)) {
       summary.message = "trim iteration " + std::to_string(it) + ": " + error;
       return summary;
     }

@@ -131,6 +131,7 @@ TEST(CaseLoader, EveryKeyParsesWithItsValue) {
   EXPECT_EQ(c.trim.flapping_tolerance_deg, 0.02);
   EXPECT_EQ(c.trim.max_iterations, 30);
   EXPECT_EQ(c.trim.revolutions_per_iteration, 3);
+  EXPECT_EQ(c.trim.measured_revolutions, 2);
 
   ASSERT_EQ(c.maneuver.size(), 7u);  // in file order
   const auto entry = [&](std::size_t i) -> const solver::ChannelScheduleCase& {
@@ -564,6 +565,15 @@ TEST(CaseLoader, NullGroundMeansNoGround) {
   EXPECT_FALSE(loaded.resolved.ground.has_value());
   loaded = Load(kValid + "ground: {height_m: 0}\n");
   EXPECT_EQ(ErrorAt(loaded, "ground.height_m").message, "expected a number > 0, got 0");
+}
+
+TEST(CaseLoader, MeasuredRevolutionsMayNotExceedThoseRun) {
+  // trim.measured_revolutions (docs/case-files.md): 1 … revolutions_per_iteration.
+  LoadedCase loaded = Load(Replace(kValid, "trim: {mode: none}\n",
+                                   "trim: {mode: none, revolutions_per_iteration: 2, "
+                                   "measured_revolutions: 3}\n"));
+  EXPECT_EQ(ErrorAt(loaded, "trim.measured_revolutions").message,
+            "must not exceed revolutions_per_iteration (2)");
 }
 
 TEST(CaseLoader, BiotSavartOptionsAreReadAndChecked) {

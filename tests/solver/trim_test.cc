@@ -32,6 +32,38 @@ TEST(Trim, SystemSumsCarryRotationSenseAndScale) {
 
 // Torque balance is defined for two counter-rotating rotors only (seed §2.6: "only dual rotor
 // configurations are considered").
+// RunAndMeasure's C_T, C_Q are the means over the last `measured_revolutions` revolutions: the
+// same numbers as the per-step loads averaged by hand over those steps (exact up to summation
+// order, tolerance 1e-15 relative), and the default is the last revolution alone.
+TEST(Trim, MeasurementAveragesTheLastRevolutions) {
+  std::string error;
+  auto sim = Simulation::Create(testing::SmallRotor(), &error);
+  ASSERT_TRUE(sim) << error;
+  Simulation by_hand = *sim, one = *sim;
+  std::vector<TrimMeasurement> m2, m1;
+  ASSERT_TRUE(RunAndMeasure(&*sim, 3, &m2, &error, 2)) << error;
+  ASSERT_TRUE(RunAndMeasure(&one, 3, &m1, &error)) << error;
+  const int n = by_hand.steps_per_revolution();
+  double ct2 = 0.0, cq2 = 0.0, ct1 = 0.0;
+  for (int s = 0; s < 3 * n; ++s) {
+    ASSERT_TRUE(by_hand.Step().ok);
+    if (s >= n) {
+      ct2 += by_hand.rotors()[0].loads.ct / (2 * n);
+      cq2 += by_hand.rotors()[0].loads.cq / (2 * n);
+    }
+    if (s >= 2 * n) ct1 += by_hand.rotors()[0].loads.ct / n;
+  }
+  EXPECT_NEAR(m2[0].ct, ct2, 1e-15 * std::abs(ct2));
+  EXPECT_NEAR(m2[0].cq, cq2, 1e-15 * std::abs(cq2));
+  EXPECT_NEAR(m1[0].ct, ct1, 1e-15 * std::abs(ct1));
+  EXPECT_NE(m1[0].ct, m2[0].ct);  // the start-up transient makes the two means differ
+  TrimOptions o;
+  o.revolutions_per_iteration = 2;
+  o.measured_revolutions = 3;
+  EXPECT_FALSE(o.IsValid(&error));
+  EXPECT_NE(error.find("measured_revolutions"), std::string::npos) << error;
+}
+
 TEST(Trim, TorqueBalanceRefusesOtherRotorSystems) {
   TrimOptions o;
   o.mode = TrimMode::kTorqueBalance;

@@ -40,6 +40,7 @@ trim:
   flapping_tolerance_deg: 0.02
   max_iterations: 30
   revolutions_per_iteration: 3
+  measured_revolutions: 2
 maneuver:
   - {channel: upper.collective_deg, constant: {value: 7}}
   - {channel: lower.cyclic_c_deg, harmonic: {amplitude: 1.5, frequency_hz: 12.5, phase_deg: 30, start_s: 0.2, blade_phase_deg: 90}}

@@ -85,6 +85,7 @@ struct TrimCase {
   double flapping_tolerance_deg = 0.01;
   int max_iterations = 20;
   int revolutions_per_iteration = 2;
+  int measured_revolutions = 1;  // C_T, C_Q averaged over the last this many of them
   // During the maneuver: kPrescribed keeps the trimmed controls (plus the schedules);
   // kVerticalBalance re-trims the collective every retrim_every_deg so that the thrust balances
   // the weight in the bank, T = W / (cos φ cos θ) (seed §4.2.2: "continuously trimmed").
@@ -169,8 +170,9 @@ struct NumericsCase {
   bool coupling_corrector = false;
   // Let the free-wake markers feel the blades' near-wake trailers as well as their bound vortices
   // (seed eq. 2.66). Off by default until the checks it moves are re-validated; on, the hover
-  // ground-effect power ratio falls monotonically and the collective ramps settle within 3
-  // revolutions (docs/rotor-coupling.md "Near wake vs. far wake", docs/validation.md).
+  // ground-effect power ratio falls monotonically, the collective ramps settle within 3
+  // revolutions and the coaxial pair torque-balances to 1e-6 (docs/rotor-coupling.md "Near wake
+  // vs. far wake", docs/validation.md).
   bool near_wake_on_markers = false;
   CoreCase core;
   FieldOptions biot_savart;  // induced-velocity method: direct / tree, double / single
