@@ -49,16 +49,17 @@ flight:
   velocity_m_s: [0, 0, 0]
   attitude_deg: [0, 0, 0]
   rates_deg_s: [0, 0, 0]
-# `tolerance` holds for ΣC_T and ΣC_Q alike. The coarse hover wake is not exactly periodic, so
-# one revolution's mean wanders by a few 1e-5 in ΣC_T; 5e-5 is what such a grid can hold (the
-# validation test, tests/solver/coaxial_validation_test.cc, trims ΣC_Q to 1e-6 separately).
+# `tolerance` holds for ΣC_T and ΣC_Q alike (the validation test,
+# tests/solver/coaxial_validation_test.cc, trims ΣC_Q to 1e-6 separately). Each iteration runs 4
+# revolutions and measures their mean: one revolution's ΣC_Q still scatters by a few 1e-6.
 trim:
   mode: torque_balance
   thrust_coefficient: 0.016
   tolerance: 5.0e-5
   flapping_tolerance_deg: 0.1
   max_iterations: 30
-  revolutions_per_iteration: 2
+  revolutions_per_iteration: 4
+  measured_revolutions: 4
 numerics:
   dpsi_deg: 10
   dzeta_deg: 10
@@ -66,10 +67,10 @@ numerics:
   spanwise_panels: 12
   spacing: cosine_tip
   near_wake_deg: 30
-  # The lattice's own cut-off 0.02 c instead of r_c0 = 0.2 c: with the thick cut-off the tip panel's
-  # Γ spikes, the over-strong tip vortices of the two rotors pair and the wake blows up during the
-  # trim (docs/rotor-coupling.md "Known defect", docs/validation.md "Coaxial").
-  core: {model: vatistas2, initial_radius_chords: 0.2, lattice_radius_chords: 0.02, a1: 2.0e-4}
+  # As the validation test: the wake markers feel the blades' near-wake trailers (seed eq. 2.66);
+  # without them the pair falls into a 5-revolution limit cycle (docs/validation.md "Coaxial").
+  near_wake_on_markers: true
+  core: {model: vatistas2, initial_radius_chords: 0.2, a1: 2.0e-4}
 run: {revolutions: 4}
 output:
   every_deg: 90

@@ -11,12 +11,9 @@
 // |β1c|, |β1s| ≤ 0.1° on both rotors (the thrust and flapping tolerances of gallery/hover.yaml's
 // coarse hover wake).
 //
-// Known to fail today (docs/validation.md "Coaxial"): the pair's wake settles into a limit
-// cycle of about 5 revolutions (lower-rotor C_T 0.0057–0.0073 at fixed controls, h/R = 0.1) in
-// which one revolution's mean C_Qu − C_Ql swings by ±1.1e-4 and even 10-revolution means scatter
-// by 1e-5, ten times the issue's 1e-6. (The far-wake blow-up that used to end the trim is gone
-// since the wake's time stencil damps its odd-even mode: 138 revolutions ran.) Kept strict: the
-// issue's criterion, not a tolerance the grid happens to meet.
+// Measured: h/R = 0.1 C_Tu/C_Tl 0.0090/0.0070, |ΣC_Q| 1.7e-7 in 5 iterations; h/R = 1.0
+// 0.0093/0.0067, |ΣC_Q| 1.0e-6 in 11; C_Q 0.00118 and 0.00109 per rotor against the seed's C_P
+// 0.00107 (docs/validation.md "Coaxial").
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -40,6 +37,10 @@ struct CoaxialResult {
 
 CoaxialResult TrimCoaxial(double spacing_over_radius) {
   Case c = testing::CoaxialCase(testing::Uh60Case(10.0), spacing_over_radius);
+  // The wake markers feel the blades' near-wake trailers (seed eq. 2.66): without them the pair
+  // falls into a limit cycle of about 5 revolutions in which one revolution's C_Qu − C_Ql swings
+  // by ±1.1e-4; with them it scatters by 3.3e-6 per revolution and 1.8e-6 over 4 (h/R = 0.1).
+  c.numerics.near_wake_on_markers = true;
   // Initial guess from momentum theory for the pair as one disk, λ = κ κ_int √(ΣC_T/2) with the
   // induced power factor κ = 1.15 (REFERENCE.md: 1.1–1.2) and the coaxial interference factor
   // κ_int = 1.28 (Leishman, Principles of Helicopter Aerodynamics, 2nd ed., §3.7), and
@@ -65,7 +66,9 @@ CoaxialResult TrimCoaxial(double spacing_over_radius) {
   o.torque_tolerance = 1e-6;
   o.flapping_tolerance_rad = 0.1 / kRadToDeg;
   o.max_iterations = 20;
-  o.revolutions_per_iteration = 2;
+  // Each iteration runs 4 revolutions and measures their mean, below the 1e-6 balance's noise.
+  o.revolutions_per_iteration = 4;
+  o.measured_revolutions = 4;
   out.summary = Trim(&*sim, o, [&](const TrimIteration& it) {
     std::printf("  h/R %.1f it %2d: CT %.5f/%.5f CQ %.6f/%.6f sumCQ %+.2e max|b1| %.3f deg "
                 "theta0 %.3f/%.3f%s\n",
@@ -78,10 +81,7 @@ CoaxialResult TrimCoaxial(double spacing_over_radius) {
   return out;
 }
 
-// DISABLED: fails today for the reason in the header (ΣC_Q scatter above 1e-6 from the pair's
-// limit cycle). Run it with --gtest_also_run_disabled_tests;
-// issue #5 stays open on it (docs/validation.md "Coaxial").
-TEST(CoaxialValidation, DISABLED_TorqueBalanceShiftsThrustToTheUpperRotor) {
+TEST(CoaxialValidation, TorqueBalanceShiftsThrustToTheUpperRotor) {
   const double seed_upper[2] = {0.0083, 0.0088}, seed_lower[2] = {0.0077, 0.0072};
   const double spacings[2] = {0.1, 1.0};
   double difference[2] = {0.0, 0.0};
