@@ -727,7 +727,7 @@ SimulationStatus Simulation::Step() {
   SolveBlades(t1, beta_pred, rate_pred, wake_field, false);
   const Transforms next = BladeGeometry(t1, beta_pred);
   SegmentArrays bound_next = BladeVortices(next);
-  // What the wake feels of the blades at either level: bound vortices and their images.
+  // What the wake feels of the blades at either level (BladeVortices) and their images.
   SegmentArrays blades_now = bound_now_, blades_next = bound_next;
   AppendImages(time_s_, bound_now_, &blades_now);
   AppendImages(t1, bound_next, &blades_next);
