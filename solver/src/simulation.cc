@@ -176,19 +176,9 @@ SegmentArrays Simulation::BladeVortices(const Transforms& transforms) const {
   SegmentArrays out;
   for (std::size_t r = 0; r < rotors_.size(); ++r) {
     const RotorState& rs = rotors_[r];
-    const BladeLattice& lattice = rs.blade.lattice();
     for (std::size_t k = 0; k < rs.blades.size(); ++k) {
-      const Eigen::Affine3d& t = transforms[r][k];
-      // Γ is a pseudo-scalar: a mirrored (clockwise) blade frame flips it (weissinger.h).
-      const double sign = t.linear().determinant() < 0.0 ? -1.0 : 1.0;
-      if (case_.numerics.near_wake_on_markers) {
-        rs.blade.AppendSegments(rs.blades[k].gamma, t, LatticeCoreRadius(rs.def), &out);
-        continue;
-      }
-      for (int j = 0; j < rs.blade.panels(); ++j) {
-        out.push_back(t * lattice.bound_start_m[j], t * lattice.bound_end_m[j],
-                      sign * rs.blades[k].gamma[j], LatticeCoreRadius(rs.def));
-      }
+      rs.blade.AppendSegments(rs.blades[k].gamma, transforms[r][k], LatticeCoreRadius(rs.def), &out,
+                              case_.numerics.near_wake_on_markers);
     }
   }
   return out;

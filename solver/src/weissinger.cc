@@ -163,13 +163,15 @@ std::vector<double> WeissingerBlade::EdgeCirculation(const Eigen::VectorXd& gamm
 }
 
 void WeissingerBlade::AppendSegments(const Eigen::VectorXd& gamma, const Eigen::Affine3d& to_frame,
-                                     double core_radius_m, SegmentArrays* out) const {
+                                     double core_radius_m, SegmentArrays* out,
+                                     bool near_wake) const {
   // Γ is a pseudo-scalar under reflection: v = Γ/(4π) dl × r / r³ and (Ma)×(Mb) = det(M) M(a×b).
   const double sign = to_frame.linear().determinant() < 0.0 ? -1.0 : 1.0;
   for (int j = 0; j < panels(); ++j) {
     out->push_back(to_frame * lattice_.bound_start_m[j], to_frame * lattice_.bound_end_m[j],
                    sign * gamma[j], core_radius_m);
   }
+  if (!near_wake) return;
   const std::vector<double> edge = EdgeCirculation(gamma);
   for (std::size_t k = 0; k < edge.size(); ++k) {
     const auto& line = lattice_.edge_polyline_m[k];

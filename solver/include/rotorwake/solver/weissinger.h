@@ -81,11 +81,11 @@ class WeissingerBlade {
   // (seed eq. 2.7; the outermost and innermost edges trail the full panel circulation).
   std::vector<double> EdgeCirculation(const Eigen::VectorXd& gamma) const;
 
-  // Appends bound vortices and edge polylines as segments mapped by `to_frame` (e.g.
-  // InertialFromBladeTransform). A mirror (det < 0, clockwise rotor) flips Γ so the induced
-  // field is the mirror image of the blade-frame field.
+  // Appends bound vortices and (with `near_wake`) the edge polylines as segments mapped by
+  // `to_frame` (e.g. InertialFromBladeTransform). A mirror (det < 0, clockwise rotor) flips Γ so
+  // the induced field is the mirror image of the blade-frame field.
   void AppendSegments(const Eigen::VectorXd& gamma, const Eigen::Affine3d& to_frame,
-                      double core_radius_m, SegmentArrays* out) const;
+                      double core_radius_m, SegmentArrays* out, bool near_wake = true) const;
 
  private:
   WeissingerBlade(const BladePlanform& planform, const WeissingerOptions& options);
