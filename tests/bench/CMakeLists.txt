@@ -5,3 +5,5 @@ foreach(b ${benches})
   add_executable(${name} ${b})
   target_link_libraries(${name} PRIVATE rotorwake_cli_lib benchmark::benchmark OpenMP::OpenMP_CXX)
 endforeach()
+# Compiled like the kernel (solver/CMakeLists.txt): without errno semantics sqrt vectorises.
+set_source_files_properties(machine_peak_bench.cc PROPERTIES COMPILE_OPTIONS -fno-math-errno)
