@@ -18,13 +18,16 @@ constexpr double kLiftSlope = 2.0 * kPi;  // a of the Lock number and of the lin
 constexpr double kInboardCoreFraction = 0.25;
 // Inboard trailers are smooth and weak beside the tip vortex: their collocation points and their
 // segments in the wake's self-induction are every kInboardResolutionDeg of age (or Δζ, if
-// coarser), a quarter of the cost at Δζ = 5° with loads unchanged (docs/rotor-coupling.md).
+// coarser), whatever Δψ; a quarter of the cost at Δζ = 5° with loads unchanged
+// (docs/rotor-coupling.md).
 constexpr double kInboardResolutionDeg = 20.0;
 // Length of the far-wake extension in revolutions (wake_extension.h, docs/wake-core.md §5).
 constexpr double kFarWakeExtensionTurns = 4.0;
 
-int InboardCoarsening(double dzeta_deg) {
-  return std::max(1, static_cast<int>(std::lround(kInboardResolutionDeg / dzeta_deg)));
+// Segments of Δψ per chord of an inboard trailer: a whole number of wake steps Δζ.
+int InboardCoarsening(double dpsi_deg, double dzeta_deg) {
+  const int wake_steps = std::max(1, static_cast<int>(std::lround(kInboardResolutionDeg / dzeta_deg)));
+  return wake_steps * static_cast<int>(std::lround(dzeta_deg / dpsi_deg));
 }
 
 // Momentum-theory induced inflow λ_i (per ΩR) for C_T at advance ratio μ and climb ratio λ_c
@@ -676,7 +679,7 @@ std::optional<Simulation> Simulation::Create(const Case& c, std::string* error) 
         fi.kind = FilamentKind::kTrailing;
         fi.initial_core_radius_m =
             FarWakeCoreRadius(rs.far_wake, static_cast<int>(f), wopt.core.initial_core_radius_m);
-        if (f > 0) fi.coarsening = InboardCoarsening(c.numerics.dzeta_deg);
+        if (f > 0) fi.coarsening = InboardCoarsening(c.numerics.dpsi_deg, c.numerics.dzeta_deg);
         for (int j = 0; j < markers; ++j) {
           const double age_rad = j * sim.dpsi_rad_;
           const double psi_k = BladeAzimuthRad(-age_rad, k, rs.def.blades);

@@ -115,6 +115,13 @@ WakeStatus WakeMarcher::Initialize(const std::vector<FilamentInit>& init, double
                    std::to_string(fil.markers());
       return st;
     }
+    const long k = WholeMultiple(options_.collocation_step_deg, options_.time_step_deg);
+    if (in.coarsening < 1 || (in.coarsening > 1 && in.coarsening % k != 0)) {
+      st.message = where + "coarsening must be 1 or a multiple of collocation_step_deg / " +
+                   "time_step_deg (" + std::to_string(k) + "), got " +
+                   std::to_string(in.coarsening);
+      return st;
+    }
     if (fil.markers() < (in.kind == FilamentKind::kClosed ? 3u : 2u)) {
       st.message = where + "too few markers";
       return st;
@@ -137,7 +144,7 @@ WakeStatus WakeMarcher::Initialize(const std::vector<FilamentInit>& init, double
       fil.age_s[j] = trailing ? static_cast<double>(j) * dt : in.age_s;
     }
     fil.gamma_m2_s = in.gamma_m2_s;
-    fil.coarsening = std::max(1, in.coarsening);
+    fil.coarsening = in.coarsening;
     fil.initial_core_radius_m = in.initial_core_radius_m >= 0.0
                                     ? in.initial_core_radius_m
                                     : options_.core.initial_core_radius_m;
@@ -220,7 +227,7 @@ void WakeMarcher::Velocities(const std::vector<VortexFilament>& wake, double tim
     const std::size_t n = fil.markers();
     if (fil.kind == FilamentKind::kTrailing) {
       const std::size_t last = n - 1 - static_cast<std::size_t>(tail);
-      const auto stride = static_cast<std::size_t>(k * std::max(1, fil.coarsening));
+      const auto stride = static_cast<std::size_t>(std::max<long>(k, fil.coarsening));
       for (std::size_t j = 0; j <= last; j += stride) free[f].push_back(j);
       if (free[f].back() != last) free[f].push_back(last);
     } else {

@@ -62,6 +62,19 @@ TEST(WakeMarcher, RejectsInvalidOptionsAndInputsWithAMessage) {
   f.position_m[3].x() = std::nan("");
   EXPECT_EQ(m.Initialize({f}, 0.0).code, WakeStatus::Code::kInvalidInput);
 
+  // Chords of a coarsened filament end on collocation points: 3 segments of Δψ = 5° are not a
+  // whole number of Δζ = 10° steps, 4 are.
+  WakeOptions fine = ShortWake();
+  fine.time_step_deg = 5.0;
+  WakeMarcher mf(fine, Stream(1.0));
+  f = StraightTrailing(fine, 0, 1, 1);
+  f.coarsening = 3;
+  st = mf.Initialize({f}, 0.0);
+  EXPECT_EQ(st.code, WakeStatus::Code::kInvalidInput);
+  EXPECT_NE(st.message.find("coarsening must be 1 or a multiple"), std::string::npos) << st.message;
+  f.coarsening = 4;
+  EXPECT_TRUE(mf.Initialize({f}, 0.0).ok());
+
   ASSERT_TRUE(m.Initialize({StraightTrailing(ShortWake(), 0, 1, 1)}, 0.0).ok());
   st = m.Step({});  // no attachment for the trailing filament
   EXPECT_EQ(st.code, WakeStatus::Code::kInvalidInput);

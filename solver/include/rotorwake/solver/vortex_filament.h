@@ -33,8 +33,9 @@ struct VortexFilament {
   std::vector<double> birth_length_m;     // segment length when shed (or at the start)
   std::vector<double> strain;             // ε = l / l_birth − 1, for output
   double initial_core_radius_m = 0.0;     // r_c0 of the segments it sheds (eq. 2.78)
-  // A trailing filament's collocation points are every (Δζ/Δψ · coarsening)-th marker, and the
-  // wake's own induction sees it as chords of `coarsening` segments (wake_marcher.h).
+  // The wake's own induction sees a filament as chords of `coarsening` segments, and a trailing
+  // filament's collocation points are at their ends: every max(Δζ/Δψ, coarsening)-th marker
+  // (wake_marcher.h; a coarsening above 1 is a multiple of Δζ/Δψ).
   int coarsening = 1;
 
   std::size_t markers() const { return position_m.size(); }

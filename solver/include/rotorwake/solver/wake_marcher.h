@@ -61,7 +61,7 @@ struct FilamentInit {
   double age_s = 0.0;  // free filaments only
   // r_c0 of this filament's segments (eq. 2.78); negative: WakeOptions::core's.
   double initial_core_radius_m = -1.0;
-  int coarsening = 1;  // VortexFilament::coarsening, ≥ 1
+  int coarsening = 1;  // VortexFilament::coarsening: 1 or a multiple of Δζ/Δψ
 };
 
 // Adds velocity [m/s] at `points` (wake frame) at `time_s` to `velocity`: e.g. blade bound
