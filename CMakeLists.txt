@@ -48,7 +48,7 @@ if(ROTORWAKE_WITH_MPI)
   find_package(MPI 3.1 REQUIRED COMPONENTS CXX)
 endif()
 
-# Git SHA for provenance in manifest.json (DESIGN §6).
+# Git SHA for provenance in manifest.json (docs/design.md §6).
 execute_process(COMMAND git rev-parse --short=12 HEAD
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE ROTORWAKE_GIT_SHA
   OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
@@ -56,6 +56,7 @@ if(NOT ROTORWAKE_GIT_SHA)
   set(ROTORWAKE_GIT_SHA "unknown")
 endif()
 
+include(cmake/RotorwakeModule.cmake)
 add_subdirectory(solver)
 add_subdirectory(render)
 add_subdirectory(analysis)

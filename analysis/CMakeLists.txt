@@ -1,9 +1,4 @@
 # rotorwake::analysis — inflow decomposition, harmonic response, dynamic-inflow identification.
-# Depends on solver only; Ceres stays private (DESIGN §2).
-file(GLOB ROTORWAKE_ANALYSIS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
-add_library(rotorwake_analysis ${ROTORWAKE_ANALYSIS_SOURCES})
-add_library(rotorwake::analysis ALIAS rotorwake_analysis)
-target_include_directories(rotorwake_analysis
-  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(rotorwake_analysis PUBLIC rotorwake::solver PRIVATE Ceres::ceres)
+# Depends on no other module (its inputs are plain arrays); Ceres stays private (docs/design.md §3).
+rotorwake_add_module(analysis SOURCES src INCLUDE include HEADERS_PRIVATE src
+  PUBLIC Eigen3::Eigen PRIVATE Ceres::ceres)

@@ -1,14 +1,30 @@
-# The rotorwake executable: the only place that knows every module, parses YAML, writes files and
-# owns the process (DESIGN §1). Everything but main.cc is a library so tests can link it.
-file(GLOB ROTORWAKE_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
-list(REMOVE_ITEM ROTORWAKE_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cc)
-configure_file(${CMAKE_CURRENT_SOURCE_DIR}/src/version.h.in
+# The application layer (docs/design.md §2), one library per job, each linking only what it
+# includes; the `rotorwake` executable is main.cc over rotorwake::app.
+#   rundir   the run-directory format: atomic files, CSV, VTK XML/PVD, manifest, writers/readers
+#   casefile YAML case files → solver::Case: reader, loader, overrides, schedules, printer
+#   figures  figures of a run or a live simulation, the in-run frame recorder
+#   gallery  the gallery's manifest, fingerprints, records, page and process pool
+#   app      the verbs (argv → options → library → exit code), logging, progress; only it has CLI11
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/version.h.in
   ${CMAKE_CURRENT_BINARY_DIR}/generated/rotorwake/cli/version.h @ONLY)
-add_library(rotorwake_cli_lib ${ROTORWAKE_CLI_SOURCES})
-target_include_directories(rotorwake_cli_lib
-  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(rotorwake_cli_lib PUBLIC
-  rotorwake::solver rotorwake::render rotorwake::analysis
-  yaml-cpp nlohmann_json::nlohmann_json spdlog::spdlog CLI11::CLI11 OpenMP::OpenMP_CXX)
-add_executable(rotorwake ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cc)
-target_link_libraries(rotorwake PRIVATE rotorwake_cli_lib)
+add_library(rotorwake_version INTERFACE)
+target_include_directories(rotorwake_version INTERFACE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+
+rotorwake_add_module(rundir SOURCES rundir INCLUDE rundir
+  PUBLIC rotorwake::solver nlohmann_json::nlohmann_json rotorwake_version)
+rotorwake_add_module(casefile SOURCES casefile INCLUDE casefile
+  PUBLIC rotorwake::solver rotorwake::rundir yaml-cpp nlohmann_json::nlohmann_json)
+rotorwake_add_module(figures SOURCES figures INCLUDE figures
+  PUBLIC rotorwake::solver rotorwake::render rotorwake::rundir rotorwake::casefile
+  PRIVATE rotorwake::analysis rotorwake_version spdlog::spdlog)
+rotorwake_add_module(gallery SOURCES gallery INCLUDE gallery
+  PUBLIC rotorwake::casefile rotorwake::rundir
+  PRIVATE rotorwake_version yaml-cpp spdlog::spdlog)
+rotorwake_add_module(app SOURCES app INCLUDE app EXCLUDE main.cc
+  PUBLIC rotorwake::solver rotorwake::render rotorwake::analysis rotorwake::rundir
+    rotorwake::casefile rotorwake::figures rotorwake::gallery rotorwake_version
+    CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json
+  PRIVATE OpenMP::OpenMP_CXX)
+
+add_executable(rotorwake ${CMAKE_CURRENT_SOURCE_DIR}/app/main.cc)
+target_link_libraries(rotorwake PRIVATE rotorwake::app)

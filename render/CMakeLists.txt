@@ -1,14 +1,7 @@
-# rotorwake::render — off-screen figures of solver data. Depends on solver only; OSMesa/EGL,
-# FreeType and libpng stay private (DESIGN §2): public headers expose plain data and Eigen.
-file(GLOB ROTORWAKE_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
-add_library(rotorwake_render ${ROTORWAKE_RENDER_SOURCES})
-add_library(rotorwake::render ALIAS rotorwake_render)
-target_include_directories(rotorwake_render
-  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(rotorwake_render
-  PUBLIC rotorwake::solver
-  PRIVATE PNG::PNG Freetype::Freetype PkgConfig::OSMESA)
+# rotorwake::render — off-screen figures of plain data (Eigen). Depends on no other module; OSMesa/EGL,
+# FreeType and libpng stay private (docs/design.md §3): public headers expose plain data and Eigen.
+rotorwake_add_module(render SOURCES src INCLUDE include HEADERS_PRIVATE src
+  PUBLIC Eigen3::Eigen PRIVATE PNG::PNG Freetype::Freetype PkgConfig::OSMESA)
 if(ROTORWAKE_WITH_EGL)
   target_link_libraries(rotorwake_render PRIVATE PkgConfig::EGL)
   target_compile_definitions(rotorwake_render PRIVATE ROTORWAKE_WITH_EGL)

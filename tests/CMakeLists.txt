@@ -1,14 +1,18 @@
-# One executable per test file (DESIGN §2). Labels: files named *_validation_test.cc are
+# One executable per test file (docs/design.md §2). Labels: files named *_validation_test.cc are
 # `validation` (experiments and long physics runs), *_slow_test.cc are `slow`; all others `unit`.
 include(GoogleTest)
 
+# rotorwake_add_test(<source> <libraries>…): a test executable of one file, linked to the module it
+# tests and nothing else, with the helpers of tests/support.
 function(rotorwake_add_test source)
   get_filename_component(name ${source} NAME_WE)
-  get_filename_component(dir ${source} DIRECTORY)
-  get_filename_component(module ${dir} NAME)
-  set(target ${module}_${name})
+  file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR} ${source})
+  get_filename_component(dir ${rel} DIRECTORY)
+  string(REPLACE "/" "_" prefix ${dir})
+  set(target ${prefix}_${name})
   add_executable(${target} ${source})
-  target_link_libraries(${target} PRIVATE rotorwake_cli_lib GTest::gtest GTest::gtest_main)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${target} PRIVATE
     ROTORWAKE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" ROTORWAKE_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data"
     ROTORWAKE_BINARY="$<TARGET_FILE:rotorwake>")
@@ -23,10 +27,23 @@ function(rotorwake_add_test source)
   add_dependencies(${target} rotorwake)
 endfunction()
 
-foreach(module solver render analysis cli)
-  file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cc)
+# Test directory → the libraries its tests link: unit tests beside the module they test,
+# tests/validation (labels validation and slow) across the physics modules.
+set(test_dirs solver render analysis cli/rundir cli/casefile cli/figures cli/gallery cli/app
+  validation)
+set(libs_solver rotorwake::solver)
+set(libs_render rotorwake::render)
+set(libs_analysis rotorwake::analysis)
+set(libs_cli/rundir rotorwake::rundir)
+set(libs_cli/casefile rotorwake::casefile)
+set(libs_cli/figures rotorwake::figures)
+set(libs_cli/gallery rotorwake::gallery)
+set(libs_cli/app rotorwake::app)
+set(libs_validation rotorwake::solver rotorwake::analysis)
+foreach(dir ${test_dirs})
+  file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cc)
   foreach(t ${tests})
-    rotorwake_add_test(${t})
+    rotorwake_add_test(${t} ${libs_${dir}})
   endforeach()
 endforeach()
 

@@ -98,8 +98,4 @@ double BladePitchRad(const PitchControls& c, double azimuth_rad, double twist_ra
          c.cyclic_sin_rad * std::sin(azimuth_rad) + twist_rad;
 }
 
-double BladePitchRatePerRad(const PitchControls& c, double azimuth_rad) {
-  return -c.cyclic_cos_rad * std::sin(azimuth_rad) + c.cyclic_sin_rad * std::cos(azimuth_rad);
-}
-
 }  // namespace rotorwake::solver

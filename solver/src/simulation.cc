@@ -1,5 +1,6 @@
 #include "rotorwake/solver/simulation.h"
 
+#include "rotorwake/solver/case_validation.h"
 #include "rotorwake/solver/ground_images.h"
 
 #include <algorithm>
@@ -467,20 +468,10 @@ std::optional<Simulation> Simulation::Create(const Case& c, std::string* error) 
     if (error) *error = m;
     return std::nullopt;
   };
-  if (c.rotors.empty()) return fail("the case has no rotors");
-  if (c.controls.size() != c.rotors.size()) return fail("every rotor needs its controls entry");
-  const double omega = c.rotors.front().omega_rad_s;
-  for (const RotorCase& r : c.rotors) {
-    // One time step Δt = Δψ/Ω serves every rotor and the shared wake.
-    if (std::abs(r.omega_rad_s - omega) > 1e-12 * omega) {
-      return fail("rotors." + r.name + ".omega_rad_s: all rotors must turn at the same speed (" +
-                  std::to_string(omega) + " rad/s); the shared wake uses one time step");
-    }
-    if (r.airfoil != "naca0012") {
-      return fail("rotors." + r.name + ".airfoil: '" + r.airfoil +
-                  "' has no model; allowed: naca0012 (Beddoes fits, seed eq. 2.16)");
-    }
+  if (const std::vector<CaseIssue> issues = ValidateCase(c); !issues.empty()) {
+    return fail(FormatCaseIssues(issues));
   }
+  const double omega = c.rotors.front().omega_rad_s;
   Simulation sim;
   sim.case_ = c;
   sim.dpsi_rad_ = c.numerics.dpsi_deg * kDegToRad;

@@ -26,7 +26,7 @@
 #include <utility>
 #include <vector>
 
-#include "../solver/helical_wake.h"
+#include "helical_wake.h"
 #include "rotorwake/solver/segment_tree.h"
 #include "rotorwake/solver/velocity_field.h"
 

@@ -9,23 +9,16 @@
 #include <array>
 #include <vector>
 
+#include "test_canvas.h"
+
 namespace rotorwake::render {
 namespace {
+
+using testing::MakeCanvas;
 
 std::array<int, 4> PixelAt(const Image& image, int x, int y) {
   const std::size_t i = (static_cast<std::size_t>(y) * image.width + x) * 4;
   return {image.rgba[i], image.rgba[i + 1], image.rgba[i + 2], image.rgba[i + 3]};
-}
-
-std::unique_ptr<Canvas> MakeCanvas(int width, int height, Color background = kWhite) {
-  CanvasOptions options;
-  options.width_px = width;
-  options.height_px = height;
-  options.background = background;
-  std::unique_ptr<Canvas> canvas;
-  const RenderStatus status = Canvas::Create(options, &canvas);
-  EXPECT_TRUE(status.ok) << status.message;
-  return canvas;
 }
 
 // Clear colour read back exactly (8-bit values of the colour), every pixel, alpha 255.

@@ -7,19 +7,12 @@
 #include <cmath>
 
 #include "golden_image.h"
+#include "test_canvas.h"
 
 namespace rotorwake::render {
 namespace {
 
-std::unique_ptr<Canvas> MakeCanvas(int width, int height) {
-  CanvasOptions options;
-  options.width_px = width;
-  options.height_px = height;
-  std::unique_ptr<Canvas> canvas;
-  const RenderStatus status = Canvas::Create(options, &canvas);
-  EXPECT_TRUE(status.ok) << status.message;
-  return canvas;
-}
+using testing::MakeCanvas;
 
 std::uint32_t HexAt(const Image& image, const Eigen::Vector2d& p) {
   const int x = static_cast<int>(std::floor(p.x())), y = static_cast<int>(std::floor(p.y()));

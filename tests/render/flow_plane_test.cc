@@ -11,9 +11,12 @@
 #include <numbers>
 
 #include "golden_image.h"
+#include "test_canvas.h"
 
 namespace rotorwake::render {
 namespace {
+
+using testing::MakeCanvas;
 
 std::uint32_t HexAt(const Image& image, const Eigen::Vector2d& p) {
   const std::size_t i = (static_cast<std::size_t>(std::floor(p.y())) * image.width +
@@ -39,16 +42,6 @@ FlowPlane XzPlane(double y0, F f) {
     }
   }
   return plane;
-}
-
-std::unique_ptr<Canvas> MakeCanvas(int w, int h) {
-  CanvasOptions options;
-  options.width_px = w;
-  options.height_px = h;
-  std::unique_ptr<Canvas> canvas;
-  const RenderStatus status = Canvas::Create(options, &canvas);
-  EXPECT_TRUE(status.ok) << status.message;
-  return canvas;
 }
 
 // A disk z = 0, R = 1 about the hub: the plane y = 0 cuts it along x ∈ [−1, 1], the plane

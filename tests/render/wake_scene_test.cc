@@ -10,19 +10,12 @@
 #include <iostream>
 
 #include "golden_image.h"
+#include "test_canvas.h"
 
 namespace rotorwake::render {
 namespace {
 
-std::unique_ptr<Canvas> MakeCanvas(int width, int height) {
-  CanvasOptions options;
-  options.width_px = width;
-  options.height_px = height;
-  std::unique_ptr<Canvas> canvas;
-  const RenderStatus status = Canvas::Create(options, &canvas);
-  EXPECT_TRUE(status.ok) << status.message;
-  return canvas;
-}
+using testing::MakeCanvas;
 
 std::uint32_t HexAt(const Image& image, int x, int y) {
   const std::size_t i = (static_cast<std::size_t>(y) * image.width + x) * 4;

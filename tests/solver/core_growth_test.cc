@@ -10,7 +10,7 @@ namespace {
 
 CoreGrowthOptions Uh60Like() {
   CoreGrowthOptions o;
-  o.initial_core_radius_m = 0.05 * 0.527;  // 5 % chord (DESIGN §4 default)
+  o.initial_core_radius_m = 0.05 * 0.527;  // 5 % chord (docs/design.md §4 default)
   o.kinematic_viscosity_m2_s = 1.46e-5;
   o.squire_a1 = 2.0e-4;
   return o;

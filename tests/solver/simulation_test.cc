@@ -68,7 +68,7 @@ TEST(Simulation, ClockwiseRotorMirrorsCounterClockwise) {
   EXPECT_NEAR(a.rotors()[0].blades[0].flap_rad, b.rotors()[0].blades[0].flap_rad, 1e-9);
 }
 
-// DESIGN §7: the same case gives the same numbers.
+// docs/design.md §7: the same case gives the same numbers.
 TEST(Simulation, IsDeterministic) {
   const Simulation a = March(SmallRotor(), 20), b = March(SmallRotor(), 20);
   EXPECT_EQ(a.rotors()[0].loads.ct, b.rotors()[0].loads.ct);

@@ -258,7 +258,7 @@ TEST(WakeMarcher, FreeFilamentAgesAndCoresAdvanceOncePerStep) {
 }
 
 TEST(WakeMarcher, SameInputsGiveTheSameBits) {
-  // Determinism (DESIGN §7): two marchers with the same inputs produce identical positions.
+  // Determinism (docs/design.md §7): two marchers with the same inputs produce identical positions.
   auto run = [] {
     WakeOptions o = ShortWake();
     WakeMarcher m(o, Stream(1.0));

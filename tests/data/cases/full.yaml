@@ -15,7 +15,7 @@ rotors:
     hinge_offset: 0.05
     lock_number: 5.5
     flap_frequency: 1.04
-    airfoil: naca23015
+    airfoil: naca0012
     hub_m: [0, 0, 0.7]
     shaft_tilt_deg: 3
   - name: lower

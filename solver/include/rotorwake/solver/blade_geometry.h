@@ -54,7 +54,5 @@ struct PitchControls {
 
 // θ(ψ) = θ0 + θ1c cos ψ + θ1s sin ψ + twist (seed eq. 2.22).
 double BladePitchRad(const PitchControls& controls, double azimuth_rad, double twist_rad);
-// dθ/dψ = −θ1c sin ψ + θ1s cos ψ (seed eq. 2.23; per radian of azimuth, multiply by Ω for 1/s).
-double BladePitchRatePerRad(const PitchControls& controls, double azimuth_rad);
 
 }  // namespace rotorwake::solver

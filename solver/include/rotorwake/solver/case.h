@@ -1,5 +1,5 @@
 #pragma once
-// A simulation case as typed data: the resolved form of a case file (DESIGN §4). Every member has
+// A simulation case as typed data: the resolved form of a case file (docs/design.md §4). Every member has
 // the case file's default; the CLI's loader fills it from YAML and checks ranges, so the solver
 // may rely on the documented invariants (docs/case-files.md). Units are in the member names;
 // angles are degrees as in the case file, converted where the physics uses them.

@@ -1,0 +1,372 @@
+#include "frame_recorder.h"
+
+#include "directivity_figure.h"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <numbers>
+
+#include "case_enums.h"
+#include "case_loader.h"
+#include "flow_figure.h"
+#include "png_metadata.h"
+#include "snapshot_ground.h"
+#include "rotorwake/render/canvas.h"
+#include "rotorwake/render/chart.h"
+#include "rotorwake/render/disk_map.h"
+#include "rotorwake/render/flow_plane.h"
+#include "rotorwake/render/video_encoder.h"
+#include "rotorwake/render/wake_scene.h"
+#include "rotorwake/solver/frames.h"
+#include "rotorwake/solver/probes.h"
+#include "rotorwake/solver/simulation.h"
+
+namespace rotorwake::cli {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+
+// The z-up output frame of the wake files (docs/output-files.md).
+Eigen::Vector3d Output(const Eigen::Vector3d& wake) { return solver::OutputFromWake() * wake; }
+
+render::ViewPreset Preset(solver::FrameView view) {
+  switch (view) {
+    case solver::FrameView::kTop:
+      return render::ViewPreset::kTop;
+    case solver::FrameView::kSide:
+      return render::ViewPreset::kSide;
+    case solver::FrameView::kRear:
+      return render::ViewPreset::kRear;
+    case solver::FrameView::kIso:
+      break;
+  }
+  return render::ViewPreset::kIso;
+}
+
+int FirstPlaneProbe(const solver::Case& c) {
+  for (std::size_t p = 0; p < c.output.probes.size(); ++p) {
+    if (c.output.probes[p].type == solver::ProbeType::kPlane) return static_cast<int>(p);
+  }
+  return -1;
+}
+
+// C_l M² of the last revolution over the disk of one rotor: the newest value in each (ψ bin of
+// Δψ, section) cell, filled as the blades pass.
+struct LiftBuffer {
+  std::vector<double> r_R;
+  int bins = 0;
+  std::vector<double> values;  // [bin * r_R.size() + section], NaN until a blade passed
+};
+
+}  // namespace
+
+struct FrameRecorder::State {
+  struct Group {
+    solver::FrameCase def;
+    long every_steps = 1;
+    int rotor = 0;     // lift: which rotor
+    std::string stem;  // "<what>_<view>" (lift of several rotors: "lift_<rotor>_<view>")
+    std::vector<fs::path> pngs;
+    std::optional<double> extent_m;  // wake: fitted to the first frame's wake, then fixed
+  };
+  fs::path figures;
+  std::string case_name;
+  bool banks = false;  // the case can roll the body: wake frames stamp the bank angle
+  std::unique_ptr<render::Canvas> canvas;
+  std::vector<Group> groups;
+  // Wake: a fixed camera (hub centroid and extent at the start) and age range.
+  Eigen::Vector3d centre_m = Eigen::Vector3d::Zero();
+  double extent_m = 1.0;
+  std::optional<render::GroundPlane> camera_ground;  // the ground at the start frames the camera
+  double age_max_deg = 360.0;
+  std::vector<LiftBuffer> lift;
+  double dpsi_deg = 5.0;
+  // History: C_T of each rotor so far, on a time axis fixed to the whole march.
+  std::vector<double> time_s;
+  std::vector<std::vector<double>> ct;
+  double march_s = 1.0;
+  // Flow: the probes, sampled on flow frames only; the speed range only widens.
+  std::unique_ptr<solver::ProbeSet> probes;
+  int plane = -1;
+  double speed_max_m_s = 0.0;
+};
+
+FrameRecorder::FrameRecorder() = default;
+FrameRecorder::~FrameRecorder() = default;
+
+std::size_t FrameRecorder::frames_written() const {
+  std::size_t n = 0;
+  if (state_) {
+    for (const auto& g : state_->groups) n += g.pngs.size();
+  }
+  return n;
+}
+
+IoStatus FrameRecorder::Check(const solver::Case& c) {
+  const std::vector<solver::CaseIssue> issues = ValidateOutputFrames(c);
+  return issues.empty() ? IoStatus::Ok() : IoStatus::Error(solver::FormatCaseIssues(issues));
+}
+
+IoStatus FrameRecorder::Open(const fs::path& run_root, const solver::Simulation& sim) {
+  const solver::Case& c = sim.case_definition();
+  if (c.output.frames.empty()) return IoStatus::Ok();
+  if (IoStatus s = Check(c); !s.ok()) return s;
+  state_ = std::make_unique<State>();
+  State& st = *state_;
+  st.figures = run_root / "figures";
+  st.case_name = c.name;
+  st.dpsi_deg = c.numerics.dpsi_deg;
+  for (const solver::FrameCase& f : c.output.frames) {
+    const std::string view(EnumName(f.view));
+    const long every = std::max(1L, std::lround(f.every_deg / c.numerics.dpsi_deg));
+    const int rotors = f.what == solver::FrameWhat::kLift ? static_cast<int>(c.rotors.size()) : 1;
+    for (int r = 0; r < rotors; ++r) {
+      State::Group g{f, every, r, {}, {}, std::nullopt};
+      g.stem = std::string(EnumName(f.what)) + "_" +
+               (rotors > 1 ? c.rotors[r].name + "_" : std::string()) + view;
+      st.groups.push_back(std::move(g));
+    }
+  }
+  // Wake camera: as `rotorwake render --what wake` frames a snapshot (hub centroid, largest
+  // hub distance + radius), fixed at the start of the march.
+  for (std::size_t r = 0; r < c.rotors.size(); ++r) {
+    st.centre_m += Output(sim.WakeFromHub(static_cast<int>(r)).translation());
+  }
+  st.centre_m /= static_cast<double>(c.rotors.size());
+  st.extent_m = 0.0;
+  for (std::size_t r = 0; r < c.rotors.size(); ++r) {
+    const Eigen::Vector3d hub = Output(sim.WakeFromHub(static_cast<int>(r)).translation());
+    st.extent_m = std::max(st.extent_m, (hub - st.centre_m).norm() + c.rotors[r].radius_m);
+  }
+  st.camera_ground = GroundFromSimulation(sim);
+  st.age_max_deg = 360.0 * c.numerics.wake_turns;
+  st.banks = c.flight.attitude_deg[0].base != 0.0 || c.flight.attitude_deg[0].schedule ||
+             c.flight.rates_deg_s[0].base != 0.0 || c.flight.rates_deg_s[0].schedule;
+  for (const solver::ManeuverEntry& m : c.maneuver) {
+    if (std::holds_alternative<solver::RollManeuverCase>(m)) st.banks = true;
+    if (const auto* ch = std::get_if<solver::ChannelScheduleCase>(&m);
+        ch && ch->channel.component == 0 &&
+        (ch->channel.quantity == solver::ChannelQuantity::kAttitudeDeg ||
+         ch->channel.quantity == solver::ChannelQuantity::kRatesDegS)) {
+      st.banks = true;
+    }
+  }
+  for (const solver::RotorOutput& o : sim.rotors()) {
+    LiftBuffer b;
+    if (!o.blades.empty()) {
+      for (const solver::SectionOutput& s : o.blades.front().sections) b.r_R.push_back(s.r_over_radius);
+    }
+    b.bins = std::max(1, sim.steps_per_revolution());
+    b.values.assign(static_cast<std::size_t>(b.bins) * b.r_R.size(), std::nan(""));
+    st.lift.push_back(std::move(b));
+  }
+  st.ct.assign(c.rotors.size(), {});
+  st.march_s = c.run.revolutions * sim.steps_per_revolution() * sim.time_step_s();
+  if (std::any_of(st.groups.begin(), st.groups.end(),
+                  [](const State::Group& g) { return g.def.what == solver::FrameWhat::kFlow; })) {
+    std::string error;
+    auto probes = solver::ProbeSet::Create(c, sim.steps_per_revolution(), &error);
+    if (!probes) return IoStatus::Error("output.probes: " + error);
+    st.probes = std::make_unique<solver::ProbeSet>(std::move(*probes));
+    st.plane = FirstPlaneProbe(c);
+  }
+  render::CanvasOptions options;  // the figures' default 1600 × 1200
+  if (render::RenderStatus s = render::Canvas::Create(options, &st.canvas); !s.ok) {
+    return IoStatus::Error("output.frames: " + s.message);
+  }
+  std::error_code ec;
+  fs::create_directories(st.figures, ec);
+  spdlog::info("frames: {} group(s) into {}", st.groups.size(), st.figures.string());
+  return IoStatus::Ok();
+}
+
+IoStatus FrameRecorder::Record(const solver::Simulation& sim, long march_step, double time_s) {
+  if (!state_) return IoStatus::Ok();
+  State& st = *state_;
+  const solver::Case& c = sim.case_definition();
+  // Accumulate: the blades' sections into their ψ bins, C_T into the history.
+  for (std::size_t r = 0; r < sim.rotors().size() && r < st.lift.size(); ++r) {
+    LiftBuffer& b = st.lift[r];
+    for (const solver::BladeOutput& blade : sim.rotors()[r].blades) {
+      const double psi_deg = std::fmod(std::fmod(blade.azimuth_rad * kRadToDeg, 360.0) + 360.0, 360.0);
+      const long bin = std::lround(psi_deg / st.dpsi_deg) % b.bins;
+      for (std::size_t j = 0; j < blade.sections.size() && j < b.r_R.size(); ++j) {
+        b.values[bin * b.r_R.size() + j] = blade.sections[j].cl_mach2;
+      }
+    }
+    st.ct[r].push_back(sim.rotors()[r].loads.ct);
+  }
+  st.time_s.push_back(time_s);
+
+  const double rev = time_s * c.rotors.front().omega_rad_s / (2.0 * std::numbers::pi);
+  for (State::Group& g : st.groups) {
+    if (march_step % g.every_steps != 0) continue;
+    st.canvas->Clear();
+    switch (g.def.what) {
+      case solver::FrameWhat::kWake: {
+        render::WakeScene scene;
+        for (std::size_t r = 0; r < c.rotors.size(); ++r) {
+          // The tip vortices, blade k's first far-wake filament (as render --what wake draws).
+          for (int k = 0; k < c.rotors[r].blades; ++k) {
+            const int f = sim.first_filament(static_cast<int>(r)) + k * sim.filaments_per_blade();
+            const solver::VortexFilament& fil = sim.wake().filaments()[f];
+            render::WakeFilamentPoints points;
+            for (std::size_t j = 0; j < fil.markers(); ++j) {
+              points.points_m.push_back(Output(fil.position_m[j]));
+              points.values.push_back(fil.age_s[j] * c.rotors[r].omega_rad_s * kRadToDeg);
+            }
+            scene.filaments.push_back(std::move(points));
+          }
+          // Blades: the planform (root cut-out to tip, ± half the local chord) at ψ_k, β_k.
+          const Eigen::Affine3d wake_from_hub = sim.WakeFromHub(static_cast<int>(r));
+          const double radius = c.rotors[r].radius_m;
+          for (const solver::BladeOutput& b : sim.rotors()[r].blades) {
+            const Eigen::Affine3d t =
+                wake_from_hub * solver::HubFromBladeTransform(sim.mount(static_cast<int>(r)),
+                                                              b.azimuth_rad, b.flap_rad);
+            const double r0 = c.rotors[r].root_cutout * radius;
+            const double c0 = 0.5 * solver::ChordAt(c.rotors[r], c.rotors[r].root_cutout);
+            const double c1 = 0.5 * solver::ChordAt(c.rotors[r], 1.0);
+            scene.blades.push_back({{Output(t * Eigen::Vector3d(r0, -c0, 0.0)),
+                                     Output(t * Eigen::Vector3d(radius, -c1, 0.0)),
+                                     Output(t * Eigen::Vector3d(radius, c1, 0.0)),
+                                     Output(t * Eigen::Vector3d(r0, c0, 0.0))}});
+          }
+          scene.rotors.push_back({Output(wake_from_hub.translation()),
+                                  Output(wake_from_hub.linear() * Eigen::Vector3d::UnitZ()), radius});
+        }
+        scene.title = st.case_name + " — tip vortices, " + std::string(EnumName(g.def.view)) + " view";
+        scene.scalar_min = 0.0;
+        scene.scalar_max = st.age_max_deg;
+        scene.time_s = time_s;
+        scene.rev = rev;
+        if (st.banks) scene.bank_deg = sim.flight_state().attitude.roll_rad * kRadToDeg;
+        scene.ground = GroundFromSimulation(sim);  // and the image wake (seed §3.2)
+        // The first frame follows the trim, so its wake is fully grown: fitting the scale to it
+        // (with 15 % to spare) keeps the whole wake in view at one scale for the whole video.
+        if (!g.extent_m) {
+          g.extent_m = 1.15 * render::FitWakeExtent(Preset(g.def.view), st.centre_m, st.extent_m,
+                                                    st.camera_ground, {&scene, 1},
+                                                    st.canvas->width_px(), st.canvas->height_px());
+        }
+        const render::Camera camera = render::WakeSceneCamera(Preset(g.def.view), st.centre_m,
+                                                              *g.extent_m, st.camera_ground);
+        render::DrawWakeScene(scene, camera, render::WakeStyle{}, st.canvas.get());
+        break;
+      }
+      case solver::FrameWhat::kLift: {
+        const LiftBuffer& b = st.lift[g.rotor];
+        render::DiskMap map;
+        for (int k = 0; k < b.bins; ++k) map.psi_deg.push_back(k * st.dpsi_deg);
+        map.r_R = b.r_R;
+        map.values = b.values;
+        map.rotation_sign = solver::RotationSign(c.rotors[g.rotor].rotation);
+        char title[160];
+        std::snprintf(title, sizeof(title), "%s — %s: C_l M² over the last revolution, rev %.2f",
+                      st.case_name.c_str(), c.rotors[g.rotor].name.c_str(), rev);
+        map.title = title;
+        render::DrawDiskMap(map, st.canvas.get());
+        break;
+      }
+      case solver::FrameWhat::kHistory: {
+        render::Chart chart;
+        chart.title = st.case_name + " — Thrust coefficient";
+        chart.x_label = "time [s]";
+        chart.y_label = "C_T [-]";
+        chart.x_min = 0.0;
+        chart.x_max = st.march_s;
+        for (std::size_t r = 0; r < c.rotors.size(); ++r) {
+          chart.series.push_back({c.rotors[r].name + ".CT", st.time_s, st.ct[r], {}, 2.5});
+        }
+        render::DrawChart(chart, render::ChartStyle{}, st.canvas.get());
+        break;
+      }
+      case solver::FrameWhat::kFlow: {
+        st.probes->Sample(sim, true, false);
+        const std::size_t p = static_cast<std::size_t>(st.plane);
+        const int nu = st.probes->grid_width(p);
+        const int nv = static_cast<int>(st.probes->points_m(p).size()) / std::max(1, nu);
+        render::FlowPlane plane =
+            FlowPlaneFromSamples(nu, nv, st.probes->points_m(p), st.probes->velocity_m_s(p));
+        const solver::ProbeCase& def = st.probes->definition(p);
+        AddSurroundings(SurroundingsFromSimulation(sim), def.frame, def.rotor, &plane);
+        st.speed_max_m_s = std::max(st.speed_max_m_s, render::SpeedRange(plane).second);
+        plane.speed_min_m_s = 0.0;
+        plane.speed_max_m_s = st.speed_max_m_s;
+        plane.title = st.case_name + " — flow in plane probe " + def.name;
+        char stamp[64];
+        std::snprintf(stamp, sizeof(stamp), "t = %.3f s   rev %.2f", time_s, rev);
+        plane.stamp = stamp;
+        render::DrawFlowPlane(plane, render::FlowStyle{}, st.canvas.get());
+        break;
+      }
+      case solver::FrameWhat::kDirectivity: {
+        // The BVI recorder has just written this step's files (run_command.cc calls the
+        // writers first); the first rotor's map.
+        std::vector<DirectivityFigure> figures;
+        DirectivityRequest request;
+        request.step = sim.step();
+        if (IoStatus s = LoadDirectivityFigures(st.figures.parent_path(), request, st.case_name,
+                                                &figures);
+            !s.ok()) {
+          return IoStatus::Error("output.frames (directivity): " + s.message());
+        }
+        render::DrawDirectivityMap(figures.front().map, st.canvas.get());
+        break;
+      }
+    }
+    render::Image image;
+    if (render::RenderStatus s = st.canvas->Render(&image); !s.ok) {
+      return IoStatus::Error("output.frames: " + s.message);
+    }
+    char name[96];
+    std::snprintf(name, sizeof(name), "%s_%06ld.png", g.stem.c_str(), sim.step());
+    const fs::path path = st.figures / name;
+    const std::map<std::string, std::string> text =
+        PngMetadata(st.case_name, std::string(EnumName(g.def.what)), time_s);
+    if (const render::PngResult r = render::WritePng(path.string(), image, text); !r.ok) {
+      return IoStatus::Error(r.message);
+    }
+    g.pngs.push_back(path);
+    spdlog::info("frame {} (step {}, rev {:.2f})", path.filename().string(), march_step, rev);
+  }
+  return IoStatus::Ok();
+}
+
+IoStatus FrameRecorder::Finish() {
+  if (!state_) return IoStatus::Ok();
+  State& st = *state_;
+  if (render::FindExecutable("ffmpeg").empty()) {
+    spdlog::warn("frames: ffmpeg not found on PATH; kept the {} PNG frames, no MP4 written",
+                 frames_written());
+    return IoStatus::Ok();
+  }
+  for (const State::Group& g : st.groups) {
+    if (g.pngs.empty()) continue;
+    const fs::path mp4 = st.figures / (g.stem + ".mp4");
+    render::VideoOptions options;
+    options.width_px = st.canvas->width_px();
+    options.height_px = st.canvas->height_px();
+    std::unique_ptr<render::VideoEncoder> video;
+    if (render::RenderStatus s = render::VideoEncoder::Open(mp4.string(), options, &video); !s.ok) {
+      return IoStatus::Error(s.message);
+    }
+    for (const fs::path& png : g.pngs) {
+      render::Image image;
+      if (const render::PngResult r = render::ReadPng(png.string(), &image); !r.ok) {
+        return IoStatus::Error(r.message);
+      }
+      if (render::RenderStatus s = video->AddFrame(image); !s.ok) return IoStatus::Error(s.message);
+    }
+    if (render::RenderStatus s = video->Close(); !s.ok) return IoStatus::Error(s.message);
+    spdlog::info("frames: {} ({} frames)", mp4.string(), g.pngs.size());
+  }
+  return IoStatus::Ok();
+}
+
+}  // namespace rotorwake::cli

@@ -1,0 +1,71 @@
+#pragma once
+// Atomic file output: bytes go to a temporary file beside the target and are renamed onto the
+// target only on Commit(), so a killed or failed run never leaves a truncated file under the final
+// name (docs/design.md §6). rename(2) within one directory is atomic on POSIX file systems: a reader sees
+// either the old file or the complete new one. This protects against a killed process, not against
+// power loss (no fsync: the cost per wake snapshot would buy nothing the run needs).
+#include <filesystem>
+#include <fstream>
+#include <ostream>
+#include <string_view>
+
+#include "io_status.h"
+
+namespace rotorwake::cli {
+
+class AtomicFile {
+ public:
+  enum class TempName {
+    kHidden,   // ".<name>.tmp.<pid>": invisible in ls, removed if the run fails
+    kPartial,  // "<name>.partial": visible, so a user can watch a long run grow (history.csv)
+  };
+  struct Options {
+    TempName temp_name = TempName::kHidden;
+  };
+
+  AtomicFile() = default;
+  // Without Commit() or Detach() the temporary file is removed.
+  ~AtomicFile();
+  AtomicFile(AtomicFile&& other) noexcept;
+  AtomicFile& operator=(AtomicFile&& other) noexcept;
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  // Opens (truncates) the temporary file for `final_path`; its directory must exist.
+  IoStatus Open(const std::filesystem::path& final_path, const Options& options);
+  IoStatus Open(const std::filesystem::path& final_path) { return Open(final_path, Options()); }
+  bool is_open() const { return open_; }
+
+  // The stream to write to; check the result of Flush()/Commit() rather than the stream state.
+  std::ostream& stream() { return stream_; }
+  const std::filesystem::path& final_path() const { return final_path_; }
+  const std::filesystem::path& temp_path() const { return temp_path_; }
+
+  // Pushes buffered bytes to the temporary file (for a watched .partial file).
+  IoStatus Flush();
+  // Flushes, closes and renames the temporary file onto the final path, replacing any file there.
+  // On failure the temporary file is removed and nothing appears under the final name.
+  IoStatus Commit();
+  // Closes and removes the temporary file; the final path is left untouched.
+  void Discard();
+  // Closes and keeps the temporary file under its temporary name (e.g. history.csv.partial after
+  // a failed run, so the user can see how far it got).
+  IoStatus Detach();
+
+  static std::filesystem::path TempPathFor(const std::filesystem::path& final_path,
+                                           TempName temp_name);
+
+ private:
+  IoStatus CloseStream();
+  IoStatus NotOpen() const;
+
+  std::ofstream stream_;
+  std::filesystem::path final_path_;
+  std::filesystem::path temp_path_;
+  bool open_ = false;
+};
+
+// Writes `contents` to `path` through an AtomicFile (hidden temporary name).
+IoStatus WriteFileAtomically(const std::filesystem::path& path, std::string_view contents);
+
+}  // namespace rotorwake::cli

@@ -1,0 +1,59 @@
+#pragma once
+// manifest.json of a run directory (docs/design.md §6): provenance and the run's status. Written with
+// status "running" when the run starts and rewritten (atomically) at the end as "complete" or
+// "failed" with a message; a manifest still saying "running" with no live process means the run
+// was killed. Keys, in file order: version, git_sha, command_line, threads, ranks, start_time, status,
+// message, end_time, elapsed_s, case, summary (see docs/output-files.md).
+#include <chrono>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "io_status.h"
+
+namespace rotorwake::cli {
+
+enum class RunStatus { kRunning, kFailed, kComplete };
+// "running", "failed", "complete": the manifest's "status" values.
+std::string_view RunStatusName(RunStatus status);
+
+struct ManifestStart {
+  std::vector<std::string> command_line;                    // argv, unquoted
+  nlohmann::json resolved_case = nlohmann::json::object();  // the case after defaults and --set
+  int threads = 1;
+  int ranks = 1;  // MPI ranks sharing the velocity evaluation (1 without mpirun)
+  std::chrono::system_clock::time_point start_time = std::chrono::system_clock::now();
+};
+
+struct ManifestEnd {
+  RunStatus status = RunStatus::kComplete;  // kComplete or kFailed
+  std::string message;                      // why it failed; may be empty when complete
+  std::chrono::system_clock::time_point end_time = std::chrono::system_clock::now();
+  nlohmann::json summary;  // optional results (trim state, step count); null → key omitted
+};
+
+// Writes `manifest_path` with status "running", version and SHA from rotorwake/cli/version.h.
+IoStatus WriteManifestStart(const std::filesystem::path& manifest_path, const ManifestStart& start);
+// Reads the manifest written by WriteManifestStart, sets status, message, end time, elapsed time
+// and summary, and rewrites it atomically.
+IoStatus WriteManifestEnd(const std::filesystem::path& manifest_path, const ManifestEnd& end);
+
+// Reads and parses a manifest (or any JSON file); the message names the path.
+IoStatus ReadManifest(const std::filesystem::path& manifest_path, nlohmann::json* manifest);
+
+// The resolved case (case_printer.cc's layout) of the run directory `run_dir`, from its
+// manifest.json: the one reader the figures of a finished run use. Errors: no manifest
+// ("not a run directory?"), invalid JSON, no "case" object.
+IoStatus ReadManifestCase(const std::filesystem::path& run_dir, nlohmann::json* case_json);
+
+// argv as a vector, for ManifestStart::command_line.
+std::vector<std::string> CommandLineFromArgv(int argc, const char* const* argv);
+
+// ISO 8601 UTC with milliseconds, e.g. "2024-05-01T12:34:56.789Z".
+std::string FormatIso8601Utc(std::chrono::system_clock::time_point time);
+// Inverse of FormatIso8601Utc; false if `text` is not in exactly that form.
+bool ParseIso8601Utc(std::string_view text, std::chrono::system_clock::time_point* time);
+
+}  // namespace rotorwake::cli

@@ -1,0 +1,61 @@
+#pragma once
+// The run directory layout (docs/design.md §6, docs/output-files.md): one place that knows every path,
+// used by `run` to write and by `render`/`identify` to read.
+//   DIR/manifest.json  history.csv  blades.csv  spanwise.csv  identify.json
+//   DIR/wake.pvd  DIR/wake/<rotor>_<step>.vtp  DIR/bvi/<step>.csv  DIR/figures/
+//   DIR/directivity/<step>.csv  DIR/directivity/<step>_focus.csv
+// <step> is the time-step index zero-padded to 6 digits so that names sort in time order.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <utility>
+
+#include "io_status.h"
+
+namespace rotorwake::cli {
+
+struct RunDirectoryOptions {
+  bool bvi = false;  // also create bvi/ and directivity/
+  // A directory that already holds a run (it has manifest.json) is refused unless this is set;
+  // then the previous run's outputs (the files and folders listed above, and their .partial
+  // files) are removed first so no stale snapshot mixes with the new run. Other files stay.
+  bool replace_previous_run = false;
+};
+
+class RunDirectory {
+ public:
+  // Refers to an existing (or future) directory without touching the file system.
+  explicit RunDirectory(std::filesystem::path root) : root_(std::move(root)) {}
+
+  // Creates `root` (with parents), wake/ and figures/ (and bvi/, directivity/ if asked).
+  static IoStatus Create(const std::filesystem::path& root, const RunDirectoryOptions& options,
+                         RunDirectory* directory);
+
+  const std::filesystem::path& root() const { return root_; }
+  std::filesystem::path manifest_json() const { return root_ / "manifest.json"; }
+  std::filesystem::path history_csv() const { return root_ / "history.csv"; }
+  std::filesystem::path blades_csv() const { return root_ / "blades.csv"; }
+  std::filesystem::path spanwise_csv() const { return root_ / "spanwise.csv"; }
+  std::filesystem::path identify_json() const { return root_ / "identify.json"; }
+  std::filesystem::path wake_pvd() const { return root_ / "wake.pvd"; }
+  std::filesystem::path wake_dir() const { return root_ / "wake"; }
+  std::filesystem::path bvi_dir() const { return root_ / "bvi"; }
+  std::filesystem::path directivity_dir() const { return root_ / "directivity"; }
+  std::filesystem::path figures_dir() const { return root_ / "figures"; }
+
+  // "wake/<rotor>_<step>.vtp", relative to root(): the form wake.pvd lists.
+  static std::string WakeVtpRelative(std::string_view rotor, std::int64_t step);
+  std::filesystem::path wake_vtp(std::string_view rotor, std::int64_t step) const {
+    return root_ / WakeVtpRelative(rotor, step);
+  }
+  std::filesystem::path bvi_csv(std::int64_t step) const;
+  // directivity/<step>.csv (acoustic lines) and directivity/<step>_focus.csv (focusing grid).
+  std::filesystem::path directivity_csv(std::int64_t step) const;
+  std::filesystem::path directivity_focus_csv(std::int64_t step) const;
+
+ private:
+  std::filesystem::path root_;
+};
+
+}  // namespace rotorwake::cli

@@ -1,0 +1,62 @@
+#include "rotorwake/solver/case_validation.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace rotorwake::solver {
+
+namespace {
+
+// The airfoil models the blade solve has (airfoil.h).
+constexpr const char* kAirfoils[] = {"naca0012"};
+
+bool KnownAirfoil(const std::string& name) {
+  for (const char* a : kAirfoils) {
+    if (name == a) return true;
+  }
+  return false;
+}
+
+std::string Number(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", x);
+  return text;
+}
+
+}  // namespace
+
+std::vector<CaseIssue> ValidateCase(const Case& c) {
+  std::vector<CaseIssue> issues;
+  if (c.rotors.empty()) {
+    issues.push_back({"rotors", "the case has no rotors"});
+    return issues;
+  }
+  if (c.controls.size() != c.rotors.size()) {
+    issues.push_back({"controls", "every rotor needs its controls entry"});
+  }
+  const double omega = c.rotors.front().omega_rad_s;
+  for (const RotorCase& r : c.rotors) {
+    const std::string key = "rotors." + r.name + ".";
+    // One time step Δt = Δψ/Ω serves every rotor and the shared wake.
+    if (std::abs(r.omega_rad_s - omega) > 1e-12 * std::abs(omega)) {
+      issues.push_back({key + "omega_rad_s", "all rotors must turn at the same speed (" +
+                                                 Number(omega) + " rad/s of rotors." +
+                                                 c.rotors.front().name +
+                                                 "); the shared wake uses one time step"});
+    }
+    if (!KnownAirfoil(r.airfoil)) {
+      issues.push_back({key + "airfoil", "'" + r.airfoil +
+                                             "' has no model; allowed: naca0012 (Beddoes fits, "
+                                             "seed eq. 2.16)"});
+    }
+  }
+  return issues;
+}
+
+std::string FormatCaseIssues(const std::vector<CaseIssue>& issues) {
+  std::string text;
+  for (const CaseIssue& i : issues) text += (text.empty() ? "" : "; ") + i.key + ": " + i.message;
+  return text;
+}
+
+}  // namespace rotorwake::solver

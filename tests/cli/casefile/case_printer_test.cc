@@ -1,0 +1,79 @@
+// Resolved-case printing (cli/casefile/case_printer.h): the YAML that `check` prints holds every key
+// and reads back through the loader to the same case; the JSON for manifest.json keeps value
+// types. Exact comparison: doubles print in shortest round-trip form, so they parse back equal.
+#include "case_printer.h"
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+
+#include "case_diagnostics.h"
+#include "case_loader.h"
+
+namespace rotorwake::cli {
+namespace {
+
+const std::string kCases = std::string(ROTORWAKE_TEST_DATA_DIR) + "/cases";
+
+std::string AllErrors(const LoadedCase& loaded) {
+  std::string text;
+  for (const CaseError& e : loaded.errors) text += FormatCaseError(e) + "\n";
+  return text;
+}
+
+TEST(CasePrinter, PrintedYamlLoadsBackToTheSameCase) {
+  const LoadedCase first = LoadCaseFile(kCases + "/full.yaml");
+  ASSERT_TRUE(first.ok()) << AllErrors(first);
+  // The print shows chord_m and solidity both; a case file gives one, so drop chord_m.
+  YAML::Node printed = YAML::Load(CaseToYaml(first.resolved));
+  for (std::size_t i = 0; i < printed["rotors"].size(); ++i) printed["rotors"][i].remove("chord_m");
+  YAML::Emitter emitter;
+  emitter << printed;
+  const LoadedCase second = LoadCaseText(emitter.c_str(), "printed.yaml", kCases);
+  ASSERT_TRUE(second.ok()) << AllErrors(second) << emitter.c_str();
+
+  nlohmann::json a = CaseToJson(first.resolved), b = CaseToJson(second.resolved);
+  for (std::size_t i = 0; i < a["rotors"].size(); ++i) {
+    // Re-derived c = σ π R / N_b may differ from the given chord in the last bit.
+    EXPECT_NEAR(a["rotors"][i]["chord_m"].get<double>(), b["rotors"][i]["chord_m"].get<double>(),
+                1e-15);
+    a["rotors"][i].erase("chord_m");
+    b["rotors"][i].erase("chord_m");
+  }
+  EXPECT_EQ(a, b) << a.dump(1) << "\n" << b.dump(1);
+  EXPECT_EQ(second.resolved.maneuver.size(), 7u);
+}
+
+TEST(CasePrinter, JsonKeepsTypesAndShowsAbsentGroundAsNull) {
+  const LoadedCase loaded = LoadCaseFile(kCases + "/minimal.yaml");
+  ASSERT_TRUE(loaded.ok()) << AllErrors(loaded);
+  const nlohmann::json json = CaseToJson(loaded.resolved);
+  EXPECT_EQ(json["case"], "minimal");
+  EXPECT_TRUE(json["rotors"][0]["blades"].is_number_integer());
+  EXPECT_EQ(json["rotors"][0]["blades"], 4);
+  EXPECT_EQ(json["rotors"][0]["solidity"], 0.082);
+  EXPECT_EQ(json["rotors"][0]["rotation"], "ccw");
+  EXPECT_EQ(json["rotors"][0]["hub_m"], nlohmann::json::array({0.0, 0.0, 0.0}));
+  EXPECT_TRUE(json["ground"].is_null());
+  EXPECT_EQ(json["trim"]["mode"], "none");
+  EXPECT_EQ(json["numerics"]["core"]["model"], "vatistas2");
+  EXPECT_EQ(json["numerics"]["far_wake"]["model"], "trailers");
+  EXPECT_EQ(json["controls"]["main"]["collective_deg"], 0.0);
+  EXPECT_TRUE(json["maneuver"].is_array());
+}
+
+TEST(CasePrinter, YamlKeepsCaseFileKeyOrderAndShortestNumbers) {
+  const LoadedCase loaded = LoadCaseFile(kCases + "/minimal.yaml");
+  ASSERT_TRUE(loaded.ok()) << AllErrors(loaded);
+  const std::string yaml = CaseToYaml(loaded.resolved);
+  const std::size_t at_case = yaml.find("case: minimal"), at_rotors = yaml.find("rotors:"),
+                    at_output = yaml.find("output:");
+  EXPECT_EQ(at_case, 0u) << yaml;
+  EXPECT_LT(at_rotors, at_output);
+  EXPECT_NE(yaml.find("kinematic_viscosity_m2_s: 1.46e-05\n"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("hub_m: [0, 0, 0]\n"), std::string::npos) << yaml;
+}
+
+}  // namespace
+}  // namespace rotorwake::cli

@@ -1,0 +1,78 @@
+// RunDirectory: the run-directory layout of docs/design.md §6 / docs/output-files.md (exact names), and
+// the rule that a previous run is never silently mixed with a new one.
+#include "run_directory.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "scratch_dir.h"
+
+namespace rotorwake::cli {
+namespace {
+
+using RunDirectoryTest = testing::ScratchDirTest;
+
+void Touch(const std::filesystem::path& path) { std::ofstream(path) << "x"; }
+
+TEST_F(RunDirectoryTest, CreatesFoldersAndNamesEveryFile) {
+  const auto root = dir() / "runs" / "hover";
+  RunDirectory run(root);
+  RunDirectoryOptions options;
+  options.bvi = true;
+  ASSERT_TRUE(RunDirectory::Create(root, options, &run).ok());
+  EXPECT_TRUE(std::filesystem::is_directory(root / "wake"));
+  EXPECT_TRUE(std::filesystem::is_directory(root / "figures"));
+  EXPECT_TRUE(std::filesystem::is_directory(root / "bvi"));
+  EXPECT_EQ(run.manifest_json(), root / "manifest.json");
+  EXPECT_EQ(run.history_csv(), root / "history.csv");
+  EXPECT_EQ(run.blades_csv(), root / "blades.csv");
+  EXPECT_EQ(run.spanwise_csv(), root / "spanwise.csv");
+  EXPECT_EQ(run.wake_pvd(), root / "wake.pvd");
+  EXPECT_EQ(RunDirectory::WakeVtpRelative("main", 18), "wake/main_000018.vtp");
+  EXPECT_EQ(run.wake_vtp("tail", 1234567), root / "wake/tail_1234567.vtp");
+  EXPECT_EQ(run.bvi_csv(72), root / "bvi/000072.csv");
+}
+
+TEST_F(RunDirectoryTest, WithoutBviNoBviFolder) {
+  RunDirectory run(dir());
+  ASSERT_TRUE(RunDirectory::Create(dir() / "r", RunDirectoryOptions(), &run).ok());
+  EXPECT_FALSE(std::filesystem::exists(dir() / "r" / "bvi"));
+}
+
+TEST_F(RunDirectoryTest, PreviousRunIsRefusedOrReplaced) {
+  const auto root = dir() / "r";
+  RunDirectory run(root);
+  ASSERT_TRUE(RunDirectory::Create(root, RunDirectoryOptions(), &run).ok());
+  Touch(run.manifest_json());
+  Touch(root / "history.csv.partial");
+  Touch(run.wake_vtp("main", 36));
+  Touch(root / "case.yaml");  // the user's own file
+
+  const IoStatus refused = RunDirectory::Create(root, RunDirectoryOptions(), &run);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.message().find("already holds a run"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(run.manifest_json()));
+
+  RunDirectoryOptions replace;
+  replace.replace_previous_run = true;
+  ASSERT_TRUE(RunDirectory::Create(root, replace, &run).ok());
+  EXPECT_FALSE(std::filesystem::exists(run.manifest_json()));
+  EXPECT_FALSE(std::filesystem::exists(root / "history.csv.partial"));
+  EXPECT_FALSE(std::filesystem::exists(run.wake_vtp("main", 36)));
+  EXPECT_TRUE(std::filesystem::is_directory(run.wake_dir()));
+  EXPECT_TRUE(std::filesystem::exists(root / "case.yaml"));
+}
+
+TEST_F(RunDirectoryTest, RootThatIsAFileIsAnError) {
+  Touch(dir() / "file");
+  RunDirectory run(dir());
+  const IoStatus status = RunDirectory::Create(dir() / "file", RunDirectoryOptions(), &run);
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("not a directory"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace rotorwake::cli

@@ -1,0 +1,69 @@
+// .vtp reader (cli/rundir/vtp_reader.h) against the writer (cli/rundir/vtk_writer.h): everything the
+// writer puts in a file comes back bit for bit (Float64 copied as bytes, so exact equality), and
+// files it cannot have written are rejected with a message.
+#include "vtp_reader.h"
+
+#include <gtest/gtest.h>
+
+#include "scratch_dir.h"
+
+namespace rotorwake::cli {
+namespace {
+
+class VtpReaderTest : public testing::ScratchDirTest {};
+
+TEST_F(VtpReaderTest, RoundTripsWhatTheWriterWrites) {
+  VtkPolyData data;
+  data.points = {{0.1, 0.2, 0.3}, {1.0 / 3.0, -2.5, 1e-300}, {4, 5, 6}, {7, 8, 9}, {-1, -2, -3}};
+  data.polylines = {{0, 3}, {3, 2}};
+  data.vertices = {4};
+  data.point_data = {{"age_deg", 1, {0, 10, 20, 0, 10}},
+                     {"vel", 3, {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15}}};
+  data.cell_data = {{"gamma_m2_s", 1, {9.5, 1.25, -3.0}}};
+  data.time_s = 0.125;
+  const auto path = dir() / "main_000003.vtp";
+  ASSERT_TRUE(WriteVtp(path, data).ok());
+  VtkPolyData back;
+  const IoStatus status = ReadVtp(path, &back);
+  ASSERT_TRUE(status.ok()) << status.message();
+  EXPECT_EQ(back.points, data.points);
+  ASSERT_EQ(back.polylines.size(), 2u);
+  EXPECT_EQ(back.polylines[1].first, 3u);
+  EXPECT_EQ(back.polylines[1].count, 2u);
+  EXPECT_EQ(back.vertices, data.vertices);
+  ASSERT_EQ(back.point_data.size(), 2u);
+  EXPECT_EQ(back.point_data[1].name, "vel");
+  EXPECT_EQ(back.point_data[1].components, 3);
+  EXPECT_EQ(back.point_data[1].values, data.point_data[1].values);
+  ASSERT_EQ(back.cell_data.size(), 1u);
+  EXPECT_EQ(back.cell_data[0].values, data.cell_data[0].values);
+  ASSERT_TRUE(back.time_s.has_value());
+  EXPECT_EQ(*back.time_s, 0.125);
+}
+
+TEST_F(VtpReaderTest, RejectsForeignFiles) {
+  VtkPolyData data;
+  EXPECT_FALSE(ParseVtp("<VTKFile type=\"UnstructuredGrid\">", "x.vtp", &data).ok());
+  const IoStatus compressed = ParseVtp(
+      "<VTKFile type=\"PolyData\" header_type=\"UInt64\" compressor=\"vtkZLibDataCompressor\">",
+      "z.vtp", &data);
+  EXPECT_FALSE(compressed.ok());
+  EXPECT_NE(compressed.message().find("z.vtp"), std::string::npos);
+  // A byte count that disagrees with the payload (8 bytes claimed, 16 present).
+  const IoStatus bad = ParseVtp(
+      "<VTKFile type=\"PolyData\" header_type=\"UInt64\"><PolyData><Piece><Points>"
+      "<DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\" format=\"binary\">"
+      "CAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAA</DataArray></Points></Piece></PolyData></VTKFile>",
+      "b.vtp", &data);
+  EXPECT_FALSE(bad.ok());
+}
+
+TEST_F(VtpReaderTest, MissingFileNamesThePath) {
+  VtkPolyData data;
+  const IoStatus status = ReadVtp(dir() / "nope.vtp", &data);
+  EXPECT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("nope.vtp"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace rotorwake::cli

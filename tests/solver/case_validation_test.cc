@@ -1,0 +1,44 @@
+// Whole-case checks (solver/case_validation.h): each issue names the dotted key at fault, all are
+// reported at once, and a valid case has none. Simulation::Create refuses the same cases
+// (simulation_test.cc).
+#include "rotorwake/solver/case_validation.h"
+
+#include <gtest/gtest.h>
+
+#include "rotor_cases.h"
+
+namespace rotorwake::solver {
+namespace {
+
+TEST(CaseValidation, AValidCaseHasNoIssues) {
+  EXPECT_TRUE(ValidateCase(testing::SmallRotor()).empty());
+  EXPECT_TRUE(ValidateCase(testing::Uh60Case()).empty());
+}
+
+TEST(CaseValidation, EveryIssueNamesItsKeyAndAllAreReported) {
+  Case c = testing::SmallRotor();
+  c.rotors[0].airfoil = "sc1095";
+  c.rotors.push_back(c.rotors[0]);
+  c.rotors[1].name = "lower";
+  c.rotors[1].airfoil = "naca0012";
+  c.rotors[1].omega_rad_s = 0.5 * c.rotors[0].omega_rad_s;
+  const std::vector<CaseIssue> issues = ValidateCase(c);  // and the controls of "lower" missing
+  ASSERT_EQ(issues.size(), 3u) << FormatCaseIssues(issues);
+  EXPECT_EQ(issues[0].key, "controls");
+  EXPECT_EQ(issues[1].key, "rotors.main.airfoil");
+  EXPECT_NE(issues[1].message.find("allowed: naca0012"), std::string::npos) << issues[1].message;
+  EXPECT_EQ(issues[2].key, "rotors.lower.omega_rad_s");
+  EXPECT_NE(FormatCaseIssues(issues).find("rotors.main.airfoil: 'sc1095' has no model"),
+            std::string::npos);
+}
+
+TEST(CaseValidation, ACaseWithoutRotorsSaysSo) {
+  Case c = testing::SmallRotor();
+  c.rotors.clear();
+  const std::vector<CaseIssue> issues = ValidateCase(c);
+  ASSERT_EQ(issues.size(), 1u);
+  EXPECT_EQ(issues[0].key, "rotors");
+}
+
+}  // namespace
+}  // namespace rotorwake::solver
