@@ -39,7 +39,7 @@ rotors:
     airfoil: naca0012
     hub_m: [0, 0, 0.409]        # 0.05 R below the CG: h = 0.1 R
 controls:
-  # Initial guess (as tests/solver/coaxial_validation_test.cc): momentum theory for the pair as
+  # Initial guess (as tests/validation/coaxial_validation_test.cc): momentum theory for the pair as
   # one disk, λ = κ κ_int √(ΣC_T/2) = 0.131 (κ = 1.15, coaxial interference κ_int = 1.28,
   # Leishman §3.7), and blade-element theory for half the thrust each: θ75 = 6 (C_T/2)/(σa) +
   # 1.5 λ = 17.1°, θ0 = θ75 − θ_tw (0.75 − 0.19) = 26.1°.
@@ -50,7 +50,7 @@ flight:
   attitude_deg: [0, 0, 0]
   rates_deg_s: [0, 0, 0]
 # `tolerance` holds for ΣC_T and ΣC_Q alike (the validation test,
-# tests/solver/coaxial_validation_test.cc, trims ΣC_Q to 1e-6 separately). Each iteration runs 4
+# tests/validation/coaxial_validation_test.cc, trims ΣC_Q to 1e-6 separately). Each iteration runs 4
 # revolutions and measures their mean: one revolution's ΣC_Q still scatters by a few 1e-6.
 trim:
   mode: torque_balance

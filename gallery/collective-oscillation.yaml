@@ -1,5 +1,5 @@
 # Ellenrieder & Brinson collective oscillation in hover (seed §3.1.2, figs 3.10–3.12;
-# tests/solver/ellenrieder_validation_test.cc): 4 blades, R = 0.77 m, c = 0.06 m, Ω = 125.66 rad/s
+# tests/validation/ellenrieder_validation_test.cc): 4 blades, R = 0.77 m, c = 0.06 m, Ω = 125.66 rad/s
 # (1200 rpm), twist −6°, θ0 = 19.5° (C_T = 0.013, the experiment's), oscillated ±1.5° at 12.5 Hz
 # (0.625/rev) from t = 3 revolutions on. The hot-wire rake: 10 stations r/R = 0.1 … 1.0 at
 # ψ = 90° (+y of the hub frame), 0.2 R below the disk, written to probes/rake.csv at every step;

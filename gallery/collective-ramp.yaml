@@ -1,5 +1,5 @@
 # Carpenter & Fridovich collective ramp in hover (seed §3.1.1, figs 3.4–3.9;
-# tests/solver/carpenter_fridovich_validation_test.cc): 3 blades, R = 5.8 m, σ = 0.042,
+# tests/validation/carpenter_fridovich_validation_test.cc): 3 blades, R = 5.8 m, σ = 0.042,
 # Ω = 23.04 rad/s (220 rpm), untwisted, flap hinge on the axis. θ0 is 0° for the first two
 # revolutions (t < 0.545 s), then ramps to 12° at 200 °/s (0.06 s, 0.22 rev). The tip vortices
 # bundle into a starting ring below the disk (figs 3.4–3.6) and C_T overshoots its final value

@@ -25,7 +25,7 @@ rotors:
     airfoil: naca0012
     hub_m: [0, 0, 0]
 controls:
-  # Initial guess: the Δψ = 10° trim of tests/solver/bvi_resolution_validation_test.cc.
+  # Initial guess: the Δψ = 10° trim of tests/validation/bvi_resolution_validation_test.cc.
   main: {collective_deg: 14.6, cyclic_c_deg: 3.67, cyclic_s_deg: -1.32}
 flight:
   # μ = 0.1 along a 6° descent: V = 22.09 m/s, forward 22.09 cos 6°, climb −22.09 sin 6°.

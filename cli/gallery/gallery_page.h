@@ -4,7 +4,7 @@
 // parameters, and the provenance of the run that made it (version, commit, commands, times,
 // log). Self-contained: relative links, inline CSS, no network. A few lines of script count the
 // images that loaded (body data-images-loaded / data-images-broken) for the headless-browser
-// check in tests/cli/gallery_test.cc.
+// check in tests/cli/app/gallery_slow_test.cc.
 #include <filesystem>
 #include <map>
 #include <string>

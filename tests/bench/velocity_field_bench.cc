@@ -1,5 +1,5 @@
 // Throughput of EvaluateInducedVelocity (velocity_field.h) on the 4-bladed helical wake of
-// tests/solver/helical_wake.h, N = 10³ … 10⁶ segments, targets = the wake's markers:
+// tests/support/helical_wake.h, N = 10³ … 10⁶ segments, targets = the wake's markers:
 // direct double (1, 2 threads), direct single, and the tree code with its speed-up and RMS
 // relative error against direct (both measured once, outside the timed loop). The tree's
 // scaling is measured on three wakes (argument `wake`): 0 = helical_wake.h's, which refines the

@@ -2,7 +2,7 @@
 // disk of radius R cut by a plane at distance d from its centre: a chord of half-length
 // √(R² − d²)), closed-form fields (solid-body rotation: circular streamlines; a purely
 // out-of-plane field: no streamlines, speed contours only), and a golden image of a vortex in a
-// stream (tests/render/golden_image.h tolerances).
+// stream (tests/support/golden_image.h tolerances).
 #include "rotorwake/render/flow_plane.h"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // The single-process side of solver/distributed.h (the multi-rank side runs under mpirun in
-// tests/cli/mpi_run_test.cc): target blocks tile [0, n) exactly, and in one process every
+// tests/cli/app/mpi_run_test.cc): target blocks tile [0, n) exactly, and in one process every
 // evaluation stays local and DistributeTargets adds the evaluator's result in place. Exact
 // (integer counts; copies and one addition of the same numbers).
 #include "rotorwake/solver/distributed.h"

@@ -1,5 +1,5 @@
 // Dynamic inflow identified from a real free-wake transient: the UH-60A-like
-// hover rotor of tests/solver/rotor_cases.h marched by the coupled solver (solver/simulation.h)
+// hover rotor of tests/support/rotor_cases.h marched by the coupled solver (solver/simulation.h)
 // through a collective ramp, then τ dλ0/dt + λ0 = K C_T + offset fitted to its λ0 and C_T
 // histories with Ceres (analysis/inflow_identification.h). Theory: the linearised uniform
 // Pitt–Peters mode in hover, τ = M11 / (4 λ Ω) = 0.849 / (4 λ Ω) (docs/references.md "Dynamic inflow";

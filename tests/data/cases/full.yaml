@@ -1,5 +1,5 @@
 # Every key of the case contract, each with a value that differs from its default, so the loader
-# test can check that each one arrives (tests/cli/case_loader_test.cc).
+# test can check that each one arrives (tests/cli/casefile/case_loader_test.cc).
 case: full-coaxial
 atmosphere: {density_kg_m3: 1.1, speed_of_sound_m_s: 330.0, kinematic_viscosity_m2_s: 1.5e-5}
 rotors:

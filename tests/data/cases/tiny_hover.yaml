@@ -1,4 +1,4 @@
-# A tiny, fast hover case for the `rotorwake run` end-to-end tests (tests/cli/run_command_test.cc):
+# A tiny, fast hover case for the `rotorwake run` end-to-end tests (tests/cli/app/run_command_test.cc):
 # 2 blades, R = 1 m, coarse grid (Δψ = Δζ = 20°, 1 wake turn, 6 panels), untrimmed at a fixed
 # collective, one revolution. Runs in about 20 ms.
 case: tiny_hover
