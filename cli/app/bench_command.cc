@@ -20,6 +20,7 @@
 
 #include "app.h"
 #include "manifest.h"
+#include "run_directory.h"
 #include "rotorwake/solver/distributed.h"
 #include "rotorwake/solver/velocity_field.h"
 #include "run_command.h"
@@ -138,7 +139,7 @@ std::optional<double> TimeReferenceRun(const std::string& case_path, int threads
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   spdlog::default_logger()->set_level(saved);
   nlohmann::json manifest;
-  if (code == kExitOk && ReadManifest(out / "manifest.json", &manifest).ok()) {
+  if (code == kExitOk && ReadManifest(RunDirectory(out).manifest_json(), &manifest).ok()) {
     *wake = manifest.value("summary", nlohmann::json::object()).value("wake", nlohmann::json());
   }
   std::error_code ignored;

@@ -23,6 +23,7 @@
 #include "gallery_page.h"
 #include "gallery_record.h"
 #include "manifest.h"
+#include "run_directory.h"
 #include "process_pool.h"
 #include "rotorwake/render/png_image.h"
 #include "rotorwake/render/video_encoder.h"
@@ -210,7 +211,7 @@ std::string CollectOutputs(const CaseWork& w, const GalleryManifest& m, const fs
 
 void FillProvenance(const CaseWork& w, GalleryCaseRecord* record) {
   nlohmann::json run;
-  if (ReadManifest(RunDirOf(w) / "manifest.json", &run).ok()) {
+  if (ReadManifest(RunDirectory(RunDirOf(w)).manifest_json(), &run).ok()) {
     record->version = run.value("version", "");
     record->git_sha = run.value("git_sha", "");
     record->run_elapsed_s = run.value("elapsed_s", 0.0);

@@ -12,16 +12,19 @@
 #include "app.h"
 #include "atomic_file.h"
 #include "csv_reader.h"
-#include "csv_writer.h"
 #include "manifest.h"
 #include "number_format.h"
 #include "render_command.h"
 #include "rotorwake/analysis/inflow_identification.h"
 #include "rotorwake/analysis/inflow_series.h"
 #include "run_directory.h"
+#include "run_schema.h"
+#include "run_writers.h"
 
 namespace rotorwake::cli {
 namespace {
+
+namespace schema = run_schema;
 
 using analysis::IdentificationOptions;
 using analysis::IdentificationResult;
@@ -86,14 +89,16 @@ IoStatus LoadRun(const std::filesystem::path& dir, const IdentifyOptions& option
   run->dir = dir;
   run->rotor = options.rotor;
   if (run->rotor.empty()) {
+    const std::string suffix = schema::RotorColumn("", schema::kThrustCoefficient);  // ".CT"
     for (const std::string& name : table.column_names()) {
-      if (name.size() > 3 && name.ends_with(".CT")) {
-        run->rotor = name.substr(0, name.size() - 3);
+      if (name.size() > suffix.size() && name.ends_with(suffix)) {
+        run->rotor = name.substr(0, name.size() - suffix.size());
         break;
       }
     }
     if (run->rotor.empty()) {
-      return IoStatus::Error(StrCat(Quoted(csv), ": no column <rotor>.CT, so no rotor to fit"));
+      return IoStatus::Error(
+          StrCat(Quoted(csv), ": no column <rotor>", suffix, ", so no rotor to fit"));
     }
   }
   InflowSeries all;
@@ -102,13 +107,15 @@ IoStatus LoadRun(const std::filesystem::path& dir, const IdentifyOptions& option
     std::string column;
     std::vector<double>* values;
   };
-  std::vector<Wanted> wanted = {
-      {"time_s", &all.time_s}, {r + ".CT", &all.ct}, {r + ".lambda0", &all.lambda0}};
+  const auto column = [&r](std::string_view quantity) { return schema::RotorColumn(r, quantity); };
+  std::vector<Wanted> wanted = {{std::string(schema::kTime), &all.time_s},
+                                {column(schema::kThrustCoefficient), &all.ct},
+                                {column(schema::kMeanInflow), &all.lambda0}};
   if (model == InflowModel::kPittPeters) {
-    wanted.push_back({r + ".CMx", &all.cmx});
-    wanted.push_back({r + ".CMy", &all.cmy});
-    wanted.push_back({r + ".lambda1s", &all.lambda1s});
-    wanted.push_back({r + ".lambda1c", &all.lambda1c});
+    wanted.push_back({column(schema::kRollMomentCoefficient), &all.cmx});
+    wanted.push_back({column(schema::kPitchMomentCoefficient), &all.cmy});
+    wanted.push_back({column(schema::kInflow[2]), &all.lambda1s});
+    wanted.push_back({column(schema::kInflow[1]), &all.lambda1c});
   }
   for (const Wanted& w : wanted) {
     if (!table.HasColumn(w.column)) {
@@ -128,7 +135,8 @@ IoStatus LoadRun(const std::filesystem::path& dir, const IdentifyOptions& option
   // Ω from the manifest; without one, from the rev column (the first rotor's revolutions).
   if (!RotorFromManifest(directory.manifest_json(), r, run)) {
     std::vector<double> rev;
-    if (table.HasColumn("rev") && table.Column("rev", &rev).ok() && all.time_s.back() > 0.0 &&
+    if (table.HasColumn(schema::kRev) && table.Column(schema::kRev, &rev).ok() &&
+        all.time_s.back() > 0.0 &&
         rev.back() > rev.front()) {
       run->omega_rad_s = 2.0 * std::numbers::pi * (rev.back() - rev.front()) /
                          (all.time_s.back() - all.time_s.front());
@@ -227,25 +235,10 @@ Json ResultJson(const IdentificationResult& r, const std::vector<LoadedRun>& run
   return j;
 }
 
-IoStatus WriteFitCsv(const std::filesystem::path& path, const analysis::RunSeries& series) {
-  std::vector<CsvColumn> columns = {{"time_s", "s"}};
-  for (const auto& o : series.outputs) {
-    columns.push_back({o.name + ".data", "-"});
-    columns.push_back({o.name + ".model", "-"});
-  }
-  CsvWriter writer;
-  if (IoStatus s = writer.Open(path, columns); !s.ok()) return s;
-  const std::size_t n = series.outputs.front().time_s.size();
-  std::vector<double> row;
-  for (std::size_t i = 0; i < n; ++i) {
-    row.assign(1, series.outputs.front().time_s[i]);
-    for (const auto& o : series.outputs) {
-      row.push_back(o.data[i]);
-      row.push_back(o.model[i]);
-    }
-    if (IoStatus s = writer.WriteRow(row); !s.ok()) return s;
-  }
-  return writer.Close();
+IoStatus WriteFit(const RunDirectory& dir, const analysis::RunSeries& series) {
+  std::vector<FitColumns> outputs;
+  for (const auto& o : series.outputs) outputs.push_back({o.name, &o.data, &o.model});
+  return WriteIdentifyFit(dir, series.outputs.front().time_s, outputs);
 }
 
 void PrintSummary(const IdentificationResult& r, const LoadedRun& first, std::size_t run_count,
@@ -341,13 +334,13 @@ int RunIdentify(const IdentifyOptions& options, std::ostream& out, std::ostream&
     err << "error: " << s.message() << "\n";
     return kExitRunFailed;
   }
-  if (IoStatus s = WriteFitCsv(first.root() / "identify_fit.csv", result.runs.front()); !s.ok()) {
+  if (IoStatus s = WriteFit(first, result.runs.front()); !s.ok()) {
     err << "error: " << s.message() << "\n";
     return kExitRunFailed;
   }
   PrintSummary(result, runs.front(), runs.size(), validation.get(), out);
   out << "wrote " << first.identify_json().string() << " and "
-      << (first.root() / "identify_fit.csv").string() << "\n";
+      << first.identify_fit_csv().string() << "\n";
   // The chart of data vs fitted model, through the renderer (DIR/figures/identify_<output>.png).
   // A machine without an off-screen GL context still gets the fit: the chart is then a warning.
   RenderCommandOptions chart;

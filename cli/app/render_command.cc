@@ -22,6 +22,9 @@
 #include "flow_figure.h"
 #include "png_metadata.h"
 #include "profile_figure.h"
+#include "manifest.h"
+#include "run_reader.h"
+#include "run_schema.h"
 #include "snapshot_ground.h"
 #include "rotorwake/render/canvas.h"
 #include "rotorwake/render/chart.h"
@@ -35,6 +38,8 @@ namespace rotorwake::cli {
 namespace fs = std::filesystem;
 namespace {
 
+namespace schema = run_schema;
+
 struct ColorBy {
   const char* option;
   const char* array;
@@ -45,65 +50,19 @@ constexpr ColorBy kColorBy[] = {{"age", "age_deg", "wake age ζ [deg]"},
                                 {"core", "core_radius_m", "core radius r_c [m]"},
                                 {"strain", "strain", "filament strain ε [-]"}};
 
-// The case name from manifest.json ("case": {"case": NAME, …}), else the directory's name.
-std::string CaseName(const fs::path& dir) {
-  std::ifstream in(dir / "manifest.json");
-  if (in) {
-    const nlohmann::json manifest = nlohmann::json::parse(in, nullptr, false);
-    if (!manifest.is_discarded() && manifest.contains("case") && manifest["case"].is_object() &&
-        manifest["case"].contains("case") && manifest["case"]["case"].is_string()) {
-      return manifest["case"]["case"].get<std::string>();
-    }
-  }
-  return fs::absolute(dir).lexically_normal().filename().string();
-}
-
-// wake/<rotor>_<step>.vtp grouped by step (all rotors of one step form one frame).
-std::map<std::int64_t, std::vector<fs::path>> WakeFiles(const fs::path& dir) {
-  std::map<std::int64_t, std::vector<fs::path>> steps;
-  std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(dir / "wake", ec)) {
-    const std::string name = entry.path().filename().string();
-    if (!name.ends_with(".vtp")) continue;
-    const std::size_t underscore = name.rfind('_');
-    if (underscore == std::string::npos) continue;
-    const std::string digits = name.substr(underscore + 1, name.size() - underscore - 5);
-    if (digits.empty() || !std::all_of(digits.begin(), digits.end(), ::isdigit)) continue;
-    steps[std::stoll(digits)].push_back(entry.path());
-  }
-  for (auto& [step, files] : steps) std::sort(files.begin(), files.end());
-  return steps;
-}
-
-// Time of each wake snapshot step from wake.pvd's DataSet entries (empty when there is none).
-std::map<std::int64_t, double> SnapshotTimes(const fs::path& dir) {
-  std::map<std::int64_t, double> times;
-  std::ifstream in(dir / "wake.pvd");
-  const std::regex entry(R"re(timestep="([^"]+)"[^>]*file="wake/[^"]*_([0-9]+)\.vtp")re");
-  std::string line;
-  while (std::getline(in, line)) {
-    std::smatch m;
-    if (std::regex_search(line, m, entry)) times[std::stoll(m[2].str())] = std::stod(m[1].str());
-  }
-  return times;
-}
-
 // Revolutions (and the bank angle) at `time_s` from history.csv (nearest row), when the file
 // has them.
 class RevLookup {
  public:
   explicit RevLookup(const fs::path& dir) {
     CsvTable table;
-    if (!CsvTable::Read(dir / "history.csv", &table).ok() &&
-        !CsvTable::Read(dir / "history.csv.partial", &table).ok()) {
-      return;
-    }
-    if (!table.Column("time_s", &time_s_).ok() || !table.Column("rev", &rev_).ok()) {
+    if (!RunReader(dir).History(&table).ok()) return;
+    if (!table.Column(schema::kTime, &time_s_).ok() || !table.Column(schema::kRev, &rev_).ok()) {
       time_s_.clear();
       return;
     }
     // A run that never banks gets no bank stamp.
-    if (!table.Column("phi_deg", &phi_deg_).ok() ||
+    if (!table.Column(schema::kBankAngle, &phi_deg_).ok() ||
         std::none_of(phi_deg_.begin(), phi_deg_.end(), [](double p) { return std::abs(p) > 1e-6; })) {
       phi_deg_.clear();
     }
@@ -179,7 +138,7 @@ int Fail(Context& c, int code, const std::string& message) {
 fs::path OutputPath(const Context& c, const std::string& stem, bool single) {
   const fs::path out = c.options.out;
   if (single && out.extension() == ".png") return out;
-  const fs::path dir = out.empty() ? c.dir / "figures" : out;
+  const fs::path dir = out.empty() ? RunDirectory(c.dir).figures_dir() : out;
   return dir / (stem + ".png");
 }
 
@@ -197,7 +156,7 @@ int WritePng(Context& c, const fs::path& path, const render::Image& image,
 // The wake snapshot step (wake.pvd times → history.csv revolutions) nearest revolution `rev` of
 // the march; BVI and directivity files share the snapshot steps.
 std::optional<std::int64_t> StepNearestRev(const fs::path& dir, double rev) {
-  const std::map<std::int64_t, double> times = SnapshotTimes(dir);
+  const std::map<std::int64_t, double> times = RunReader(dir).SnapshotTimes();
   const RevLookup revs(dir);
   std::optional<std::int64_t> best;
   double best_distance = INFINITY;
@@ -212,11 +171,12 @@ std::optional<std::int64_t> StepNearestRev(const fs::path& dir, double rev) {
 }
 
 std::string RevNeeds(const fs::path& dir) {
-  return "--rev needs wake.pvd and history.csv with a rev column in " + Quoted(dir);
+  return StrCat("--rev needs ", schema::kWakePvd, " and ", schema::kHistoryCsv, " with a ",
+                schema::kRev, " column in ", Quoted(dir));
 }
 
 int RenderWake(Context& c) {
-  const auto steps = WakeFiles(c.dir);
+  const auto steps = RunReader(c.dir).WakeSnapshots();
   if (steps.empty()) return Fail(c, kExitBadInput, "no wake/*.vtp files in " + Quoted(c.dir));
   const auto view = render::ParseViewPreset(c.options.view);
   if (!view) return Fail(c, kExitBadInput, "--view must be top, side, rear or iso");
@@ -333,57 +293,60 @@ int RenderWake(Context& c) {
   return kExitOk;
 }
 
+// Which columns a panel draws: body columns ("phi_deg"), per-rotor ones ("main.CT") or
+// per-blade ones of blades.csv ("main.b2.beta_deg").
+enum class ColumnScope { kBody, kRotor, kBlade };
+
 struct HistoryPanel {
   const char* stem;
   const char* title;
   const char* y_label;
-  // Columns "<prefix><suffix>" whose prefix holds `prefix_dots` dots: 0 for per-rotor columns
-  // ("main.CT") and body columns (prefix empty: "phi_deg"), 1 for per-blade ones ("main.b2.beta_deg").
-  std::vector<const char*> suffixes;
-  int prefix_dots = 0;
-  const char* file = "history.csv";  // or blades.csv
+  std::vector<std::string_view> quantities;
+  ColumnScope scope = ColumnScope::kRotor;
 };
 
-// A run's CSV file; history.csv falls back to history.csv.partial while a run is going.
-IoStatus ReadRunTable(const fs::path& dir, const std::string& name, CsvTable* table) {
-  IoStatus read = CsvTable::Read(dir / name, table);
-  if (!read.ok() && name == "history.csv") read = CsvTable::Read(dir / (name + ".partial"), table);
-  return read;
+// Whether `column` is `quantity` of the panel's scope: ".CP" must not also pick ".CPi", nor
+// "theta_deg" "main.theta0_deg", so the prefix before the quantity is checked whole.
+bool PanelDraws(const HistoryPanel& panel, const std::string& column, std::string_view quantity) {
+  if (panel.scope == ColumnScope::kBody) return column == quantity;
+  if (column.size() <= quantity.size() + 1 || !column.ends_with(quantity)) return false;
+  const std::string_view prefix(column.data(), column.size() - quantity.size());
+  if (!prefix.ends_with('.')) return false;
+  const auto dots = std::count(prefix.begin(), prefix.end(), '.');
+  return dots == (panel.scope == ColumnScope::kBlade ? 2 : 1);
+}
+
+template <std::size_t N>
+std::vector<std::string_view> Quantities(const std::array<std::string_view, N>& names) {
+  return {names.begin(), names.end()};
 }
 
 int RenderHistory(Context& c) {
+  const RunReader run(c.dir);
   const std::vector<HistoryPanel> panels = {
-      {"history_thrust", "Thrust coefficient", "C_T [-]", {".CT"}},
-      {"history_power", "Power coefficients", "C_P [-]", {".CP", ".CPi", ".CP0"}},
-      {"history_flapping",
-       "Flapping (multiblade)",
-       "β [deg]",
-       {".beta0_deg", ".beta1c_deg", ".beta1s_deg"}},
-      {"history_inflow", "Inflow ratio", "λ [-]", {".lambda0", ".lambda1c", ".lambda1s"}},
-      {"history_controls",
-       "Blade pitch controls (seed eq. 2.22)",
-       "θ [deg]",
-       {".theta0_deg", ".theta1c_deg", ".theta1s_deg"}},
-      {"history_attitude", "Body attitude", "angle [deg]", {"phi_deg", "theta_deg"}},
-      {"history_height", "Hub height (above ground, or altitude gained)", "h [m]", {"h_m"}},
-      {"history_speed", "Flight speed", "V [m/s]", {"V_m_s"}},
-      {"history_blade_flapping", "Flapping of each blade", "β [deg]", {".beta_deg"}, 1,
-       "blades.csv"},
+      {"history_thrust", "Thrust coefficient", "C_T [-]", {schema::kThrustCoefficient}},
+      {"history_power", "Power coefficients", "C_P [-]", Quantities(schema::kPowerCoefficients)},
+      {"history_flapping", "Flapping (multiblade)", "β [deg]", Quantities(schema::kFlapping)},
+      {"history_inflow", "Inflow ratio", "λ [-]", Quantities(schema::kInflow)},
+      {"history_controls", "Blade pitch controls (seed eq. 2.22)", "θ [deg]",
+       Quantities(schema::kControls)},
+      {"history_attitude", "Body attitude", "angle [deg]", Quantities(schema::kAttitude),
+       ColumnScope::kBody},
+      {"history_height", "Hub height (above ground, or altitude gained)", "h [m]",
+       {schema::kHeight}, ColumnScope::kBody},
+      {"history_speed", "Flight speed", "V [m/s]", {schema::kSpeed}, ColumnScope::kBody},
+      {"history_blade_flapping", "Flapping of each blade", "β [deg]", {schema::kBladeFlap},
+       ColumnScope::kBlade},
   };
-  std::map<std::string, CsvTable> tables;
+  CsvTable history, blades;
+  if (IoStatus s = run.History(&history); !s.ok()) return Fail(c, kExitBadInput, s.message());
+  (void)CsvTable::Read(run.dir().blades_csv(), &blades);  // optional for this figure set
   int written = 0;
   for (const HistoryPanel& panel : panels) {
-    auto [it, fresh] = tables.try_emplace(panel.file);
-    CsvTable& table = it->second;
-    if (fresh) {
-      if (IoStatus s = ReadRunTable(c.dir, panel.file, &table); !s.ok()) {
-        if (std::string_view(panel.file) == "history.csv") return Fail(c, kExitBadInput, s.message());
-        continue;  // blades.csv is optional for this figure set
-      }
-    }
+    const CsvTable& table = panel.scope == ColumnScope::kBlade ? blades : history;
     if (table.column_names().empty()) continue;
     std::vector<double> time_s;
-    if (IoStatus s = table.Column("time_s", &time_s); !s.ok()) {
+    if (IoStatus s = table.Column(schema::kTime, &time_s); !s.ok()) {
       return Fail(c, kExitBadInput, s.message());
     }
     render::Chart chart;
@@ -391,11 +354,8 @@ int RenderHistory(Context& c) {
     chart.x_label = "time [s]";
     chart.y_label = panel.y_label;
     for (const std::string& column : table.column_names()) {
-      for (const char* suffix : panel.suffixes) {
-        if (!column.ends_with(suffix)) continue;
-        // ".CP" must not also pick ".CPi", nor "theta_deg" "main.theta0_deg": count the dots.
-        const std::string_view prefix(column.data(), column.size() - std::strlen(suffix));
-        if (std::count(prefix.begin(), prefix.end(), '.') != panel.prefix_dots) continue;
+      for (std::string_view quantity : panel.quantities) {
+        if (!PanelDraws(panel, column, quantity)) continue;
         render::ChartSeries series;
         series.label = column;
         series.x = time_s;
@@ -419,7 +379,10 @@ int RenderHistory(Context& c) {
     }
     ++written;
   }
-  if (written == 0) return Fail(c, kExitBadInput, "history.csv has no rotor coefficient columns");
+  if (written == 0) {
+    return Fail(c, kExitBadInput,
+                Quoted(run.dir().history_csv()) + " has no rotor coefficient columns");
+  }
   return kExitOk;
 }
 
@@ -427,24 +390,26 @@ int RenderHistory(Context& c) {
 // (written by `rotorwake identify`): columns "<output>.data" and "<output>.model".
 int RenderIdentifyFit(Context& c) {
   CsvTable table;
-  if (IoStatus s = CsvTable::Read(c.dir / "identify_fit.csv", &table); !s.ok()) {
+  if (IoStatus s = CsvTable::Read(RunDirectory(c.dir).identify_fit_csv(), &table); !s.ok()) {
     return Fail(c, kExitBadInput, s.message() + " (run `rotorwake identify` first)");
   }
   std::vector<double> time_s;
-  if (IoStatus s = table.Column("time_s", &time_s); !s.ok()) return Fail(c, kExitBadInput, s.message());
+  if (IoStatus s = table.Column(schema::kTime, &time_s); !s.ok()) {
+    return Fail(c, kExitBadInput, s.message());
+  }
   int written = 0;
   for (const std::string& column : table.column_names()) {
-    if (!column.ends_with(".data")) continue;
-    const std::string output = column.substr(0, column.size() - 5);
+    if (!column.ends_with(schema::kFitData)) continue;
+    const std::string output = column.substr(0, column.size() - schema::kFitData.size());
     render::Chart chart;
     chart.title = c.case_name + " — " + output + ": free wake and identified model";
     chart.x_label = "time [s]";
     chart.y_label = output + " [-]";
-    for (const char* part : {".data", ".model"}) {
+    for (const std::string_view part : {schema::kFitData, schema::kFitModel}) {
       render::ChartSeries series;
-      series.label = std::string(part) == ".data" ? "free wake" : "identified model";
+      series.label = part == schema::kFitData ? "free wake" : "identified model";
       series.x = time_s;
-      if (IoStatus s = table.Column(output + part, &series.y); !s.ok()) {
+      if (IoStatus s = table.Column(output + std::string(part), &series.y); !s.ok()) {
         return Fail(c, kExitBadInput, s.message());
       }
       chart.series.push_back(std::move(series));
@@ -463,22 +428,21 @@ int RenderIdentifyFit(Context& c) {
     }
     ++written;
   }
-  if (written == 0) return Fail(c, kExitBadInput, "identify_fit.csv has no '<output>.data' columns");
+  if (written == 0) return Fail(c, kExitBadInput, std::string(schema::kIdentifyFitCsv) + " has no '<output>.data' columns");
   return kExitOk;
 }
 
 // Rotation sense of each rotor from manifest.json ("case": {"rotors": [{name, rotation}]});
 // counter-clockwise where the manifest does not say.
 double RotationSign(const fs::path& dir, const std::string& rotor) {
-  std::ifstream in(dir / "manifest.json");
-  if (!in) return 1.0;
-  const nlohmann::json manifest = nlohmann::json::parse(in, nullptr, false);
-  if (manifest.is_discarded() || !manifest.contains("case")) return 1.0;
-  const nlohmann::json& c = manifest["case"];
-  if (!c.is_object() || !c.contains("rotors") || !c["rotors"].is_array()) return 1.0;
+  nlohmann::json c;
+  if (!ReadManifestCase(dir, &c).ok() || !c.contains("rotors") || !c["rotors"].is_array()) {
+    return 1.0;
+  }
   for (const nlohmann::json& r : c["rotors"]) {
-    if (r.is_object() && r.value("name", "") == rotor)
-      return r.value("rotation", "ccw") == "cw" ? -1.0 : 1.0;
+    if (r.is_object() && r.contains("name") && r["name"] == rotor && r.contains("rotation")) {
+      return r["rotation"] == "cw" ? -1.0 : 1.0;
+    }
   }
   return 1.0;
 }
@@ -487,20 +451,21 @@ double RotationSign(const fs::path& dir, const std::string& rotor) {
 // every row when it has none), averaged per (ψ, r/R) station: one figure per rotor.
 int RenderLift(Context& c) {
   CsvTable table;
-  if (IoStatus s = CsvTable::Read(c.dir / "spanwise.csv", &table); !s.ok()) {
+  if (IoStatus s = CsvTable::Read(RunDirectory(c.dir).spanwise_csv(), &table); !s.ok()) {
     return Fail(c, kExitBadInput, s.message());
   }
   std::vector<double> time_s, psi_deg, r_R, value;
   std::vector<std::string> rotor;
-  for (const auto& [name, column] : {std::pair{"time_s", &time_s}, std::pair{"psi_deg", &psi_deg},
-                                     std::pair{"r_R", &r_R}, std::pair{"ClM2", &value}}) {
+  for (const auto& [name, column] :
+       {std::pair{schema::kTime, &time_s}, std::pair{schema::kAzimuth, &psi_deg},
+        std::pair{schema::kRadialStation, &r_R}, std::pair{schema::kLiftMach2, &value}}) {
     if (IoStatus s = table.Column(name, column); !s.ok())
       return Fail(c, kExitBadInput, s.message());
   }
-  if (IoStatus s = table.TextColumn("rotor", &rotor); !s.ok()) {
+  if (IoStatus s = table.TextColumn(schema::kRotorName, &rotor); !s.ok()) {
     return Fail(c, kExitBadInput, s.message());
   }
-  if (time_s.empty()) return Fail(c, kExitBadInput, "spanwise.csv has no rows");
+  if (time_s.empty()) return Fail(c, kExitBadInput, std::string(schema::kSpanwiseCsv) + " has no rows");
   double t_end = *std::max_element(time_s.begin(), time_s.end());
   double t_start = -INFINITY;
   double rev_end = NAN;
@@ -565,7 +530,7 @@ int RenderFlow(Context& c) {
   request.probe = c.options.probe;
   request.step = c.options.step;
   request.all = c.options.all;
-  if (const auto wake = WakeFiles(c.dir); !wake.empty()) request.first_step = wake.begin()->first;
+  if (const auto wake = RunReader(c.dir).WakeSnapshots(); !wake.empty()) request.first_step = wake.begin()->first;
   std::vector<FlowFigure> figures;
   if (IoStatus s = LoadFlowFigures(c.dir, request, c.case_name, &figures); !s.ok()) {
     return Fail(c, kExitBadInput, s.message());
@@ -647,7 +612,7 @@ int RunRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
                 "--what " + options.what +
                     ": must be wake, lift, history, identify, flow, directivity or profile");
   }
-  c.case_name = CaseName(c.dir);
+  c.case_name = RunReader(c.dir).CaseName();
   render::CanvasOptions canvas_options;
   canvas_options.width_px = options.width_px;
   canvas_options.height_px = options.height_px;

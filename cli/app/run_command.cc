@@ -9,226 +9,23 @@
 #include <numbers>
 
 #include "app.h"
-#include "bvi_writer.h"
 #include "case_loader.h"
 #include "case_printer.h"
-#include "csv_writer.h"
 #include "frame_recorder.h"
 #include "manifest.h"
-#include "probe_writer.h"
 #include "progress.h"
 #include "run_directory.h"
+#include "run_writers.h"
 #include "rotorwake/solver/distributed.h"
 #include "rotorwake/solver/simulation.h"
 #include "rotorwake/solver/trim.h"
-#include "vtk_writer.h"
 
 namespace rotorwake::cli {
 namespace {
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
-double WrapDeg(double rad) {
-  const double d = std::fmod(rad * kRadToDeg, 360.0);
-  return d < 0.0 ? d + 360.0 : d;
-}
 
-// The march's output files (docs/design.md §6), opened after the trim.
-class RunWriters {
- public:
-  IoStatus Open(const RunDirectory& dir, const solver::Simulation& sim) {
-    const solver::Case& c = sim.case_definition();
-    const std::vector<std::string> comments = {"rotorwake case " + c.name};
-    std::vector<CsvColumn> h = {{"time_s", "s"}, {"rev", "-"}};
-    for (const auto& r : c.rotors) {
-      for (const char* k : {"CT", "CQ", "CP", "CPi", "CP0", "CMx", "CMy", "lambda0", "lambda1c",
-                            "lambda1s"}) {
-        h.push_back({r.name + "." + k, "-"});
-      }
-      for (const char* k : {"theta0_deg", "theta1c_deg", "theta1s_deg", "beta0_deg", "beta1c_deg",
-                            "beta1s_deg"}) {
-        h.push_back({r.name + "." + k, "deg"});
-      }
-    }
-    for (const char* k : {"phi_deg", "theta_deg"}) h.push_back({k, "deg"});
-    for (const char* k : {"p_deg_s", "q_deg_s", "r_deg_s"}) h.push_back({k, "deg_s"});
-    h.push_back({"V_m_s", "m_s"});
-    h.push_back({"h_m", "m"});
-    BviRecorder::AppendHistoryColumns(c, &h);
-    CsvWriter::Options partial;
-    partial.visible_partial = true;
-    partial.comments = comments;
-    if (IoStatus s = history_.Open(dir.history_csv(), h, partial); !s.ok()) return s;
-
-    std::vector<CsvColumn> b = {{"time_s", "s"}};
-    for (const auto& r : c.rotors) {
-      for (int k = 1; k <= r.blades; ++k) {
-        b.push_back({r.name + ".b" + std::to_string(k) + ".beta_deg", "deg"});
-        b.push_back({r.name + ".b" + std::to_string(k) + ".psi_deg", "deg"});
-      }
-    }
-    CsvWriter::Options hidden;
-    hidden.comments = comments;
-    if (IoStatus s = blades_.Open(dir.blades_csv(), b, hidden); !s.ok()) return s;
-    const std::vector<CsvColumn> sp = {
-        {"time_s", "s"},  {"rotor", ""},      {"blade", "-"},      {"psi_deg", "deg"},
-        {"r_R", "-"},     {"alpha_deg", "deg"}, {"Cl", "-"},       {"ClM2", "-"},
-        {"gamma_m2_s", "m2_s"}, {"inflow_m_s", "m_s"}};
-    if (IoStatus s = spanwise_.Open(dir.spanwise_csv(), sp, hidden); !s.ok()) return s;
-    pvd_ = std::make_unique<PvdSeries>(dir.wake_pvd());
-    return probes_.Open(dir.root(), sim);
-  }
-
-  // `snapshot`: wake files, BVI files and plane probes; `spanwise`: the spanwise.csv rows.
-  IoStatus WriteStep(const RunDirectory& dir, const solver::Simulation& sim, double time_s,
-                     bool snapshot, bool spanwise) {
-    const solver::Case& c = sim.case_definition();
-    const double omega = c.rotors.front().omega_rad_s;
-    std::vector<double> row = {time_s, time_s * omega / (2.0 * std::numbers::pi)};
-    for (const solver::RotorOutput& o : sim.rotors()) {
-      const solver::RotorLoads& l = o.loads;
-      for (double v : {l.ct, l.cq, l.cp, l.cpi, l.cp0, l.cmx, l.cmy, l.lambda0, l.lambda1c,
-                       l.lambda1s}) {
-        row.push_back(v);
-      }
-      const double nan = std::nan("");
-      for (double v : {o.controls.collective_rad * kRadToDeg, o.controls.cyclic_cos_rad * kRadToDeg,
-                       o.controls.cyclic_sin_rad * kRadToDeg,
-                       o.flap.valid ? o.flap.beta0_rad * kRadToDeg : nan,
-                       o.flap.valid ? o.flap.beta1c_rad * kRadToDeg : nan,
-                       o.flap.valid ? o.flap.beta1s_rad * kRadToDeg : nan}) {
-        row.push_back(v);
-      }
-    }
-    // Body state (docs/maneuvers.md): h_m is the hub height above the ground when there is one,
-    // else the altitude gained since the maneuver started.
-    const solver::FlightState f = sim.flight_state();
-    row.push_back(f.attitude.roll_rad * kRadToDeg);
-    row.push_back(f.attitude.pitch_rad * kRadToDeg);
-    for (int i = 0; i < 3; ++i) row.push_back(f.body_rates_rad_s[i] * kRadToDeg);
-    row.push_back(f.velocity_m_s.norm());
-    row.push_back(sim.hub_height_m().value_or(-f.displacement_m.z()));
-    if (IoStatus s = bvi_.Record(dir, sim, time_s, snapshot); !s.ok()) return s;
-    bvi_.AppendHistoryValues(c, &row);
-    if (IoStatus s = history_.WriteRow(row); !s.ok()) return s;
-
-    std::vector<double> brow = {time_s};
-    for (const solver::RotorOutput& o : sim.rotors()) {
-      for (const solver::BladeOutput& b : o.blades) {
-        brow.push_back(b.flap_rad * kRadToDeg);
-        brow.push_back(WrapDeg(b.azimuth_rad));
-      }
-    }
-    if (IoStatus s = blades_.WriteRow(brow); !s.ok()) return s;
-    if (IoStatus s = probes_.WriteStep(sim, time_s, snapshot); !s.ok()) return s;
-
-    for (std::size_t r = 0; r < sim.rotors().size() && spanwise; ++r) {
-      const solver::RotorOutput& o = sim.rotors()[r];
-      for (std::size_t k = 0; k < o.blades.size(); ++k) {
-        const solver::BladeOutput& b = o.blades[k];
-        for (const solver::SectionOutput& s : b.sections) {
-          const double blade = static_cast<double>(k + 1);
-          const CsvField f[] = {time_s,
-                                std::string_view(c.rotors[r].name),
-                                blade,
-                                WrapDeg(b.azimuth_rad),
-                                s.r_over_radius,
-                                s.alpha_rad * kRadToDeg,
-                                s.cl,
-                                s.cl_mach2,
-                                s.gamma_m2_s,
-                                s.inflow_m_s};
-          if (IoStatus st = spanwise_.WriteRow(f); !st.ok()) return st;
-        }
-      }
-    }
-    if (!snapshot) return IoStatus::Ok();
-    for (std::size_t r = 0; r < sim.rotors().size(); ++r) {
-      if (IoStatus st = WriteWake(dir, sim, static_cast<int>(r), time_s); !st.ok()) return st;
-    }
-    return IoStatus::Ok();
-  }
-
-  IoStatus Close() {
-    for (CsvWriter* w : {&history_, &blades_, &spanwise_}) {
-      if (IoStatus s = w->Close(); !s.ok()) return s;
-    }
-    return probes_.Close();
-  }
-  const BviRecorder& bvi() const { return bvi_; }
-
-  void CloseIncomplete() {
-    for (CsvWriter* w : {&history_, &blades_, &spanwise_}) {
-      if (w->is_open()) (void)w->CloseIncomplete();
-    }
-    probes_.CloseIncomplete();
-  }
-
- private:
-  // Tip (and root) vortex filaments of one rotor as polylines. Coordinates are written in a
-  // z-up frame (x forward, y to port, z up: the wake frame's x, −y, −z) so that ParaView shows
-  // the wake below the rotor; docs/output-files.md.
-  IoStatus WriteWake(const RunDirectory& dir, const solver::Simulation& sim, int rotor,
-                     double time_s) {
-    const solver::Case& c = sim.case_definition();
-    const double omega = c.rotors[rotor].omega_rad_s;
-    const int first = sim.first_filament(rotor);
-    const int count = c.rotors[rotor].blades * sim.filaments_per_blade();
-    VtkPolyData pd;
-    pd.time_s = time_s;
-    VtkArray age{"age_deg", 1, {}};
-    VtkArray gamma{"gamma_m2_s", 1, {}}, core{"core_radius_m", 1, {}}, strain{"strain", 1, {}};
-    // Which blade trailed each polyline, and which of its far-wake filaments it is (0: the tip
-    // vortex, 1 … the inboard trailers from the root; solver/far_wake.h).
-    VtkArray blade{"blade", 1, {}}, trailer{"trailer", 1, {}};
-    for (int f = first; f < first + count; ++f) {
-      const solver::VortexFilament& fil = sim.wake().filaments()[f];
-      VtkPolyData::PointRange range{pd.points.size(), fil.markers()};
-      for (std::size_t j = 0; j < fil.markers(); ++j) {
-        const Eigen::Vector3d& p = fil.position_m[j];
-        pd.points.push_back({p.x(), -p.y(), -p.z()});
-        age.values.push_back(fil.age_s[j] * omega * kRadToDeg);
-      }
-      pd.polylines.push_back(range);
-      // One cell per filament: its segments' mean values (per-segment detail is in point data
-      // through age; a polyline cell carries one tuple).
-      double g = 0.0, rc = 0.0, e = 0.0;
-      for (std::size_t s = 0; s < fil.segments(); ++s) {
-        g += fil.gamma_m2_s[s];
-        rc += fil.core_radius_m[s];
-        e += fil.strain[s];
-      }
-      const double n = static_cast<double>(std::max<std::size_t>(1, fil.segments()));
-      blade.values.push_back((f - first) / sim.filaments_per_blade());
-      trailer.values.push_back((f - first) % sim.filaments_per_blade());
-      gamma.values.push_back(g / n);
-      core.values.push_back(rc / n);
-      strain.values.push_back(e / n);
-    }
-    // Per-point copies of the segment data (the segment ahead of each marker; the last marker
-    // takes the last segment) so that colour maps along a filament show Γ, r_c and strain.
-    VtkArray gamma_p{"gamma_m2_s", 1, {}}, core_p{"core_radius_m", 1, {}}, strain_p{"strain", 1, {}};
-    for (int f = first; f < first + count; ++f) {
-      const solver::VortexFilament& fil = sim.wake().filaments()[f];
-      for (std::size_t j = 0; j < fil.markers(); ++j) {
-        const std::size_t s = std::min(j, fil.segments() - 1);
-        gamma_p.values.push_back(fil.gamma_m2_s[s]);
-        core_p.values.push_back(fil.core_radius_m[s]);
-        strain_p.values.push_back(fil.strain[s]);
-      }
-    }
-    pd.point_data = {age, gamma_p, core_p, strain_p};
-    pd.cell_data = {blade, trailer, gamma, core, strain};
-    const std::string name = c.rotors[rotor].name;
-    if (IoStatus s = WriteVtp(dir.wake_vtp(name, sim.step()), pd); !s.ok()) return s;
-    return pvd_->Add({time_s, rotor, RunDirectory::WakeVtpRelative(name, sim.step())});
-  }
-
-  CsvWriter history_, blades_, spanwise_;
-  std::unique_ptr<PvdSeries> pvd_;
-  ProbeWriter probes_;
-  BviRecorder bvi_;  // output.bvi: bvi/, directivity/ and history's BVI counts
-};
 
 nlohmann::json TrimJson(const solver::Case& c, const solver::TrimSummary& t) {
   nlohmann::json j;

@@ -11,24 +11,11 @@
 #include "manifest.h"
 #include "number_format.h"
 #include "run_directory.h"
+#include "run_reader.h"
 
 namespace rotorwake::cli {
 namespace fs = std::filesystem;
 namespace {
-
-// bvi/<step>.csv by step (six-digit names written by RunDirectory::bvi_csv).
-std::map<std::int64_t, fs::path> BviFiles(const fs::path& dir) {
-  std::map<std::int64_t, fs::path> steps;
-  std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(dir / "bvi", ec)) {
-    const std::string name = entry.path().filename().string();
-    if (!name.ends_with(".csv")) continue;
-    const std::string digits = name.substr(0, name.size() - 4);
-    if (digits.empty() || !std::all_of(digits.begin(), digits.end(), ::isdigit)) continue;
-    steps[std::stoll(digits)] = entry.path();
-  }
-  return steps;
-}
 
 struct RotorInfo {
   double radius_m = 0.0;
@@ -36,7 +23,7 @@ struct RotorInfo {
 };
 
 IoStatus RotorsFromManifest(const fs::path& dir, std::map<std::string, RotorInfo>* rotors) {
-  const fs::path path = dir / "manifest.json";
+  const fs::path path = RunDirectory(dir).manifest_json();
   nlohmann::json c;
   if (IoStatus s = ReadManifestCase(dir, &c); !s.ok()) return s;
   if (!c.contains("rotors") || !c["rotors"].is_array()) {
@@ -162,7 +149,7 @@ IoStatus LoadStep(const fs::path& dir, std::int64_t step, const fs::path& bvi_pa
 IoStatus LoadDirectivityFigures(const fs::path& dir, const DirectivityRequest& request,
                                 const std::string& case_name,
                                 std::vector<DirectivityFigure>* figures) {
-  const std::map<std::int64_t, fs::path> steps = BviFiles(dir);
+  const std::map<std::int64_t, fs::path> steps = RunReader(dir).BviSnapshots();
   if (steps.empty()) {
     return IoStatus::Error(
         StrCat("no bvi/*.csv files in ", Quoted(dir), " (run the case with output.bvi: true)"));

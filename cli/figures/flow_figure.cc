@@ -11,6 +11,8 @@
 
 #include "csv_reader.h"
 #include "manifest.h"
+#include "run_directory.h"
+#include "run_schema.h"
 #include "rotorwake/solver/frames.h"
 #include "rotorwake/solver/probes.h"
 #include "rotorwake/solver/schedule.h"
@@ -29,15 +31,18 @@ struct ProbeSample {
 };
 
 // Rows grouped by the key column ("time_s" or "rev"), in ascending key order.
-IoStatus ReadProbeSamples(const fs::path& path, const char* key,
+IoStatus ReadProbeSamples(const fs::path& path, std::string_view key,
                           std::map<double, ProbeSample>* samples) {
+  namespace schema = run_schema;
   CsvTable table;
   if (IoStatus s = CsvTable::Read(path, &table); !s.ok()) return s;
   std::vector<double> k, i, j, x, y, z, u, v, w;
   for (const auto& [name, column] :
-       {std::pair{key, &k}, std::pair{"i", &i}, std::pair{"j", &j}, std::pair{"x_m", &x},
-        std::pair{"y_m", &y}, std::pair{"z_m", &z}, std::pair{"u_m_s", &u},
-        std::pair{"v_m_s", &v}, std::pair{"w_m_s", &w}}) {
+       {std::pair{key, &k}, std::pair{schema::kProbeI, &i}, std::pair{schema::kProbeJ, &j},
+        std::pair{schema::kProbePosition[0].name, &x}, std::pair{schema::kProbePosition[1].name, &y},
+        std::pair{schema::kProbePosition[2].name, &z}, std::pair{schema::kProbeVelocity[0].name, &u},
+        std::pair{schema::kProbeVelocity[1].name, &v},
+        std::pair{schema::kProbeVelocity[2].name, &w}}) {
     if (IoStatus s = table.Column(name, column); !s.ok()) return s;
   }
   std::map<double, std::vector<std::size_t>> rows;
@@ -94,7 +99,7 @@ Eigen::Vector3d Vector(const nlohmann::json& j, const char* key) {
 // layout): rotors (name, radius, hub, shaft tilt, Ω, sense), Δψ, ground, the flight attitude
 // (constant channels; a scheduled one is taken as 0) and the probes.
 IoStatus CaseFromManifest(const fs::path& dir, solver::Case* c) {
-  const fs::path path = dir / "manifest.json";  // for messages
+  const fs::path path = RunDirectory(dir).manifest_json();  // for messages
   nlohmann::json j;
   if (IoStatus s = ReadManifestCase(dir, &j); !s.ok()) return s;
   if (j.contains("rotors") && j["rotors"].is_array()) {
@@ -228,11 +233,12 @@ IoStatus LoadFlowFigures(const fs::path& dir, const FlowFigureRequest& request,
     return IoStatus::Error(StrCat("--probe ", name, ": no plane probe of that name (plane probes: ",
                                   Join(planes), ")"));
   }
-  const fs::path mean_csv = dir / "probes" / (name + "_mean.csv");
-  const fs::path csv = dir / "probes" / (name + ".csv");
+  const fs::path mean_csv = RunDirectory(dir).probe_mean_csv(name);
+  const fs::path csv = RunDirectory(dir).probe_csv(name);
   const bool use_mean = !request.step && !request.all && fs::exists(mean_csv);
   std::map<double, ProbeSample> samples;
-  if (IoStatus s = ReadProbeSamples(use_mean ? mean_csv : csv, use_mean ? "rev" : "time_s", &samples);
+  if (IoStatus s = ReadProbeSamples(use_mean ? mean_csv : csv,
+                                    use_mean ? run_schema::kRev : run_schema::kTime, &samples);
       !s.ok()) {
     return s;
   }

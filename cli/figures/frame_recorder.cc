@@ -14,6 +14,8 @@
 #include "case_loader.h"
 #include "flow_figure.h"
 #include "png_metadata.h"
+#include "run_directory.h"
+#include "run_schema.h"
 #include "snapshot_ground.h"
 #include "rotorwake/render/canvas.h"
 #include "rotorwake/render/chart.h"
@@ -118,7 +120,7 @@ IoStatus FrameRecorder::Open(const fs::path& run_root, const solver::Simulation&
   if (IoStatus s = Check(c); !s.ok()) return s;
   state_ = std::make_unique<State>();
   State& st = *state_;
-  st.figures = run_root / "figures";
+  st.figures = RunDirectory(run_root).figures_dir();
   st.case_name = c.name;
   st.dpsi_deg = c.numerics.dpsi_deg;
   for (const solver::FrameCase& f : c.output.frames) {
@@ -281,7 +283,9 @@ IoStatus FrameRecorder::Record(const solver::Simulation& sim, long march_step, d
         chart.x_min = 0.0;
         chart.x_max = st.march_s;
         for (std::size_t r = 0; r < c.rotors.size(); ++r) {
-          chart.series.push_back({c.rotors[r].name + ".CT", st.time_s, st.ct[r], {}, 2.5});
+          chart.series.push_back(
+              {run_schema::RotorColumn(c.rotors[r].name, run_schema::kThrustCoefficient),
+               st.time_s, st.ct[r], {}, 2.5});
         }
         render::DrawChart(chart, render::ChartStyle{}, st.canvas.get());
         break;

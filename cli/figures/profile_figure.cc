@@ -12,6 +12,8 @@
 #include "manifest.h"
 #include "number_format.h"
 #include "png_metadata.h"
+#include "run_directory.h"
+#include "run_schema.h"
 #include "rotorwake/analysis/harmonic.h"
 #include "rotorwake/render/chart.h"
 
@@ -130,7 +132,7 @@ IoStatus FitSpanwiseHarmonic(std::span<const double> time_s,
 
 IoStatus LoadProfileFigure(const fs::path& dir, const ProfileRequest& request,
                            const std::string& case_name, ProfileFigure* figure) {
-  const fs::path manifest_path = dir / "manifest.json";
+  const fs::path manifest_path = RunDirectory(dir).manifest_json();
   nlohmann::json c;
   if (IoStatus s = ReadManifestCase(dir, &c); !s.ok()) return s;
   // The line probe.
@@ -181,13 +183,16 @@ IoStatus LoadProfileFigure(const fs::path& dir, const ProfileRequest& request,
   }
 
   // The samples: a row per station per time step.
-  const fs::path csv = dir / "probes" / (name + ".csv");
+  namespace schema = run_schema;
+  const fs::path csv = RunDirectory(dir).probe_csv(name);
   CsvTable table;
   if (IoStatus s = CsvTable::Read(csv, &table); !s.ok()) return s;
   std::vector<double> time_s, point, x, y, z, w;
   for (const auto& [column, values] :
-       {std::pair{"time_s", &time_s}, std::pair{"point", &point}, std::pair{"x_m", &x},
-        std::pair{"y_m", &y}, std::pair{"z_m", &z}, std::pair{"w_m_s", &w}}) {
+       {std::pair{schema::kTime, &time_s}, std::pair{schema::kProbePoint, &point},
+        std::pair{schema::kProbePosition[0].name, &x}, std::pair{schema::kProbePosition[1].name, &y},
+        std::pair{schema::kProbePosition[2].name, &z},
+        std::pair{schema::kProbeVelocity[2].name, &w}}) {
     if (IoStatus s = table.Column(column, values); !s.ok()) return s;
   }
   const int n = static_cast<int>(probe->value("n", 0));

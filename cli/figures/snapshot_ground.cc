@@ -7,6 +7,8 @@
 
 #include "csv_reader.h"
 #include "manifest.h"
+#include "run_reader.h"
+#include "run_schema.h"
 #include "rotorwake/solver/frames.h"
 #include "rotorwake/solver/probes.h"
 #include "rotorwake/solver/simulation.h"
@@ -43,7 +45,7 @@ IoStatus RunGround::Read(const fs::path& dir, RunGround* ground) {
   const nlohmann::json& g = c["ground"];
   if (!g.contains("height_m") || !g["height_m"].is_number()) {
     return IoStatus::Error(
-        StrCat(Quoted(dir / "manifest.json"), ": case.ground.height_m is not a number"));
+        StrCat(Quoted(RunDirectory(dir).manifest_json()), ": case.ground.height_m is not a number"));
   }
   ground->present_ = true;
   ground->height_m_ = g["height_m"].get<double>();
@@ -55,19 +57,18 @@ IoStatus RunGround::Read(const fs::path& dir, RunGround* ground) {
     }
   }
   CsvTable history;
-  if (!CsvTable::Read(dir / "history.csv", &history).ok() &&
-      !CsvTable::Read(dir / "history.csv.partial", &history).ok()) {
-    return IoStatus::Ok();
-  }
-  if (!history.Column("time_s", &ground->time_s_).ok() ||
-      !history.Column("h_m", &ground->h_m_).ok()) {
+  if (!RunReader(dir).History(&history).ok()) return IoStatus::Ok();
+  if (!history.Column(run_schema::kTime, &ground->time_s_).ok() ||
+      !history.Column(run_schema::kHeight, &ground->h_m_).ok()) {
     ground->time_s_.clear();
     ground->h_m_.clear();
     return IoStatus::Ok();
   }
   // The attitude columns are optional (zero attitude without them).
-  if (!history.Column("phi_deg", &ground->phi_deg_).ok()) ground->phi_deg_.clear();
-  if (!history.Column("theta_deg", &ground->theta_deg_).ok()) ground->theta_deg_.clear();
+  if (!history.Column(run_schema::kAttitude[0], &ground->phi_deg_).ok()) ground->phi_deg_.clear();
+  if (!history.Column(run_schema::kAttitude[1], &ground->theta_deg_).ok()) {
+    ground->theta_deg_.clear();
+  }
   return IoStatus::Ok();
 }
 

@@ -7,6 +7,8 @@
 #include <system_error>
 #include <utility>
 
+#include "run_schema.h"
+
 namespace rotorwake::cli {
 namespace {
 
@@ -37,7 +39,7 @@ std::filesystem::path AtomicFile::TempPathFor(const std::filesystem::path& final
                                               TempName temp_name) {
   const std::string name = final_path.filename().string();
   const std::string temp = temp_name == TempName::kPartial
-                               ? name + ".partial"
+                               ? name + std::string(run_schema::kPartialSuffix)
                                : "." + name + ".tmp." + std::to_string(::getpid());
   return final_path.parent_path() / temp;
 }

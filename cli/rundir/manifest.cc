@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "atomic_file.h"
+#include "run_directory.h"
 #include "rotorwake/cli/version.h"
 
 namespace rotorwake::cli {
@@ -94,7 +95,7 @@ IoStatus ReadManifest(const std::filesystem::path& manifest_path, nlohmann::json
 }
 
 IoStatus ReadManifestCase(const std::filesystem::path& run_dir, nlohmann::json* case_json) {
-  const std::filesystem::path path = run_dir / "manifest.json";
+  const std::filesystem::path path = RunDirectory(run_dir).manifest_json();
   if (!std::filesystem::exists(path)) {
     return IoStatus::Error(StrCat("no ", Quoted(path), " (not a run directory?)"));
   }

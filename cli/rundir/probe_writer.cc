@@ -3,14 +3,21 @@
 #include <system_error>
 
 #include "rotorwake/solver/simulation.h"
+#include "run_directory.h"
 
 namespace rotorwake::cli {
 namespace {
 
-std::vector<CsvColumn> Columns(const char* first, const char* first_unit) {
-  return {{first, first_unit}, {"point", "-"},  {"i", "-"},   {"j", "-"},
-          {"x_m", "m"},        {"y_m", "m"},    {"z_m", "m"}, {"u_m_s", "m_s"},
-          {"v_m_s", "m_s"},    {"w_m_s", "m_s"}};
+std::vector<CsvColumn> Columns(std::string_view first, const char* first_unit) {
+  namespace schema = run_schema;
+  std::vector<CsvColumn> columns = {{std::string(first), first_unit},
+                                    {std::string(schema::kProbePoint), "-"},
+                                    {std::string(schema::kProbeI), "-"},
+                                    {std::string(schema::kProbeJ), "-"}};
+  for (const auto& group : {schema::kProbePosition, schema::kProbeVelocity}) {
+    for (const schema::Column& c : group) columns.push_back({std::string(c.name), std::string(c.unit)});
+  }
+  return columns;
 }
 
 // One row per point: `first` (time or revolution), the flat index and grid indices, position and
@@ -38,12 +45,12 @@ IoStatus WriteRows(CsvWriter* w, double first, int width, const std::vector<Eige
 
 std::filesystem::path ProbeWriter::ProbeCsv(const std::filesystem::path& run_root,
                                             const std::string& probe) {
-  return run_root / "probes" / (probe + ".csv");
+  return RunDirectory(run_root).probe_csv(probe);
 }
 
 std::filesystem::path ProbeWriter::ProbeMeanCsv(const std::filesystem::path& run_root,
                                                 const std::string& probe) {
-  return run_root / "probes" / (probe + "_mean.csv");
+  return RunDirectory(run_root).probe_mean_csv(probe);
 }
 
 IoStatus ProbeWriter::Open(const std::filesystem::path& run_root, const solver::Simulation& sim) {
@@ -69,7 +76,7 @@ IoStatus ProbeWriter::Open(const std::filesystem::path& run_root, const solver::
                                                                      : std::string("inertial"))};
     files_.push_back(std::make_unique<CsvWriter>());
     if (IoStatus s =
-            files_.back()->Open(ProbeCsv(run_root, def.name), Columns("time_s", "s"), options);
+            files_.back()->Open(ProbeCsv(run_root, def.name), Columns(run_schema::kTime, "s"), options);
         !s.ok()) {
       return s;
     }
@@ -77,7 +84,7 @@ IoStatus ProbeWriter::Open(const std::filesystem::path& run_root, const solver::
     if (def.average != solver::ProbeAverage::kRevolution) continue;
     means_.back() = std::make_unique<CsvWriter>();
     if (IoStatus s =
-            means_.back()->Open(ProbeMeanCsv(run_root, def.name), Columns("rev", "-"), options);
+            means_.back()->Open(ProbeMeanCsv(run_root, def.name), Columns(run_schema::kRev, "-"), options);
         !s.ok()) {
       return s;
     }

@@ -17,14 +17,13 @@ std::string StepText(std::int64_t step) {
 
 // Removes what a previous run wrote (the contract's names only).
 IoStatus RemovePreviousRun(const RunDirectory& directory) {
-  const std::array<std::filesystem::path, 10> outputs = {
-      directory.manifest_json(), directory.history_csv(),   directory.blades_csv(),
-      directory.spanwise_csv(),  directory.identify_json(), directory.wake_pvd(),
-      directory.wake_dir(),      directory.bvi_dir(),       directory.figures_dir(),
-      directory.directivity_dir()};
+  const std::array<std::filesystem::path, 12> outputs = {
+      directory.manifest_json(),   directory.history_csv(),      directory.blades_csv(),
+      directory.spanwise_csv(),    directory.identify_json(),    directory.identify_fit_csv(),
+      directory.wake_pvd(),        directory.wake_dir(),         directory.bvi_dir(),
+      directory.figures_dir(),     directory.directivity_dir(),  directory.probes_dir()};
   for (const std::filesystem::path& output : outputs) {
-    for (const std::filesystem::path& path :
-         {output, std::filesystem::path(output.string() + ".partial")}) {
+    for (const std::filesystem::path& path : {output, RunDirectory::Partial(output)}) {
       std::error_code error;
       std::filesystem::remove_all(path, error);
       if (error) {
@@ -39,7 +38,20 @@ IoStatus RemovePreviousRun(const RunDirectory& directory) {
 }  // namespace
 
 std::string RunDirectory::WakeVtpRelative(std::string_view rotor, std::int64_t step) {
-  return "wake/" + std::string(rotor) + "_" + StepText(step) + ".vtp";
+  return std::string(run_schema::kWakeDir) + "/" + std::string(rotor) + "_" + StepText(step) +
+         ".vtp";
+}
+
+std::filesystem::path RunDirectory::probe_csv(std::string_view name) const {
+  return probes_dir() / (std::string(name) + ".csv");
+}
+
+std::filesystem::path RunDirectory::probe_mean_csv(std::string_view name) const {
+  return probes_dir() / (std::string(name) + "_mean.csv");
+}
+
+std::filesystem::path RunDirectory::Partial(const std::filesystem::path& file) {
+  return file.string() + std::string(run_schema::kPartialSuffix);
 }
 
 std::filesystem::path RunDirectory::bvi_csv(std::int64_t step) const {

@@ -1,9 +1,9 @@
 #pragma once
 // The run directory layout (docs/design.md §6, docs/output-files.md): one place that knows every path,
-// used by `run` to write and by `render`/`identify` to read.
-//   DIR/manifest.json  history.csv  blades.csv  spanwise.csv  identify.json
+// used by `run` to write and by `render`, `identify` and the gallery to read (names: run_schema.h).
+//   DIR/manifest.json  history.csv  blades.csv  spanwise.csv  identify.json  identify_fit.csv
 //   DIR/wake.pvd  DIR/wake/<rotor>_<step>.vtp  DIR/bvi/<step>.csv  DIR/figures/
-//   DIR/directivity/<step>.csv  DIR/directivity/<step>_focus.csv
+//   DIR/directivity/<step>.csv  DIR/directivity/<step>_focus.csv  DIR/probes/<name>[_mean].csv
 // <step> is the time-step index zero-padded to 6 digits so that names sort in time order.
 #include <cstdint>
 #include <filesystem>
@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "io_status.h"
+#include "run_schema.h"
 
 namespace rotorwake::cli {
 
@@ -33,16 +34,23 @@ class RunDirectory {
                          RunDirectory* directory);
 
   const std::filesystem::path& root() const { return root_; }
-  std::filesystem::path manifest_json() const { return root_ / "manifest.json"; }
-  std::filesystem::path history_csv() const { return root_ / "history.csv"; }
-  std::filesystem::path blades_csv() const { return root_ / "blades.csv"; }
-  std::filesystem::path spanwise_csv() const { return root_ / "spanwise.csv"; }
-  std::filesystem::path identify_json() const { return root_ / "identify.json"; }
-  std::filesystem::path wake_pvd() const { return root_ / "wake.pvd"; }
-  std::filesystem::path wake_dir() const { return root_ / "wake"; }
-  std::filesystem::path bvi_dir() const { return root_ / "bvi"; }
-  std::filesystem::path directivity_dir() const { return root_ / "directivity"; }
-  std::filesystem::path figures_dir() const { return root_ / "figures"; }
+  std::filesystem::path manifest_json() const { return root_ / run_schema::kManifestJson; }
+  std::filesystem::path history_csv() const { return root_ / run_schema::kHistoryCsv; }
+  std::filesystem::path blades_csv() const { return root_ / run_schema::kBladesCsv; }
+  std::filesystem::path spanwise_csv() const { return root_ / run_schema::kSpanwiseCsv; }
+  std::filesystem::path identify_json() const { return root_ / run_schema::kIdentifyJson; }
+  std::filesystem::path identify_fit_csv() const { return root_ / run_schema::kIdentifyFitCsv; }
+  std::filesystem::path wake_pvd() const { return root_ / run_schema::kWakePvd; }
+  std::filesystem::path wake_dir() const { return root_ / run_schema::kWakeDir; }
+  std::filesystem::path bvi_dir() const { return root_ / run_schema::kBviDir; }
+  std::filesystem::path directivity_dir() const { return root_ / run_schema::kDirectivityDir; }
+  std::filesystem::path probes_dir() const { return root_ / run_schema::kProbesDir; }
+  std::filesystem::path figures_dir() const { return root_ / run_schema::kFiguresDir; }
+  // probes/<name>.csv (every sample) and probes/<name>_mean.csv (revolution means).
+  std::filesystem::path probe_csv(std::string_view name) const;
+  std::filesystem::path probe_mean_csv(std::string_view name) const;
+  // `file` while it is still being written: `file`.partial.
+  static std::filesystem::path Partial(const std::filesystem::path& file);
 
   // "wake/<rotor>_<step>.vtp", relative to root(): the form wake.pvd lists.
   static std::string WakeVtpRelative(std::string_view rotor, std::int64_t step);

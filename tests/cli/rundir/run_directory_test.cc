@@ -49,6 +49,9 @@ TEST_F(RunDirectoryTest, PreviousRunIsRefusedOrReplaced) {
   Touch(run.manifest_json());
   Touch(root / "history.csv.partial");
   Touch(run.wake_vtp("main", 36));
+  std::filesystem::create_directories(run.probes_dir());
+  Touch(run.probe_csv("rake"));
+  Touch(run.identify_fit_csv());
   Touch(root / "case.yaml");  // the user's own file
 
   const IoStatus refused = RunDirectory::Create(root, RunDirectoryOptions(), &run);
@@ -62,6 +65,8 @@ TEST_F(RunDirectoryTest, PreviousRunIsRefusedOrReplaced) {
   EXPECT_FALSE(std::filesystem::exists(run.manifest_json()));
   EXPECT_FALSE(std::filesystem::exists(root / "history.csv.partial"));
   EXPECT_FALSE(std::filesystem::exists(run.wake_vtp("main", 36)));
+  EXPECT_FALSE(std::filesystem::exists(run.probes_dir())) << "probes of the previous run";
+  EXPECT_FALSE(std::filesystem::exists(run.identify_fit_csv())) << "its identification";
   EXPECT_TRUE(std::filesystem::is_directory(run.wake_dir()));
   EXPECT_TRUE(std::filesystem::exists(root / "case.yaml"));
 }

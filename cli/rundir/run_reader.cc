@@ -1,0 +1,104 @@
+#include "run_reader.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <optional>
+#include <regex>
+#include <string_view>
+#include <system_error>
+
+#include "manifest.h"
+
+namespace rotorwake::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A step index written by RunDirectory: decimal digits only, fitting an int64.
+std::optional<std::int64_t> StepOf(std::string_view digits) {
+  if (digits.empty() || !std::all_of(digits.begin(), digits.end(), [](char c) {
+        return c >= '0' && c <= '9';
+      })) {
+    return std::nullopt;
+  }
+  std::int64_t step = 0;
+  const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), step);
+  if (error != std::errc() || end != digits.data() + digits.size()) return std::nullopt;
+  return step;
+}
+
+std::optional<double> FiniteNumber(std::string_view text) {
+  double value = 0.0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(value)) {
+    return std::nullopt;
+  }
+  return value;
+}
+
+}  // namespace
+
+std::string RunReader::CaseName() const {
+  nlohmann::json c;
+  if (ReadManifestCase(dir_.root(), &c).ok() && c.contains("case") && c["case"].is_string()) {
+    return c["case"].get<std::string>();
+  }
+  return fs::absolute(dir_.root()).lexically_normal().filename().string();
+}
+
+std::map<std::int64_t, std::vector<fs::path>> RunReader::WakeSnapshots() const {
+  std::map<std::int64_t, std::vector<fs::path>> steps;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir_.wake_dir(), ec)) {
+    const std::string name = entry.path().filename().string();
+    const std::size_t underscore = name.rfind('_');
+    if (!name.ends_with(".vtp") || underscore == std::string::npos) continue;
+    const std::string_view digits =
+        std::string_view(name).substr(underscore + 1, name.size() - underscore - 5);
+    if (const std::optional<std::int64_t> step = StepOf(digits)) {
+      steps[*step].push_back(entry.path());
+    }
+  }
+  for (auto& [step, files] : steps) std::sort(files.begin(), files.end());
+  return steps;
+}
+
+std::map<std::int64_t, double> RunReader::SnapshotTimes() const {
+  std::map<std::int64_t, double> times;
+  std::ifstream in(dir_.wake_pvd());
+  const std::regex entry(R"re(timestep="([^"]+)"[^>]*file="wake/[^"]*_([0-9]+)\.vtp")re");
+  std::string line;
+  while (std::getline(in, line)) {
+    std::smatch m;
+    if (!std::regex_search(line, m, entry)) continue;
+    const std::optional<double> time_s = FiniteNumber(m[1].str());
+    const std::optional<std::int64_t> step = StepOf(m[2].str());
+    if (time_s && step) times[*step] = *time_s;
+  }
+  return times;
+}
+
+std::map<std::int64_t, fs::path> RunReader::BviSnapshots() const {
+  std::map<std::int64_t, fs::path> steps;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir_.bvi_dir(), ec)) {
+    const std::string name = entry.path().filename().string();
+    if (!name.ends_with(".csv")) continue;
+    if (const std::optional<std::int64_t> step =
+            StepOf(std::string_view(name).substr(0, name.size() - 4))) {
+      steps[*step] = entry.path();
+    }
+  }
+  return steps;
+}
+
+IoStatus RunReader::History(CsvTable* table) const {
+  const IoStatus complete = CsvTable::Read(dir_.history_csv(), table);
+  if (complete.ok()) return complete;
+  const fs::path partial = RunDirectory::Partial(dir_.history_csv());
+  return fs::exists(partial) ? CsvTable::Read(partial, table) : complete;
+}
+
+}  // namespace rotorwake::cli

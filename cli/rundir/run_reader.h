@@ -1,0 +1,38 @@
+#pragma once
+// Reading a run directory back (docs/output-files.md): what `render`, `identify`, the figures and
+// the gallery look up in a run, with file names and formats known here only. Listings skip names
+// that are not the writers' (a stray file is no snapshot); numbers in names and in wake.pvd are
+// parsed without throwing.
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "csv_reader.h"
+#include "io_status.h"
+#include "run_directory.h"
+
+namespace rotorwake::cli {
+
+class RunReader {
+ public:
+  explicit RunReader(std::filesystem::path root) : dir_(std::move(root)) {}
+  const RunDirectory& dir() const { return dir_; }
+
+  // The case name from manifest.json, else the directory's name.
+  std::string CaseName() const;
+  // wake/<rotor>_<step>.vtp grouped by step (all rotors of one step form one frame), sorted.
+  std::map<std::int64_t, std::vector<std::filesystem::path>> WakeSnapshots() const;
+  // The time of each snapshot step that wake.pvd lists (empty without wake.pvd).
+  std::map<std::int64_t, double> SnapshotTimes() const;
+  // bvi/<step>.csv by step.
+  std::map<std::int64_t, std::filesystem::path> BviSnapshots() const;
+  // history.csv, or history.csv.partial while the run is still writing it.
+  IoStatus History(CsvTable* table) const;
+
+ private:
+  RunDirectory dir_;
+};
+
+}  // namespace rotorwake::cli

@@ -1,0 +1,239 @@
+#include "run_writers.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "run_schema.h"
+
+namespace rotorwake::cli {
+namespace {
+
+namespace schema = run_schema;
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+
+double WrapDeg(double rad) {
+  const double d = std::fmod(rad * kRadToDeg, 360.0);
+  return d < 0.0 ? d + 360.0 : d;
+}
+
+CsvColumn ColumnOf(const schema::Column& c) { return {std::string(c.name), std::string(c.unit)}; }
+
+std::vector<CsvColumn> HistoryColumns(const solver::Case& c) {
+  std::vector<CsvColumn> h = {{std::string(schema::kTime), "s"}, {std::string(schema::kRev), "-"}};
+  for (const auto& r : c.rotors) {
+    for (const schema::Column& q : schema::kRotorHistory) {
+      h.push_back({schema::RotorColumn(r.name, q.name), std::string(q.unit)});
+    }
+  }
+  for (const schema::Column& q : schema::kBodyHistory) h.push_back(ColumnOf(q));
+  BviRecorder::AppendHistoryColumns(c, &h);
+  return h;
+}
+
+std::vector<CsvColumn> BladeColumns(const solver::Case& c) {
+  std::vector<CsvColumn> b = {{std::string(schema::kTime), "s"}};
+  for (const auto& r : c.rotors) {
+    for (int k = 1; k <= r.blades; ++k) {
+      for (const schema::Column& q : schema::kBladeHistory) {
+        b.push_back({schema::BladeColumn(r.name, k, q.name), std::string(q.unit)});
+      }
+    }
+  }
+  return b;
+}
+
+}  // namespace
+
+IoStatus RunWriters::Open(const RunDirectory& dir, const solver::Simulation& sim) {
+  const solver::Case& c = sim.case_definition();
+  const std::vector<std::string> comments = {"rotorwake case " + c.name};
+  CsvWriter::Options partial;
+  partial.visible_partial = true;
+  partial.comments = comments;
+  if (IoStatus s = history_.Open(dir.history_csv(), HistoryColumns(c), partial); !s.ok()) return s;
+  CsvWriter::Options hidden;
+  hidden.comments = comments;
+  if (IoStatus s = blades_.Open(dir.blades_csv(), BladeColumns(c), hidden); !s.ok()) return s;
+  std::vector<CsvColumn> spanwise;
+  for (const schema::Column& q : schema::kSpanwise) spanwise.push_back(ColumnOf(q));
+  if (IoStatus s = spanwise_.Open(dir.spanwise_csv(), spanwise, hidden); !s.ok()) return s;
+  pvd_ = std::make_unique<PvdSeries>(dir.wake_pvd());
+  return probes_.Open(dir.root(), sim);
+}
+
+IoStatus RunWriters::WriteStep(const RunDirectory& dir, const solver::Simulation& sim,
+                               double time_s, bool snapshot, bool spanwise) {
+  if (IoStatus s = WriteHistoryRow(dir, sim, time_s, snapshot); !s.ok()) return s;
+  if (IoStatus s = WriteBladesRow(sim, time_s); !s.ok()) return s;
+  if (IoStatus s = probes_.WriteStep(sim, time_s, snapshot); !s.ok()) return s;
+  if (spanwise) {
+    if (IoStatus s = WriteSpanwiseRows(sim, time_s); !s.ok()) return s;
+  }
+  if (!snapshot) return IoStatus::Ok();
+  for (std::size_t r = 0; r < sim.rotors().size(); ++r) {
+    if (IoStatus st = WriteWake(dir, sim, static_cast<int>(r), time_s); !st.ok()) return st;
+  }
+  return IoStatus::Ok();
+}
+
+// In the order of HistoryColumns; the BVI recorder writes its files of the step on the way.
+IoStatus RunWriters::WriteHistoryRow(const RunDirectory& dir, const solver::Simulation& sim,
+                                     double time_s, bool snapshot) {
+  const solver::Case& c = sim.case_definition();
+  const double omega = c.rotors.front().omega_rad_s;
+  std::vector<double> row = {time_s, time_s * omega / (2.0 * std::numbers::pi)};
+  for (const solver::RotorOutput& o : sim.rotors()) {
+    const solver::RotorLoads& l = o.loads;
+    for (double v : {l.ct, l.cq, l.cp, l.cpi, l.cp0, l.cmx, l.cmy, l.lambda0, l.lambda1c,
+                     l.lambda1s}) {
+      row.push_back(v);
+    }
+    const double nan = std::nan("");
+    for (double v : {o.controls.collective_rad * kRadToDeg, o.controls.cyclic_cos_rad * kRadToDeg,
+                     o.controls.cyclic_sin_rad * kRadToDeg,
+                     o.flap.valid ? o.flap.beta0_rad * kRadToDeg : nan,
+                     o.flap.valid ? o.flap.beta1c_rad * kRadToDeg : nan,
+                     o.flap.valid ? o.flap.beta1s_rad * kRadToDeg : nan}) {
+      row.push_back(v);
+    }
+  }
+  // Body state (docs/maneuvers.md): h_m is the hub height above the ground when there is one,
+  // else the altitude gained since the maneuver started.
+  const solver::FlightState f = sim.flight_state();
+  row.push_back(f.attitude.roll_rad * kRadToDeg);
+  row.push_back(f.attitude.pitch_rad * kRadToDeg);
+  for (int i = 0; i < 3; ++i) row.push_back(f.body_rates_rad_s[i] * kRadToDeg);
+  row.push_back(f.velocity_m_s.norm());
+  row.push_back(sim.hub_height_m().value_or(-f.displacement_m.z()));
+  if (IoStatus s = bvi_.Record(dir, sim, time_s, snapshot); !s.ok()) return s;
+  bvi_.AppendHistoryValues(c, &row);
+  return history_.WriteRow(row);
+}
+
+IoStatus RunWriters::WriteBladesRow(const solver::Simulation& sim, double time_s) {
+  std::vector<double> row = {time_s};
+  for (const solver::RotorOutput& o : sim.rotors()) {
+    for (const solver::BladeOutput& b : o.blades) {
+      row.push_back(b.flap_rad * kRadToDeg);
+      row.push_back(WrapDeg(b.azimuth_rad));
+    }
+  }
+  return blades_.WriteRow(row);
+}
+
+IoStatus RunWriters::WriteSpanwiseRows(const solver::Simulation& sim, double time_s) {
+  const solver::Case& c = sim.case_definition();
+  for (std::size_t r = 0; r < sim.rotors().size(); ++r) {
+    const solver::RotorOutput& o = sim.rotors()[r];
+    for (std::size_t k = 0; k < o.blades.size(); ++k) {
+      const solver::BladeOutput& b = o.blades[k];
+      for (const solver::SectionOutput& s : b.sections) {
+        const CsvField f[] = {time_s,
+                              std::string_view(c.rotors[r].name),
+                              static_cast<double>(k + 1),
+                              WrapDeg(b.azimuth_rad),
+                              s.r_over_radius,
+                              s.alpha_rad * kRadToDeg,
+                              s.cl,
+                              s.cl_mach2,
+                              s.gamma_m2_s,
+                              s.inflow_m_s};
+        if (IoStatus st = spanwise_.WriteRow(f); !st.ok()) return st;
+      }
+    }
+  }
+  return IoStatus::Ok();
+}
+
+IoStatus RunWriters::Close() {
+  for (CsvWriter* w : {&history_, &blades_, &spanwise_}) {
+    if (IoStatus s = w->Close(); !s.ok()) return s;
+  }
+  return probes_.Close();
+}
+
+void RunWriters::CloseIncomplete() {
+  for (CsvWriter* w : {&history_, &blades_, &spanwise_}) {
+    if (w->is_open()) (void)w->CloseIncomplete();
+  }
+  probes_.CloseIncomplete();
+}
+
+// The far-wake filaments of one rotor as polylines. Coordinates are written in a z-up frame
+// (x forward, y to port, z up: the wake frame's x, −y, −z) so that ParaView shows the wake below
+// the rotor; docs/output-files.md.
+IoStatus RunWriters::WriteWake(const RunDirectory& dir, const solver::Simulation& sim, int rotor,
+                               double time_s) {
+  const solver::Case& c = sim.case_definition();
+  const double omega = c.rotors[rotor].omega_rad_s;
+  const int first = sim.first_filament(rotor);
+  const int count = c.rotors[rotor].blades * sim.filaments_per_blade();
+  const auto array = [](std::string_view name) { return VtkArray{std::string(name), 1, {}}; };
+  VtkPolyData pd;
+  pd.time_s = time_s;
+  // Per point: age, and copies of the segment data (the segment ahead of each marker; the last
+  // marker takes the last segment) so that colour maps along a filament show Γ, r_c and strain.
+  VtkArray age = array(schema::kAgeDeg), gamma_p = array(schema::kGamma),
+           core_p = array(schema::kCoreRadius), strain_p = array(schema::kStrain);
+  // Per polyline: which blade trailed it and which of its far-wake filaments it is (0: the tip
+  // vortex, 1 … the inboard trailers from the root; solver/far_wake.h), and its segments' means.
+  VtkArray blade = array(schema::kBlade), trailer = array(schema::kTrailer),
+           gamma = array(schema::kGamma), core = array(schema::kCoreRadius),
+           strain = array(schema::kStrain);
+  for (int f = first; f < first + count; ++f) {
+    const solver::VortexFilament& fil = sim.wake().filaments()[f];
+    pd.polylines.push_back(VtkPolyData::PointRange{pd.points.size(), fil.markers()});
+    for (std::size_t j = 0; j < fil.markers(); ++j) {
+      const Eigen::Vector3d& p = fil.position_m[j];
+      const std::size_t s = std::min(j, fil.segments() - 1);
+      pd.points.push_back({p.x(), -p.y(), -p.z()});
+      age.values.push_back(fil.age_s[j] * omega * kRadToDeg);
+      gamma_p.values.push_back(fil.gamma_m2_s[s]);
+      core_p.values.push_back(fil.core_radius_m[s]);
+      strain_p.values.push_back(fil.strain[s]);
+    }
+    double g = 0.0, rc = 0.0, e = 0.0;
+    for (std::size_t s = 0; s < fil.segments(); ++s) {
+      g += fil.gamma_m2_s[s];
+      rc += fil.core_radius_m[s];
+      e += fil.strain[s];
+    }
+    const double n = static_cast<double>(std::max<std::size_t>(1, fil.segments()));
+    blade.values.push_back((f - first) / sim.filaments_per_blade());
+    trailer.values.push_back((f - first) % sim.filaments_per_blade());
+    gamma.values.push_back(g / n);
+    core.values.push_back(rc / n);
+    strain.values.push_back(e / n);
+  }
+  pd.point_data = {age, gamma_p, core_p, strain_p};
+  pd.cell_data = {blade, trailer, gamma, core, strain};
+  const std::string name = c.rotors[rotor].name;
+  if (IoStatus s = WriteVtp(dir.wake_vtp(name, sim.step()), pd); !s.ok()) return s;
+  return pvd_->Add({time_s, rotor, RunDirectory::WakeVtpRelative(name, sim.step())});
+}
+
+IoStatus WriteIdentifyFit(const RunDirectory& dir, const std::vector<double>& time_s,
+                          std::span<const FitColumns> outputs) {
+  std::vector<CsvColumn> columns = {{std::string(schema::kTime), "s"}};
+  for (const FitColumns& o : outputs) {
+    columns.push_back({o.output + std::string(schema::kFitData), "-"});
+    columns.push_back({o.output + std::string(schema::kFitModel), "-"});
+  }
+  CsvWriter writer;
+  if (IoStatus s = writer.Open(dir.identify_fit_csv(), columns); !s.ok()) return s;
+  std::vector<double> row;
+  for (std::size_t i = 0; i < time_s.size(); ++i) {
+    row.assign(1, time_s[i]);
+    for (const FitColumns& o : outputs) {
+      row.push_back(o.data->at(i));
+      row.push_back(o.model->at(i));
+    }
+    if (IoStatus s = writer.WriteRow(row); !s.ok()) return s;
+  }
+  return writer.Close();
+}
+
+}  // namespace rotorwake::cli

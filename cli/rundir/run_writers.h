@@ -1,0 +1,56 @@
+#pragma once
+// The files a march writes step by step (docs/design.md §6, docs/output-files.md): history.csv,
+// blades.csv, spanwise.csv, the wake snapshots with wake.pvd, the probes and the BVI files.
+// Opened after the trim; column names from run_schema.h.
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "bvi_writer.h"
+#include "csv_writer.h"
+#include "io_status.h"
+#include "probe_writer.h"
+#include "run_directory.h"
+#include "rotorwake/solver/simulation.h"
+#include "vtk_writer.h"
+
+namespace rotorwake::cli {
+
+class RunWriters {
+ public:
+  IoStatus Open(const RunDirectory& dir, const solver::Simulation& sim);
+  // `snapshot`: wake files, BVI files and plane probes; `spanwise`: the spanwise.csv rows.
+  IoStatus WriteStep(const RunDirectory& dir, const solver::Simulation& sim, double time_s,
+                     bool snapshot, bool spanwise);
+  IoStatus Close();
+  // Closes what is open without publishing it (a failed run keeps its .partial files).
+  void CloseIncomplete();
+  const BviRecorder& bvi() const { return bvi_; }
+
+ private:
+  IoStatus WriteHistoryRow(const RunDirectory& dir, const solver::Simulation& sim, double time_s,
+                           bool snapshot);
+  IoStatus WriteBladesRow(const solver::Simulation& sim, double time_s);
+  IoStatus WriteSpanwiseRows(const solver::Simulation& sim, double time_s);
+  IoStatus WriteWake(const RunDirectory& dir, const solver::Simulation& sim, int rotor,
+                     double time_s);
+
+  CsvWriter history_, blades_, spanwise_;
+  std::unique_ptr<PvdSeries> pvd_;
+  ProbeWriter probes_;
+  BviRecorder bvi_;  // output.bvi: bvi/, directivity/ and history's BVI counts
+};
+
+// One fitted output of identify_fit.csv: the free-wake data and the model on a common time grid.
+struct FitColumns {
+  std::string output;  // e.g. "main.lambda0"
+  const std::vector<double>* data;
+  const std::vector<double>* model;
+};
+
+// DIR/identify_fit.csv (docs/output-files.md): time, then "<output>.data" and "<output>.model".
+IoStatus WriteIdentifyFit(const RunDirectory& dir, const std::vector<double>& time_s,
+                          std::span<const FitColumns> outputs);
+
+}  // namespace rotorwake::cli
