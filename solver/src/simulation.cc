@@ -1,8 +1,5 @@
 #include "rotorwake/solver/simulation.h"
 
-#include "rotorwake/solver/case_validation.h"
-#include "rotorwake/solver/ground_images.h"
-
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -10,26 +7,12 @@
 #include <numbers>
 #include <optional>
 
+#include "rotorwake/solver/ground_images.h"
+#include "simulation_internal.h"
+
 namespace rotorwake::solver {
-namespace {
 
-constexpr double kPi = std::numbers::pi;
-constexpr double kDegToRad = kPi / 180.0;
-constexpr double kLiftSlope = 2.0 * kPi;  // a of the Lock number and of the linear Γ–α link
-constexpr double kInboardCoreFraction = 0.25;
-// Inboard trailers are smooth and weak beside the tip vortex: their collocation points and their
-// segments in the wake's self-induction are every kInboardResolutionDeg of age (or Δζ, if
-// coarser), whatever Δψ; a quarter of the cost at Δζ = 5° with loads unchanged
-// (docs/rotor-coupling.md).
-constexpr double kInboardResolutionDeg = 20.0;
-// Length of the far-wake extension in revolutions (wake_extension.h, docs/wake-core.md §5).
-constexpr double kFarWakeExtensionTurns = 4.0;
-
-// Segments of Δψ per chord of an inboard trailer: a whole number of wake steps Δζ.
-int InboardCoarsening(double dpsi_deg, double dzeta_deg) {
-  const int wake_steps = std::max(1, static_cast<int>(std::lround(kInboardResolutionDeg / dzeta_deg)));
-  return wake_steps * static_cast<int>(std::lround(dzeta_deg / dpsi_deg));
-}
+namespace internal {
 
 // Momentum-theory induced inflow λ_i (per ΩR) for C_T at advance ratio μ and climb ratio λ_c
 // (Glauert: λ_i = C_T / (2 sqrt(μ² + (λ_c + λ_i)²)), fixed-point iteration with damping).
@@ -61,6 +44,16 @@ SegmentArrays FarWakeSegments(const WakeMarcher& wake, double near_wake_age_s) {
   }
   return out;
 }
+
+}  // namespace internal
+
+using internal::FarWakeSegments;
+using internal::kDegToRad;
+using internal::kLiftSlope;
+using internal::kPi;
+using internal::MomentumInflow;
+
+namespace {
 
 // Core radius of a blade's lattice as other blades and the wake see it. The bound vortex lumps
 // the chordwise vorticity of the section at c/4, and a near-wake trailer a spanwise strip of the
@@ -450,272 +443,6 @@ void Simulation::FinishRotorLoads(int r, double tau_s, RotorForces forces) {
   out.controls = ScheduledControls(case_, r, rs.base_controls, maneuver_started_, tau_s, 0);
 }
 
-namespace {
-
-// Initial core radius of far-wake filament f: the tip vortex takes the viscous r_c0; an inboard
-// trailer lumps a strip of the sheet, so its vorticity is spread over about that strip (a Vatistas
-// core holds most of it within two core radii): a quarter of its width
-// (docs/rotor-coupling.md "Far wake"), never thinner than r_c0.
-double FarWakeCoreRadius(const FarWakeLayout& layout, int f, double r_c0_m) {
-  if (f == 0 || layout.options().model != FarWakeModel::kTrailers) return r_c0_m;
-  return std::max(r_c0_m, kInboardCoreFraction * layout.LumpedWidthM(f));
-}
-
-}  // namespace
-
-std::optional<Simulation> Simulation::Create(const Case& c, std::string* error) {
-  auto fail = [&](const std::string& m) -> std::optional<Simulation> {
-    if (error) *error = m;
-    return std::nullopt;
-  };
-  if (const std::vector<CaseIssue> issues = ValidateCase(c); !issues.empty()) {
-    return fail(FormatCaseIssues(issues));
-  }
-  const double omega = c.rotors.front().omega_rad_s;
-  Simulation sim;
-  sim.case_ = c;
-  sim.dpsi_rad_ = c.numerics.dpsi_deg * kDegToRad;
-  sim.dt_s_ = sim.dpsi_rad_ / omega;
-  sim.steps_per_rev_ = static_cast<int>(std::lround(360.0 / c.numerics.dpsi_deg));
-
-  // Body kinematics over the march (the grid a quarter step, for the RK4 attitude).
-  const double march_s = (c.run.revolutions + 1.0) * 2.0 * kPi / omega;
-  std::string why_path;
-  sim.flight_path_ = FlightPath::Create(c, march_s, 0.25 * sim.dt_s_, &why_path);
-  if (!sim.flight_path_) return fail(why_path);
-  for (const ManeuverEntry& e : c.maneuver) {
-    if (const auto* vd = std::get_if<VerticalDynamicsCase>(&e)) {
-      sim.vertical_.enabled = true;
-      sim.vertical_.def = *vd;
-    }
-  }
-  const BodyPose pose = sim.PoseAt(0.0);
-  if (c.ground) {
-    // Level ground at height_m below the first rotor's hub (seed §3.2), whatever the attitude.
-    const Eigen::Affine3d hub = InertialFromBodyTransform(pose) * [&] {
-      RotorMount m;
-      m.hub_position_body_m = c.rotors.front().hub_m;
-      m.shaft_tilt_forward_rad = c.rotors.front().shaft_tilt_deg * kDegToRad;
-      return BodyFromHubTransform(m);
-    }();
-    sim.ground_z0_m_ = hub.translation().z() + c.ground->height_m;
-  }
-  const BodyMotionState motion = sim.MotionAt(0.0);
-
-  const double rho = c.atmosphere.density_kg_m3;
-  std::vector<double> inflow_guess_m_s;  // momentum-theory λ_i ΩR per rotor
-  for (std::size_t r = 0; r < c.rotors.size(); ++r) {
-    const RotorCase& def = c.rotors[r];
-    RotorMount mount;
-    mount.hub_position_body_m = def.hub_m;
-    mount.shaft_tilt_forward_rad = def.shaft_tilt_deg * kDegToRad;
-    mount.rotation = def.rotation;
-    mount.hinge_offset_m = def.hinge_offset * def.radius_m;
-
-    // Momentum-theory starting point: inflow for the target (or blade-element) thrust.
-    const double tip_speed = def.omega_rad_s * def.radius_m;
-    const Eigen::Matrix3d wake_to_hub =
-        (InertialFromBodyTransform(pose) * BodyFromHubTransform(mount)).linear().transpose();
-    const Eigen::Vector3d air_h = wake_to_hub * motion.freestream_m_s;
-    const double mu = std::hypot(air_h.x(), air_h.y()) / tip_speed;
-    const double lambda_climb = -air_h.z() / tip_speed;  // air moving down through the disk
-    const double theta_tw = def.twist_deg * kDegToRad;
-    const double sigma_a = def.solidity * kLiftSlope;
-    double theta75 = (Evaluate(c.controls[r].collective_deg, 0.0, 0, 0.0)) * kDegToRad +
-                     theta_tw * (0.75 - def.root_cutout);
-    double ct = 0.0, lambda_i = 0.0;
-    const bool trimmed = c.trim.mode != TrimMode::kNone && c.trim.thrust_coefficient > 0.0;
-    if (trimmed) {
-      ct = c.trim.mode == TrimMode::kTorqueBalance ? c.trim.thrust_coefficient / 2.0
-                                                   : c.trim.thrust_coefficient;
-      // Coaxial rotors share one slipstream: each sees about the inflow of the system thrust
-      // (the upper's wake passes through the lower), not that of its own half.
-      lambda_i = MomentumInflow(c.trim.thrust_coefficient, mu, lambda_climb);
-      if (Evaluate(c.controls[r].collective_deg, 0.0, 0, 0.0) == 0.0) {
-        // Uniform-inflow blade element theory (Leishman eq. 3.77 form) for the initial θ0.
-        theta75 = 6.0 * ct / sigma_a + 1.5 * (lambda_i + lambda_climb);
-      }
-    } else {
-      for (int it = 0; it < 100; ++it) {  // C_T = σa/2 (θ75/3 − λ/2), λ from momentum
-        ct = std::max(0.0, 0.5 * sigma_a * (theta75 / 3.0 - 0.5 * (lambda_i + lambda_climb)));
-        lambda_i = 0.5 * (lambda_i + MomentumInflow(ct, mu, lambda_climb));
-      }
-    }
-    inflow_guess_m_s.push_back(lambda_i * tip_speed);
-    PitchControls base;
-    base.collective_rad = theta75 - theta_tw * (0.75 - def.root_cutout);
-    base.cyclic_cos_rad = Evaluate(c.controls[r].cyclic_c_deg, 0.0, 0, 0.0) * kDegToRad;
-    base.cyclic_sin_rad = Evaluate(c.controls[r].cyclic_s_deg, 0.0, 0, 0.0) * kDegToRad;
-
-    RotorBladePlanformOptions po;
-    po.radius_m = def.radius_m;
-    po.root_cutout = def.root_cutout;
-    po.root_chord_m = ChordAt(def, def.root_cutout);
-    po.tip_chord_m = ChordAt(def, 1.0);
-    po.twist_rad = theta_tw;
-    po.spanwise_panels = c.numerics.spanwise_panels;
-    po.spacing = c.numerics.spacing;
-    std::string why;
-    if (!po.IsValid(&why)) return fail("rotors." + def.name + ": " + why);
-    WeissingerOptions wo;
-    wo.near_wake_shape = NearWakeShape::kRotorArc;
-    wo.near_wake_deg = c.numerics.near_wake_deg;
-    wo.near_wake_segment_deg = std::min(5.0, c.numerics.near_wake_deg);
-    wo.reference_pitch_rad = base.collective_rad;
-    wo.core_model = c.numerics.core.model;
-    // The lattice's own cut-off (numerics.core.lattice_radius_chords, by default none).
-    wo.core_radius_m = c.numerics.core.lattice_radius_chords * def.chord_m;
-    auto blade = WeissingerBlade::Create(MakeRotorBladePlanform(po), wo, &why);
-    if (!blade) return fail("rotors." + def.name + ": " + why);
-
-    FlapParameters fp;
-    fp.flap_frequency_per_rev = def.flap_frequency;
-    fp.lock_number = def.lock_number;
-    fp.hinge_offset = def.hinge_offset;
-    if (!fp.IsValid(&why)) return fail("rotors." + def.name + ": " + why);
-    // Coning from the Lock number with uniform inflow (Leishman eq. 4.51 form):
-    // β0 ≈ γ/(8 ν²) (θ75 − 4/3 λ).
-    const double beta0 = def.lock_number / (8.0 * def.flap_frequency * def.flap_frequency) *
-                         (theta75 - 4.0 / 3.0 * (lambda_i + lambda_climb));
-
-    RotorState rs{def,
-                  mount,
-                  fp,
-                  *blade,
-                  FarWakeLayout(c.numerics.far_wake, *blade),
-                  FlapInertiaKgM2(rho, kLiftSlope, def.chord_m, def.radius_m, def.lock_number),
-                  base,
-                  {},
-                  0,
-                  FirstHarmonicWindow(static_cast<std::size_t>(sim.steps_per_rev_)),
-                  FirstHarmonicWindow(def.blades >= 3 ? 1
-                                                      : static_cast<std::size_t>(std::max(
-                                                            1, sim.steps_per_rev_ / def.blades)))};
-    for (int k = 0; k < def.blades; ++k) {
-      const double psi_k = BladeAzimuthRad(0.0, k, def.blades);
-      BladeState bs{BladeFlapState(sim.dpsi_rad_, psi_k, beta0, 0.0), Eigen::VectorXd::Zero(2),
-                    std::vector<IndicialSectionState>(blade->panels()),
-                    Eigen::VectorXd::Zero(blade->panels()), 0.0};
-      rs.blades.push_back(std::move(bs));
-    }
-    sim.rotors_.push_back(std::move(rs));
-  }
-  sim.outputs_.resize(sim.rotors_.size());
-
-  // Blade circulation in the momentum-theory inflow (uniform, down the shaft), two Jacobi sweeps
-  // so the blades feel each other; it sets the strength of the initial wake.
-  const PerBlade flap = sim.FlapAngles(), rate = sim.FlapRates();
-  auto uniform = [&](const PointArrays& pts, VelocityArrays* v) {
-    // Each point takes the inflow of the nearest hub's rotor.
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-      std::size_t best = 0;
-      double best_d = std::numeric_limits<double>::infinity();
-      Eigen::Vector3d down = Eigen::Vector3d::Zero();
-      for (std::size_t r = 0; r < sim.rotors_.size(); ++r) {
-        const Eigen::Affine3d hub = InertialFromBodyTransform(pose) *
-                                    BodyFromHubTransform(sim.rotors_[r].mount);
-        const double d = (pts.at(i) - hub.translation()).norm();
-        if (d < best_d) {
-          best_d = d;
-          best = r;
-          down = -hub.linear().col(2);
-        }
-      }
-      const Eigen::Vector3d vi = inflow_guess_m_s[best] * down;
-      v->x[i] += vi.x();
-      v->y[i] += vi.y();
-      v->z[i] += vi.z();
-    }
-  };
-  for (int sweep = 0; sweep < 2; ++sweep) sim.SolveBlades(0.0, flap, rate, uniform, false);
-
-  // Initial wake: a rigid helix from each attachment, convected by the free stream and the
-  // momentum inflow (a prescribed wake), carrying the starting tip circulation.
-  WakeOptions wopt;
-  wopt.rotor_speed_rad_s = omega;
-  wopt.time_step_deg = c.numerics.dpsi_deg;
-  wopt.collocation_step_deg = c.numerics.dzeta_deg;
-  wopt.wake_length_deg = c.numerics.wake_turns * 360.0;
-  // The oldest quarter of the wake, at most 90°, moves rigidly (wake_marcher.h); a whole number
-  // of steps.
-  wopt.frozen_tail_deg =
-      c.numerics.dpsi_deg *
-      std::floor(std::min(90.0, 0.25 * wopt.wake_length_deg) / c.numerics.dpsi_deg + 1e-9);
-
-  wopt.core_model = c.numerics.core.model;
-  wopt.field = c.numerics.biot_savart;
-  wopt.core.initial_core_radius_m =
-      InitialCoreRadiusChords(c) * ChordAt(c.rotors.front(), 0.75);
-  wopt.core.kinematic_viscosity_m2_s = c.atmosphere.kinematic_viscosity_m2_s;
-  wopt.core.squire_a1 = c.numerics.core.a1;
-  wopt.max_marker_speed_m_s = 5.0 * omega * c.rotors.front().radius_m;
-  // The far wake beyond the last turn (wake_extension.h), down to the ground plane if any.
-  wopt.extension.turns = kFarWakeExtensionTurns;
-  const int markers = wopt.MarkersPerTrailingFilament();
-  std::vector<FilamentInit> init;
-  for (std::size_t r = 0; r < sim.rotors_.size(); ++r) {
-    RotorState& rs = sim.rotors_[r];
-    rs.first_filament = static_cast<int>(init.size());
-    const Eigen::Affine3d hub =
-        InertialFromBodyTransform(pose) * BodyFromHubTransform(rs.mount);
-    const Eigen::Vector3d convection =
-        motion.freestream_m_s - inflow_guess_m_s[r] * hub.linear().col(2);
-    const double sign =
-        InertialFromBladeTransform(rs.mount, pose, 0.0, 0.0).linear().determinant() < 0.0 ? -1.0
-                                                                                           : 1.0;
-    for (int k = 0; k < rs.def.blades; ++k) {
-      const std::vector<FarWakeShed> shed = rs.far_wake.Shed(rs.blades[k].gamma);
-      for (std::size_t f = 0; f < shed.size(); ++f) {
-        FilamentInit fi;
-        fi.kind = FilamentKind::kTrailing;
-        fi.initial_core_radius_m =
-            FarWakeCoreRadius(rs.far_wake, static_cast<int>(f), wopt.core.initial_core_radius_m);
-        if (f > 0) fi.coarsening = InboardCoarsening(c.numerics.dpsi_deg, c.numerics.dzeta_deg);
-        for (int j = 0; j < markers; ++j) {
-          const double age_rad = j * sim.dpsi_rad_;
-          const double psi_k = BladeAzimuthRad(-age_rad, k, rs.def.blades);
-          const Eigen::Affine3d t =
-              InertialFromBladeTransform(rs.mount, pose, psi_k, rs.blades[k].flap.beta_rad());
-          Eigen::Vector3d p = t * shed[f].attachment_m + convection * (age_rad / omega);
-          if (sim.ground_z0_m_) {
-            // The prescribed helix must not pass through the ground (its image would then sit
-            // above the ground, near the rotor): it stops a tenth of a radius above it and the
-            // free wake spreads it from there.
-            p.z() = std::min(p.z(), *sim.ground_z0_m_ - 0.1 * rs.def.radius_m);
-          }
-          fi.position_m.push_back(p);
-        }
-        fi.gamma_m2_s.assign(markers - 1, sign * shed[f].gamma_m2_s);
-        init.push_back(std::move(fi));
-      }
-    }
-  }
-  // Every step passes the simulation's own motion (WakeStepInput::motion); the provider here
-  // only serves Initialize.
-  sim.wake_ = WakeMarcher(wopt, std::make_shared<ConstantBodyMotion>(motion));
-  const WakeStatus ws = sim.wake_.Initialize(init, 0.0);
-  if (!ws.ok()) return fail("initial wake: " + ws.message);
-  sim.wake_.set_extension(sim.ExtensionDrift(), sim.MotionAt(0.0).ground_z_m);
-
-  // The state at t = 0 with the real wake: loads, flap moments, indicial states from rest.
-  const double near_wake_age_s = c.numerics.near_wake_deg * kDegToRad / omega;
-  SegmentArrays wake_segments = FarWakeSegments(sim.wake_, near_wake_age_s);
-  sim.AppendBladeFieldImages(0.0, sim.BladeVortices(sim.BladeGeometry(0.0, flap)),
-                             &wake_segments);
-  auto wake_field = [&](const PointArrays& pts, VelocityArrays* v) {
-    EvaluateInducedVelocity(wake_segments, pts, c.numerics.core.model, c.numerics.biot_savart, v);
-  };
-  sim.SolveBlades(0.0, flap, rate, wake_field, true);
-  for (RotorState& rs : sim.rotors_) {
-    for (BladeState& bs : rs.blades) {
-      bs.flap_rhs_now = FlapRhs(rs.flap, bs.flap.integrator().y(), bs.flap_moment_normalised);
-    }
-  }
-  sim.RecordFlap();
-  sim.blade_vortices_now_ = sim.BladeVortices(sim.BladeGeometry(0.0, flap));
-  return sim;
-}
-
 void Simulation::RecordFlap() {
   for (std::size_t r = 0; r < rotors_.size(); ++r) {
     RotorState& rs = rotors_[r];
@@ -733,6 +460,60 @@ void Simulation::RecordFlap() {
   }
 }
 
+// Flap predictor (PC2B, seed eq. 2.58) from the moment of the last accepted step.
+Simulation::FlapPrediction Simulation::PredictFlap() {
+  FlapPrediction p;
+  p.beta_rad.resize(rotors_.size());
+  p.rate_rad_s.resize(rotors_.size());
+  p.state.resize(rotors_.size());
+  for (std::size_t r = 0; r < rotors_.size(); ++r) {
+    for (BladeState& bs : rotors_[r].blades) {
+      const Eigen::VectorXd y = bs.flap.integrator().Predict(bs.flap_rhs_now);
+      p.state[r].push_back(y);
+      p.beta_rad[r].push_back(y[0]);
+      p.rate_rad_s[r].push_back(y[1] * rotors_[r].def.omega_rad_s);
+    }
+  }
+  return p;
+}
+
+// Flap corrector with the aerodynamic moment of the final blade solution.
+SimulationStatus Simulation::CorrectFlap(const FlapPrediction& predicted) {
+  for (std::size_t r = 0; r < rotors_.size(); ++r) {
+    RotorState& rs = rotors_[r];
+    for (std::size_t k = 0; k < rs.blades.size(); ++k) {
+      BladeState& bs = rs.blades[k];
+      const Eigen::VectorXd f_new =
+          FlapRhs(rs.flap, predicted.state[r][k], bs.flap_moment_normalised);
+      const Eigen::VectorXd y1 = bs.flap.integrator().Correct(bs.flap_rhs_now, f_new);
+      bs.flap.integrator().Advance(y1, bs.flap_rhs_now);
+      bs.flap_rhs_now = FlapRhs(rs.flap, y1, bs.flap_moment_normalised);
+      if (!y1.allFinite()) {
+        return {false, "flapping of " + rs.def.name + " blade " + std::to_string(k + 1) +
+                           " is not finite at step " + std::to_string(step_ + 1)};
+      }
+    }
+  }
+  return {};
+}
+
+// What each blade sheds into the wake at the new level: attachment points and strengths of its
+// far-wake filaments (sign by the blade frame's handedness).
+WakeStepInput Simulation::ShedAt(const Transforms& next) const {
+  WakeStepInput input;
+  for (std::size_t r = 0; r < rotors_.size(); ++r) {
+    const RotorState& rs = rotors_[r];
+    for (std::size_t k = 0; k < rs.blades.size(); ++k) {
+      const double sign = next[r][k].linear().determinant() < 0.0 ? -1.0 : 1.0;
+      for (const FarWakeShed& f : rs.far_wake.Shed(rs.blades[k].gamma)) {
+        input.attachment_m.push_back(next[r][k] * f.attachment_m);
+        input.shed_gamma_m2_s.push_back(sign * f.gamma_m2_s);
+      }
+    }
+  }
+  return input;
+}
+
 SimulationStatus Simulation::Step() {
   const double t1 = time_s_ + dt_s_;
   const CoreModel core = case_.numerics.core.model;
@@ -745,17 +526,9 @@ SimulationStatus Simulation::Step() {
   AdvanceVerticalDynamics();
   RetrimCollective();
 
-  // Flap predictor (PC2B, seed eq. 2.58) from the moment of the last accepted step.
-  PerBlade beta_pred(rotors_.size()), rate_pred(rotors_.size());
-  std::vector<std::vector<Eigen::VectorXd>> y_pred(rotors_.size());
-  for (std::size_t r = 0; r < rotors_.size(); ++r) {
-    for (BladeState& bs : rotors_[r].blades) {
-      const Eigen::VectorXd y = bs.flap.integrator().Predict(bs.flap_rhs_now);
-      y_pred[r].push_back(y);
-      beta_pred[r].push_back(y[0]);
-      rate_pred[r].push_back(y[1] * rotors_[r].def.omega_rad_s);
-    }
-  }
+  const FlapPrediction predicted = PredictFlap();
+  const PerBlade& beta_pred = predicted.beta_rad;
+  const PerBlade& rate_pred = predicted.rate_rad_s;
 
   // Blade circulation at the new time in the old wake: sets the shed strength and the lattice
   // the wake feels at the new level.
@@ -774,17 +547,7 @@ SimulationStatus Simulation::Step() {
   AppendImages(time_s_, blade_vortices_now_, &blades_now);
   AppendImages(t1, blade_vortices_next, &blades_next);
 
-  WakeStepInput input;
-  for (std::size_t r = 0; r < rotors_.size(); ++r) {
-    const RotorState& rs = rotors_[r];
-    for (std::size_t k = 0; k < rs.blades.size(); ++k) {
-      const double sign = next[r][k].linear().determinant() < 0.0 ? -1.0 : 1.0;
-      for (const FarWakeShed& f : rs.far_wake.Shed(rs.blades[k].gamma)) {
-        input.attachment_m.push_back(next[r][k] * f.attachment_m);
-        input.shed_gamma_m2_s.push_back(sign * f.gamma_m2_s);
-      }
-    }
-  }
+  WakeStepInput input = ShedAt(next);
   const double t0 = time_s_;
   input.external = [&](double time_s, const PointArrays& pts, VelocityArrays* v) {
     const SegmentArrays& bound = std::abs(time_s - t0) < 0.5 * dt_s_ ? blades_now : blades_next;
@@ -822,21 +585,7 @@ SimulationStatus Simulation::Step() {
   AppendBladeFieldImages(t1, blade_vortices_next, &wake_segments);
   SolveBlades(t1, beta_pred, rate_pred, wake_field, true);
 
-  // Flap corrector with the new aerodynamic moment.
-  for (std::size_t r = 0; r < rotors_.size(); ++r) {
-    RotorState& rs = rotors_[r];
-    for (std::size_t k = 0; k < rs.blades.size(); ++k) {
-      BladeState& bs = rs.blades[k];
-      const Eigen::VectorXd f_new = FlapRhs(rs.flap, y_pred[r][k], bs.flap_moment_normalised);
-      const Eigen::VectorXd y1 = bs.flap.integrator().Correct(bs.flap_rhs_now, f_new);
-      bs.flap.integrator().Advance(y1, bs.flap_rhs_now);
-      bs.flap_rhs_now = FlapRhs(rs.flap, y1, bs.flap_moment_normalised);
-      if (!y1.allFinite()) {
-        return {false, "flapping of " + rs.def.name + " blade " + std::to_string(k + 1) +
-                           " is not finite at step " + std::to_string(step_ + 1)};
-      }
-    }
-  }
+  if (SimulationStatus flap = CorrectFlap(predicted); !flap.ok) return flap;
   time_s_ = t1;
   ++step_;
   if (vertical_.enabled && maneuver_started_) {

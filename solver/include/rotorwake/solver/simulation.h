@@ -143,6 +143,25 @@ class Simulation {
   using Transforms = std::vector<std::vector<Eigen::Affine3d>>;
   using FarField = std::function<void(const PointArrays&, VelocityArrays*)>;
 
+  // Step's parts: the flap predictor and corrector (PC2B) and what the blades shed.
+  struct FlapPrediction {
+    PerBlade beta_rad, rate_rad_s;
+    std::vector<std::vector<Eigen::VectorXd>> state;  // [rotor][blade] (β, β')
+  };
+  FlapPrediction PredictFlap();
+  SimulationStatus CorrectFlap(const FlapPrediction& predicted);
+  WakeStepInput ShedAt(const Transforms& next) const;
+
+  // Create's steps (simulation_setup.cc), in order; a false return sets *why.
+  bool InitializeMotion(const Case& c, std::string* why);
+  bool InitializeRotors(std::vector<double>* inflow_guess_m_s, std::string* why);
+  void SolveInUniformInflow(const std::vector<double>& inflow_guess_m_s, const PerBlade& flap,
+                            const PerBlade& rate);
+  bool InitializeWake(const std::vector<double>& inflow_guess_m_s, std::string* why);
+  void AppendInitialHelix(std::size_t rotor, const WakeOptions& wake_options,
+                          double inflow_guess_m_s, std::vector<FilamentInit>* init) const;
+  void SolveInInitialWake(const PerBlade& flap, const PerBlade& rate);
+
   // Wake-frame transforms of every blade at time t with flap angles `flap_rad`.
   Transforms BladeGeometry(double t_s, const PerBlade& flap_rad) const;
   // What the wake markers and the flow field feel of the blades, with their current Γ: the bound
