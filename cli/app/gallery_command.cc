@@ -45,7 +45,7 @@ std::vector<std::pair<std::string, std::string>> CaseParameters(const solver::Ca
   for (const solver::RotorCase& r : c.rotors) {
     p.emplace_back("rotor " + r.name,
                    fmt::format("{} blades, R = {:.3g} m, σ = {:.3f}, ΩR = {:.1f} m/s, {}", r.blades,
-                               r.radius_m, r.solidity, r.omega_rad_s * r.radius_m,
+                               r.radius_m, solver::Solidity(r), r.omega_rad_s * r.radius_m,
                                EnumName(r.rotation)));
   }
   const double v = std::hypot(c.flight.velocity_m_s[0].base, c.flight.velocity_m_s[1].base,

@@ -117,12 +117,13 @@ void ReadRotor(const YAML::Node& item, const std::string& path, Context& ctx,
   // σ = N_b c / (π R): one of the two is given, the other derived below.
   const bool has_chord = m.Has("chord_m"), has_solidity = m.Has("solidity");
   bool chord_ok = false, solidity_ok = false;
+  double solidity = 0.0;
   if (has_chord && has_solidity) {
     m.Error("solidity", "give chord_m or solidity, not both (σ = N_b c / (π R) ties them)");
   } else if (has_chord) {
     chord_ok = m.Read("chord_m", &r.chord_m, NumberRange::Positive());
   } else if (has_solidity) {
-    solidity_ok = m.Read("solidity", &r.solidity, NumberRange::Open(0.0, 1.0));
+    solidity_ok = m.Read("solidity", &solidity, NumberRange::Open(0.0, 1.0));
   } else {
     ctx.diagnostics->Error(item, path, "missing `chord_m` or `solidity` (give one of the two)");
   }
@@ -146,8 +147,7 @@ void ReadRotor(const YAML::Node& item, const std::string& path, Context& ctx,
   m.Read("shaft_tilt_deg", &r.shaft_tilt_deg, NumberRange::Closed(-90.0, 90.0));
   m.Finish();
   if (blades_ok && radius_ok) {
-    if (chord_ok) r.solidity = r.blades * r.chord_m / (kPi * r.radius_m);
-    if (solidity_ok) r.chord_m = r.solidity * kPi * r.radius_m / r.blades;
+    if (solidity_ok) r.chord_m = solidity * kPi * r.radius_m / r.blades;
     const double span_m = r.radius_m * (1.0 - r.root_cutout);
     if ((chord_ok || solidity_ok) && cutout_ok && r.chord_m >= span_m) {
       m.Error(chord_ok ? "chord_m" : "solidity", "the chord (" + FormatShortestDouble(r.chord_m) +

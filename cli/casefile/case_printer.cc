@@ -92,7 +92,6 @@ Json RotorJson(const solver::RotorCase& r) {
           {"blades", r.blades},
           {"radius_m", r.radius_m},
           {"chord_m", r.chord_m},
-          {"solidity", r.solidity},
           {"taper_ratio", r.taper_ratio},
           {"root_cutout", r.root_cutout},
           {"twist_deg", r.twist_deg},

@@ -730,7 +730,7 @@ void Simulation::RetrimCollective() {
     const double lambda = std::max(1e-3, outputs_[r].loads.lambda0 - air_h.z() /
                                                                          (d.omega_rad_s * d.radius_m));
     const double root = std::sqrt(mu * mu + lambda * lambda);
-    const double sigma_a = d.solidity * kLiftSlope;
+    const double sigma_a = Solidity(d) * kLiftSlope;
     const double gain = sigma_a / 6.0 * (1.0 + 1.5 * mu * mu) /
                         (1.0 + 0.25 * sigma_a / (2.0 * root + 2.0 * lambda * lambda / root));
     rotors_[r].base_controls.collective_rad += (target - mean_ct) / gain;

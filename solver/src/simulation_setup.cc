@@ -71,7 +71,7 @@ StartingInflow StartingInflowOf(const Case& c, std::size_t r, const RotorMount& 
   StartingInflow s;
   s.lambda_climb = -air_h.z() / tip_speed;
   const double theta_tw = def.twist_deg * kDegToRad;
-  const double sigma_a = def.solidity * kLiftSlope;
+  const double sigma_a = Solidity(def) * kLiftSlope;
   s.theta75_rad = (Evaluate(c.controls[r].collective_deg, 0.0, 0, 0.0)) * kDegToRad +
                   theta_tw * (0.75 - def.root_cutout);
   double ct = 0.0;

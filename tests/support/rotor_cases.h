@@ -31,7 +31,6 @@ inline Case Uh60Case(double dpsi_deg = 10.0) {
   r.blades = 4;
   r.radius_m = 8.18;
   r.chord_m = 0.527;
-  r.solidity = 4 * 0.527 / (std::numbers::pi * 8.18);
   r.root_cutout = 0.19;
   r.twist_deg = -16.0;
   r.omega_rad_s = 27.0;
@@ -47,7 +46,6 @@ inline Case SeedGroundEffectRotor(double dpsi_deg = 10.0, double wake_turns = 4.
   RotorCase r;
   r.blades = 3;
   r.radius_m = 1.0;
-  r.solidity = 0.075;
   r.chord_m = 0.075 * std::numbers::pi / 3.0;
   r.root_cutout = 0.15;
   r.twist_deg = -13.0;
@@ -65,7 +63,6 @@ inline Case CaradonnaTungCase(double dpsi_deg = 5.0, double wake_turns = 4.0) {
   r.blades = 2;
   r.radius_m = 1.143;
   r.chord_m = 0.1905;
-  r.solidity = 2 * 0.1905 / (std::numbers::pi * 1.143);
   r.root_cutout = 0.1;
   r.omega_rad_s = 1250.0 * 2.0 * std::numbers::pi / 60.0;
   r.flap_frequency = 3.0;
@@ -79,7 +76,6 @@ inline Case SmallRotor() {
   r.blades = 3;
   r.radius_m = 1.0;
   r.chord_m = 0.08;
-  r.solidity = 3 * 0.08 / std::numbers::pi;
   r.root_cutout = 0.2;
   r.omega_rad_s = 50.0;
   Case c = SingleRotorCase(r, 15.0, 2.0);

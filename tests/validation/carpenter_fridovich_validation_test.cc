@@ -33,7 +33,6 @@ Case CarpenterFridovichCase(double rate_deg_s) {
   RotorCase r;
   r.blades = 3;
   r.radius_m = 5.8;
-  r.solidity = 0.042;
   r.chord_m = 0.042 * kPi * 5.8 / 3.0;  // σ π R / N_b = 0.255 m
   r.root_cutout = 0.2;
   r.twist_deg = 0.0;

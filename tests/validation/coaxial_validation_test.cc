@@ -45,7 +45,7 @@ CoaxialResult TrimCoaxial(double spacing_over_radius) {
   // θ75 = 6 (C_T/2)/(σa) + 3/2 λ, a = 5.73.
   const RotorCase& r = c.rotors[0];
   const double lambda = 1.15 * 1.28 * std::sqrt(kSystemCt / 2.0);
-  const double theta75_rad = 6.0 * (kSystemCt / 2.0) / (r.solidity * 5.73) + 1.5 * lambda;
+  const double theta75_rad = 6.0 * (kSystemCt / 2.0) / (Solidity(r) * 5.73) + 1.5 * lambda;
   for (RotorControlsCase& k : c.controls) {
     k.collective_deg.base = theta75_rad * kRadToDeg - r.twist_deg * (0.75 - r.root_cutout);
   }

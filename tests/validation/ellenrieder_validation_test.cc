@@ -54,7 +54,6 @@ Case EllenriederCase(double frequency_hz, double blade_phase_deg) {
   r.blades = 4;
   r.radius_m = kRadius;
   r.chord_m = 0.06;
-  r.solidity = 4 * 0.06 / (kPi * kRadius);
   r.root_cutout = 0.2;
   r.twist_deg = -6.0;
   r.omega_rad_s = 125.66;

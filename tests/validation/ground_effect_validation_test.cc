@@ -64,7 +64,7 @@ Power TrimmedPower(std::optional<double> height_over_radius) {
   EXPECT_TRUE(sim) << error;
   if (!sim) return {};
   MeanPower(&*sim, 3);
-  const double sigma_a = c.rotors[0].solidity * 2.0 * std::numbers::pi;
+  const double sigma_a = Solidity(c.rotors[0]) * 2.0 * std::numbers::pi;
   const double gain = sigma_a / 6.0 / (1.0 + sigma_a / (16.0 * std::sqrt(0.008 / 2.0)));
   PitchControls controls = sim->base_controls(0);
   for (int it = 0; it < 8; ++it) {

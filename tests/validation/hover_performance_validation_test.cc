@@ -58,7 +58,7 @@ TEST_P(HoverPerformance, InducedPowerAndThrustAgreeWithBladeElementMomentumTheor
       testing::HoverBemt(c.rotors[0], p.collective_deg, c.atmosphere.speed_of_sound_m_s);
   std::printf("%s: C_T %.5f (BEMT %.5f, ratio %.3f), C_T/sigma %.3f, kappa %.3f (BEMT %.3f), "
               "FM %.3f\n",
-              p.name.c_str(), m.ct, bemt.ct, m.ct / bemt.ct, m.ct / c.rotors[0].solidity,
+              p.name.c_str(), m.ct, bemt.ct, m.ct / bemt.ct, m.ct / Solidity(c.rotors[0]),
               m.kappa(), bemt.kappa(), m.figure_of_merit());
   EXPECT_GE(m.kappa(), std::max(1.0, 0.97 * bemt.kappa()));
   EXPECT_LT(m.kappa(), 1.35);

@@ -51,7 +51,7 @@ struct LandgrebeDeviation {
 LandgrebeDeviation CompareWithLandgrebe(const Simulation& sim, double ct) {
   const Case& c = sim.case_definition();
   const double radius = c.rotors[0].radius_m;
-  const double sigma = c.rotors[0].solidity;
+  const double sigma = Solidity(c.rotors[0]);
   const double twist = c.rotors[0].twist_deg;
   const double k1 = -0.25 * (ct / sigma + 0.001 * twist);
   const double k2 = -(1.41 + 0.0141 * twist) * std::sqrt(ct / 2.0);

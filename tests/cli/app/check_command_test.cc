@@ -60,16 +60,22 @@ TEST(CheckCommand, GoodCasePrintsResolvedCaseWithDefaults) {
   const Result r = RunRotorwake("check '" + kSource + "/gallery/hover.yaml'");
   ASSERT_EQ(r.exit_code, kExitOk) << r.err;
   EXPECT_TRUE(r.err.empty()) << r.err;
-  // Keys the file leaves out appear with their defaults; the derived solidity too.
-  for (const char* key :
-       {"taper_ratio: 1", "shaft_tilt_deg: 0", "model: trailers", "ground: ~",
-        "revolutions_per_iteration: 3", "max_iterations: 20", "frames: []", "solidity: 0.082029"}) {
+  // Keys the file leaves out appear with their defaults.
+  for (const char* key : {"taper_ratio: 1", "shaft_tilt_deg: 0", "model: trailers", "ground: ~",
+                          "revolutions_per_iteration: 3", "max_iterations: 20", "frames: []"}) {
     EXPECT_TRUE(Contains(r.out, key)) << key << "\n" << r.out;
   }
-  // It is YAML: read back, σ = N_b c / (π R) = 4 · 0.527 / (π · 8.18).
   const YAML::Node printed = YAML::Load(r.out);
-  EXPECT_NEAR(printed["rotors"][0]["solidity"].as<double>(), 4 * 0.527 / (std::numbers::pi * 8.18),
-              1e-15);
+  EXPECT_EQ(printed["rotors"][0]["chord_m"].as<double>(), 0.527);
+  // The print is a case file: `check` accepts it as it is and prints it again unchanged.
+  const std::filesystem::path again = std::filesystem::temp_directory_path() /
+                                      ("rotorwake_check_again_" + std::to_string(::getpid()) +
+                                       ".yaml");
+  std::ofstream(again) << r.out;
+  const Result reloaded = RunRotorwake("check '" + again.string() + "'");
+  std::filesystem::remove(again);
+  EXPECT_EQ(reloaded.exit_code, kExitOk) << reloaded.err;
+  EXPECT_EQ(reloaded.out, r.out);
   EXPECT_EQ(printed["trim"]["mode"].as<std::string>(), "thrust");
   EXPECT_EQ(printed["numerics"]["wake_turns"].as<double>(), 3.0);
 }

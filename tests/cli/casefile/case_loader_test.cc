@@ -82,7 +82,7 @@ TEST(CaseLoader, EveryKeyParsesWithItsValue) {
   EXPECT_EQ(u.name, "upper");
   EXPECT_EQ(u.blades, 2);
   EXPECT_EQ(u.radius_m, 3.81);
-  EXPECT_EQ(u.solidity, 0.048);
+  EXPECT_NEAR(solver::Solidity(u), 0.048, 1e-15);
   EXPECT_NEAR(u.chord_m, 0.048 * kPi * 3.81 / 2.0, 1e-12);  // c = σ π R / N_b
   EXPECT_EQ(u.taper_ratio, 0.39);
   EXPECT_EQ(u.root_cutout, 0.15);
@@ -96,7 +96,7 @@ TEST(CaseLoader, EveryKeyParsesWithItsValue) {
   EXPECT_EQ(u.hub_m, Eigen::Vector3d(0, 0, 0.7));
   EXPECT_EQ(u.shaft_tilt_deg, 3.0);
   EXPECT_EQ(c.rotors[1].chord_m, 0.287);
-  EXPECT_NEAR(c.rotors[1].solidity, 2 * 0.287 / (kPi * 3.81), 1e-15);
+  EXPECT_NEAR(solver::Solidity(c.rotors[1]), 2 * 0.287 / (kPi * 3.81), 1e-15);
 
   ASSERT_EQ(c.controls.size(), 2u);
   EXPECT_EQ(c.controls[0].rotor, "upper");
@@ -283,8 +283,8 @@ TEST(CaseLoader, SolidityDerivedFromChordAndDzetaFromDpsi) {
   const LoadedCase loaded = Load(Replace(kValid, "  dzeta_deg: 10\n", ""));
   ASSERT_TRUE(loaded.ok()) << AllErrors(loaded);
   // UH-60A: σ = 4 · 0.527 / (π · 8.18) = 0.08203 (docs/references.md quotes ≈ 0.082).
-  EXPECT_NEAR(loaded.resolved.rotors[0].solidity, 4 * 0.527 / (kPi * 8.18), 1e-15);
-  EXPECT_NEAR(loaded.resolved.rotors[0].solidity, 0.082, 5e-5);
+  EXPECT_NEAR(solver::Solidity(loaded.resolved.rotors[0]), 4 * 0.527 / (kPi * 8.18), 1e-15);
+  EXPECT_NEAR(solver::Solidity(loaded.resolved.rotors[0]), 0.082, 5e-5);
   EXPECT_EQ(loaded.resolved.numerics.dzeta_deg, 5.0);  // Δζ defaults to Δψ
 }
 

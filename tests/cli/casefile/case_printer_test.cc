@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <numbers>
 #include <string>
 
 #include "case_diagnostics.h"
@@ -25,22 +26,11 @@ std::string AllErrors(const LoadedCase& loaded) {
 TEST(CasePrinter, PrintedYamlLoadsBackToTheSameCase) {
   const LoadedCase first = LoadCaseFile(kCases + "/full.yaml");
   ASSERT_TRUE(first.ok()) << AllErrors(first);
-  // The print shows chord_m and solidity both; a case file gives one, so drop chord_m.
-  YAML::Node printed = YAML::Load(CaseToYaml(first.resolved));
-  for (std::size_t i = 0; i < printed["rotors"].size(); ++i) printed["rotors"][i].remove("chord_m");
-  YAML::Emitter emitter;
-  emitter << printed;
-  const LoadedCase second = LoadCaseText(emitter.c_str(), "printed.yaml", kCases);
-  ASSERT_TRUE(second.ok()) << AllErrors(second) << emitter.c_str();
-
-  nlohmann::json a = CaseToJson(first.resolved), b = CaseToJson(second.resolved);
-  for (std::size_t i = 0; i < a["rotors"].size(); ++i) {
-    // Re-derived c = σ π R / N_b may differ from the given chord in the last bit.
-    EXPECT_NEAR(a["rotors"][i]["chord_m"].get<double>(), b["rotors"][i]["chord_m"].get<double>(),
-                1e-15);
-    a["rotors"][i].erase("chord_m");
-    b["rotors"][i].erase("chord_m");
-  }
+  // The print, as it is, is a case file (the chord is printed, the solidity derived from it).
+  const std::string printed = CaseToYaml(first.resolved);
+  const LoadedCase second = LoadCaseText(printed, "printed.yaml", kCases);
+  ASSERT_TRUE(second.ok()) << AllErrors(second) << printed;
+  const nlohmann::json a = CaseToJson(first.resolved), b = CaseToJson(second.resolved);
   EXPECT_EQ(a, b) << a.dump(1) << "\n" << b.dump(1);
   EXPECT_EQ(second.resolved.maneuver.size(), 7u);
 }
@@ -52,7 +42,10 @@ TEST(CasePrinter, JsonKeepsTypesAndShowsAbsentGroundAsNull) {
   EXPECT_EQ(json["case"], "minimal");
   EXPECT_TRUE(json["rotors"][0]["blades"].is_number_integer());
   EXPECT_EQ(json["rotors"][0]["blades"], 4);
-  EXPECT_EQ(json["rotors"][0]["solidity"], 0.082);
+  // minimal.yaml gives σ = 0.082: the chord is σ π R / N_b, and no solidity is printed beside it.
+  EXPECT_NEAR(json["rotors"][0]["chord_m"].get<double>(), 0.082 * std::numbers::pi * 8.18 / 4,
+              1e-15);
+  EXPECT_FALSE(json["rotors"][0].contains("solidity"));
   EXPECT_EQ(json["rotors"][0]["rotation"], "ccw");
   EXPECT_EQ(json["rotors"][0]["hub_m"], nlohmann::json::array({0.0, 0.0, 0.0}));
   EXPECT_TRUE(json["ground"].is_null());

@@ -30,10 +30,9 @@ struct RotorCase {
   std::string name;  // column prefix in outputs; unique, an identifier
   int blades = 0;
   double radius_m = 0.0;
-  // Thrust-weighted equivalent chord and solidity σ = N_b c / (π R); the case gives one, the
-  // loader derives the other. With linear taper the thrust-weighted chord is the chord at 0.75 R.
+  // Thrust-weighted equivalent chord; with linear taper the chord at 0.75 R. A case file may give
+  // the solidity instead (the loader converts it); Solidity() derives it.
   double chord_m = 0.0;
-  double solidity = 0.0;
   double taper_ratio = 1.0;  // c_tip / c_root of a linear planform
   double root_cutout = 0.2;  // R_c / R
   double twist_deg = 0.0;    // θ_tw per unit r/R (seed eq. 2.22)
@@ -46,6 +45,11 @@ struct RotorCase {
   Eigen::Vector3d hub_m = Eigen::Vector3d::Zero();  // hub in the body frame, from the CG
   double shaft_tilt_deg = 0.0;                      // forward tilt of the shaft (positive forward)
 };
+
+// Thrust-weighted solidity σ = N_b c / (π R).
+inline double Solidity(const RotorCase& rotor) {
+  return rotor.blades * rotor.chord_m / (std::numbers::pi * rotor.radius_m);
+}
 
 // Chord at r/R of a linear planform with the rotor's taper, scaled so that c(0.75) = chord_m
 // (Leishman, Principles of Helicopter Aerodynamics, thrust-weighted solidity: for a linear
