@@ -1,19 +1,21 @@
 #include "app.h"
 
 #include <CLI/CLI.hpp>
-
 #include <algorithm>
+#include <cstdio>
+#include <exception>
+#include <new>
 
 #include "bench_command.h"
 #include "check_command.h"
-#include "gallery_command.h"
 #include "command.h"
+#include "gallery_command.h"
 #include "identify_command.h"
 #include "logging.h"
 #include "render_command.h"
-#include "run_command.h"
-#include "rotorwake/solver/distributed.h"
 #include "rotorwake/cli/version.h"
+#include "rotorwake/solver/distributed.h"
+#include "run_command.h"
 
 namespace rotorwake::cli {
 namespace {
@@ -57,7 +59,24 @@ int RunApp(int argc, char** argv) {
   const bool distributed_command =
       app.got_subcommand("run") || app.got_subcommand("bench") || app.got_subcommand("gallery");
   if (solver::Rank() != 0 && !distributed_command) return kExitOk;
-  return command ? command() : kExitOk;
+  return command ? RunGuarded(command) : kExitOk;
+}
+
+int RunGuarded(const std::function<int()>& command) {
+  // Every expected failure is a message and an exit code of its own; anything that still escapes
+  // (a library's exception, memory) ends here as one line and exit 1, never an abort.
+  try {
+    return command();
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr,
+                 "rotorwake: out of memory (a case or file asks for more than this "
+                 "machine has; reduce the problem size)\n");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rotorwake: internal error: %s\n", e.what());
+  } catch (...) {
+    std::fprintf(stderr, "rotorwake: internal error (unknown exception)\n");
+  }
+  return kExitRunFailed;
 }
 
 }  // namespace rotorwake::cli

@@ -20,10 +20,10 @@
 
 #include "app.h"
 #include "manifest.h"
-#include "run_directory.h"
 #include "rotorwake/solver/distributed.h"
 #include "rotorwake/solver/velocity_field.h"
 #include "run_command.h"
+#include "run_directory.h"
 
 namespace rotorwake::cli {
 namespace {
@@ -258,7 +258,7 @@ int RunBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
     j["threads"] = threads;
     j["quick"] = options.quick;
     j["machine"] = {{"cpu", cpu}, {"cores", cores}};
-    out << j.dump() << "\n";
+    out << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     return code;
   }
   char line[200];
@@ -306,7 +306,7 @@ void RegisterBenchCommand(CLI::App& app, CommandRunner* runner) {
   bench->add_flag("--json", options->json, "Print one JSON object instead of a table");
   bench->add_flag("--quick", options->quick, "Short timings, no reference case (a few seconds)");
   bench->add_option("--threads", options->threads, "OpenMP threads (default: all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 1024));
   bench->add_option("--case", options->reference_case,
                     "Reference case to time (default: gallery/bench-roll.yaml)");
   bench->callback([options, runner] {

@@ -1,10 +1,11 @@
 #pragma once
-// `rotorwake bench [--json] [--quick] [--threads N] [--case FILE]` (docs/PERFORMANCE.md "rotorwake bench"): measures on this machine the direct Biot–Savart kernel
-// (interactions per second in double on all threads and on one, in single precision), the tree
-// code's speed-up and RMS relative error against direct at 10⁵ segments, and the wall time of
-// `rotorwake run FILE` (gallery/bench-roll.yaml; --quick skips it). --json prints one JSON object
-// on stdout for scripts, otherwise a table. Under mpirun only rank 0 measures (one process, its
-// own cores); the other ranks exit at once. Exit 0, 1 if the reference run failed, 2 bad usage.
+// `rotorwake bench [--json] [--quick] [--threads N] [--case FILE]` (docs/PERFORMANCE.md "rotorwake
+// bench"): measures on this machine the direct Biot–Savart kernel (interactions per second in
+// double on all threads and on one, in single precision), the tree code's speed-up and RMS relative
+// error against direct at 10⁵ segments, and the wall time of `rotorwake run FILE`
+// (gallery/bench-roll.yaml; --quick skips it). --json prints one JSON object on stdout for scripts,
+// otherwise a table. Under mpirun only rank 0 measures (one process, its own cores); the other
+// ranks exit at once. Exit 0, 1 if the reference run failed, 2 bad usage.
 #include <CLI/CLI.hpp>
 #include <cstddef>
 #include <ostream>

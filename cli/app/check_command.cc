@@ -17,7 +17,7 @@ int RunCheck(const CheckOptions& options, std::ostream& out, std::ostream& err) 
         << options.case_path << '\n';
     return kExitBadInput;
   }
-  out << CaseToYaml(loaded.resolved);
+  out << CaseToYaml(loaded.resolved, loaded.frames);
   return kExitOk;
 }
 

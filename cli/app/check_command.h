@@ -1,5 +1,6 @@
 #pragma once
-// `rotorwake check CASE.yaml [--set k=v]…` (docs/design.md §5): validates a case and prints the resolved
+// `rotorwake check CASE.yaml [--set k=v]…` (docs/design.md §5): validates a case and prints the
+// resolved
 // values as YAML on stdout (exit 0), or each error as "FILE:LINE: key: message" on stderr (exit 2).
 // Runs nothing.
 #include <CLI/CLI.hpp>

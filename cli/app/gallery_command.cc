@@ -16,18 +16,18 @@
 #include <thread>
 
 #include "app.h"
-#include "case_loader.h"
 #include "case_enums.h"
+#include "case_loader.h"
 #include "gallery_fingerprint.h"
 #include "gallery_manifest.h"
 #include "gallery_page.h"
 #include "gallery_record.h"
 #include "manifest.h"
-#include "run_directory.h"
 #include "process_pool.h"
 #include "rotorwake/render/png_image.h"
 #include "rotorwake/render/video_encoder.h"
 #include "rotorwake/solver/distributed.h"
+#include "run_directory.h"
 #include "suggest.h"
 
 namespace rotorwake::cli {
@@ -39,8 +39,8 @@ constexpr const char* kRecordFile = "gallery-case.json";
 constexpr const char* kLogFile = "gallery.log";
 
 // The case parameters shown beside the figures (resolved case, the mode's overrides applied).
-std::vector<std::pair<std::string, std::string>> CaseParameters(const solver::Case& c,
-                                                                 const std::vector<std::string>& sets) {
+std::vector<std::pair<std::string, std::string>> CaseParameters(
+    const solver::Case& c, const std::vector<std::string>& sets) {
   std::vector<std::pair<std::string, std::string>> p;
   for (const solver::RotorCase& r : c.rotors) {
     p.emplace_back("rotor " + r.name,
@@ -51,15 +51,16 @@ std::vector<std::pair<std::string, std::string>> CaseParameters(const solver::Ca
   const double v = std::hypot(c.flight.velocity_m_s[0].base, c.flight.velocity_m_s[1].base,
                               c.flight.velocity_m_s[2].base);
   const double tip = c.rotors.empty() ? 1.0 : c.rotors[0].omega_rad_s * c.rotors[0].radius_m;
-  p.emplace_back("flight", fmt::format("V = {:.1f} m/s (μ = {:.3f}), climb {:.1f} m/s", v,
-                                       v / tip, c.flight.velocity_m_s[2].base));
+  p.emplace_back("flight", fmt::format("V = {:.1f} m/s (μ = {:.3f}), climb {:.1f} m/s", v, v / tip,
+                                       c.flight.velocity_m_s[2].base));
   if (c.ground) p.emplace_back("ground", fmt::format("hub {:.2f} m above it", c.ground->height_m));
   p.emplace_back("trim", std::string(EnumName(c.trim.mode)) +
                              (c.trim.mode == solver::TrimMode::kNone
                                   ? std::string()
                                   : fmt::format(", C_T = {:.5f}", c.trim.thrust_coefficient)));
-  p.emplace_back("maneuver", c.maneuver.empty() ? std::string("none")
-                                                : fmt::format("{} schedule entries", c.maneuver.size()));
+  p.emplace_back("maneuver", c.maneuver.empty()
+                                 ? std::string("none")
+                                 : fmt::format("{} schedule entries", c.maneuver.size()));
   p.emplace_back("numerics",
                  fmt::format("Δψ = {:g}°, Δζ = {:g}°, {:g} wake turns, {} panels, r_c0 = {:g} c",
                              c.numerics.dpsi_deg, c.numerics.dzeta_deg, c.numerics.wake_turns,
@@ -67,7 +68,8 @@ std::vector<std::pair<std::string, std::string>> CaseParameters(const solver::Ca
   p.emplace_back("march", fmt::format("{:g} revolutions after trim", c.run.revolutions));
   if (!sets.empty()) {
     std::string joined;
-    for (const std::string& s : sets) joined += (joined.empty() ? "" : " ") + QuoteCommand({"--set", s});
+    for (const std::string& s : sets)
+      joined += (joined.empty() ? "" : " ") + QuoteCommand({"--set", s});
     p.emplace_back("overrides", joined);
   }
   return p;
@@ -93,7 +95,7 @@ struct CaseWork {
   std::vector<std::string> overrides;
   std::string fingerprint;
   std::vector<std::pair<std::string, std::string>> parameters;
-  fs::path dir;  // DIR/<case>
+  fs::path dir;             // DIR/<case>
   double expected_s = 0.0;  // the last build's time, to start long cases first
 };
 
@@ -187,8 +189,8 @@ std::string CollectOutputs(const CaseWork& w, const GalleryManifest& m, const fs
                          m.width_px, m.height_px);
     }
     if (IsBlank(image)) return "figure " + f.id + ": the image is blank";
-    record->figures.push_back({f.id, fs::relative(target, gallery_dir).string(), image.width,
-                               image.height});
+    record->figures.push_back(
+        {f.id, fs::relative(target, gallery_dir).string(), image.width, image.height});
   }
   fs::remove_all(w.dir / ".render", ec);
   for (const GalleryAnimation& a : w.c->animations) {
@@ -235,8 +237,8 @@ bool SelectCases(const GalleryManifest& manifest, const GalleryOptions& options,
       const std::optional<std::string> near = NearestName(name, names);
       Fail(err, kExitBadInput,
            "--only " + name + ": no such case in " + manifest.path.string() +
-               (near ? " (did you mean " + *near + "?)" : std::string()) + "; cases: " +
-               JoinNames(names));
+               (near ? " (did you mean " + *near + "?)" : std::string()) +
+               "; cases: " + JoinNames(names));
       return false;
     }
   }
@@ -260,8 +262,9 @@ bool PrepareWork(const std::vector<const GalleryCase*>& selected, const GalleryM
     const LoadedCase loaded = LoadCaseFile(c->case_file, w.overrides);
     if (!loaded.ok()) {
       for (const CaseError& e : loaded.errors) err << FormatCaseError(e) << '\n';
-      Fail(err, kExitBadInput, "case " + c->name + " (" + c->case_file.string() +
-                                   ") does not load with the gallery's overrides");
+      Fail(err, kExitBadInput,
+           "case " + c->name + " (" + c->case_file.string() +
+               ") does not load with the gallery's overrides");
       return false;
     }
     w.parameters = CaseParameters(loaded.resolved, w.overrides);
@@ -313,8 +316,8 @@ int RunGallery(const GalleryOptions& options, std::ostream& out, std::ostream& e
   std::vector<CaseError> errors;
   if (!LoadGalleryManifest(manifest_path, &manifest, &errors)) {
     for (const CaseError& e : errors) err << FormatCaseError(e) << '\n';
-    return Fail(err, kExitBadInput, std::to_string(errors.size()) + " error(s) in " +
-                                        manifest_path.string());
+    return Fail(err, kExitBadInput,
+                std::to_string(errors.size()) + " error(s) in " + manifest_path.string());
   }
   std::vector<const GalleryCase*> selected;
   std::vector<CaseWork> work;
@@ -325,7 +328,8 @@ int RunGallery(const GalleryOptions& options, std::ostream& out, std::ostream& e
   const fs::path gallery_dir = options.out_dir;
   std::error_code ec;
   fs::create_directories(gallery_dir, ec);
-  if (ec) return Fail(err, kExitBadInput, "cannot create " + gallery_dir.string() + ": " + ec.message());
+  if (ec)
+    return Fail(err, kExitBadInput, "cannot create " + gallery_dir.string() + ": " + ec.message());
 
   // Cached cases are skipped; the rest go longest-first (by their last build) round-robin to the
   // ranks, so each rank gets a similar share.
@@ -341,15 +345,16 @@ int RunGallery(const GalleryOptions& options, std::ostream& out, std::ostream& e
     if (ReadGalleryRecord(w.dir / kRecordFile, &previous)) w.expected_s = previous.wall_s;
     pending.push_back(&w);
   }
-  std::stable_sort(pending.begin(), pending.end(),
-                   [](const CaseWork* a, const CaseWork* b) { return a->expected_s > b->expected_s; });
+  std::stable_sort(pending.begin(), pending.end(), [](const CaseWork* a, const CaseWork* b) {
+    return a->expected_s > b->expected_s;
+  });
   std::vector<CaseWork*> mine;
   for (std::size_t i = 0; i < pending.size(); ++i) {
     if (static_cast<int>(i % solver::Ranks()) == solver::Rank()) mine.push_back(pending[i]);
   }
 
-  const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()) /
-                                    std::max(1, solver::Ranks()));
+  const int cores = std::max(
+      1, static_cast<int>(std::thread::hardware_concurrency()) / std::max(1, solver::Ranks()));
   const int jobs = std::max(1, std::min<int>(options.jobs > 0 ? options.jobs : cores,
                                              std::max<std::size_t>(1, mine.size())));
   const int threads = options.threads > 0 ? options.threads : std::max(1, cores / jobs);
@@ -363,8 +368,9 @@ int RunGallery(const GalleryOptions& options, std::ostream& out, std::ostream& e
   }
   if (!mine.empty()) {
     spdlog::info("gallery: {} case(s) to build{} ({} at once, {} thread(s) each), {} unchanged",
-                 mine.size(), solver::Distributed() ? fmt::format(" on rank {}", solver::Rank()) : "",
-                 jobs, threads, cached);
+                 mine.size(),
+                 solver::Distributed() ? fmt::format(" on rank {}", solver::Rank()) : "", jobs,
+                 threads, cached);
   }
   int failed = 0;
   std::size_t done = 0;
@@ -432,7 +438,8 @@ void RegisterGalleryCommand(CLI::App& app, CommandRunner* runner) {
       ->check(CLI::Range(1, 1024));
   gallery->add_option("--threads", options->threads, "Threads per case (default: cores / jobs)")
       ->check(CLI::Range(1, 1024));
-  gallery->add_flag("--force", options->force, "Rebuild cases even when their inputs are unchanged");
+  gallery->add_flag("--force", options->force,
+                    "Rebuild cases even when their inputs are unchanged");
   gallery->callback([options, runner] {
     *runner = [options] { return RunGallery(*options, std::cout, std::cerr); };
   });

@@ -19,9 +19,9 @@ struct GalleryOptions {
   std::string manifest;  // default: DefaultGalleryManifest()
   bool quick = false;
   std::vector<std::string> only;  // case names; empty: all
-  int jobs = 0;     // cases at once; 0: one per core (at most the number of cases)
-  int threads = 0;  // OpenMP threads per case; 0: cores / jobs
-  bool force = false;  // rebuild even when the fingerprint matches
+  int jobs = 0;                   // cases at once; 0: one per core (at most the number of cases)
+  int threads = 0;                // OpenMP threads per case; 0: cores / jobs
+  bool force = false;             // rebuild even when the fingerprint matches
 };
 
 int RunGallery(const GalleryOptions& options, std::ostream& out, std::ostream& err);

@@ -136,8 +136,7 @@ IoStatus LoadRun(const std::filesystem::path& dir, const IdentifyOptions& option
   if (!RotorFromManifest(directory.manifest_json(), r, run)) {
     std::vector<double> rev;
     if (table.HasColumn(schema::kRev) && table.Column(schema::kRev, &rev).ok() &&
-        all.time_s.back() > 0.0 &&
-        rev.back() > rev.front()) {
+        all.time_s.back() > 0.0 && rev.back() > rev.front()) {
       run->omega_rad_s = 2.0 * std::numbers::pi * (rev.back() - rev.front()) /
                          (all.time_s.back() - all.time_s.front());
     } else {
@@ -330,7 +329,9 @@ int RunIdentify(const IdentifyOptions& options, std::ostream& out, std::ostream&
   }
   const RunDirectory first(runs.front().dir);
   const Json json = ResultJson(result, runs, options.model, validation.get(), options.validate_dir);
-  if (IoStatus s = WriteFileAtomically(first.identify_json(), json.dump(2) + "\n"); !s.ok()) {
+  // Paths that are not UTF-8 are written with U+FFFD, not refused by the JSON writer.
+  const std::string text = json.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
+  if (IoStatus s = WriteFileAtomically(first.identify_json(), text); !s.ok()) {
     err << "error: " << s.message() << "\n";
     return kExitRunFailed;
   }
@@ -339,8 +340,8 @@ int RunIdentify(const IdentifyOptions& options, std::ostream& out, std::ostream&
     return kExitRunFailed;
   }
   PrintSummary(result, runs.front(), runs.size(), validation.get(), out);
-  out << "wrote " << first.identify_json().string() << " and "
-      << first.identify_fit_csv().string() << "\n";
+  out << "wrote " << first.identify_json().string() << " and " << first.identify_fit_csv().string()
+      << "\n";
   // The chart of data vs fitted model, through the renderer (DIR/figures/identify_<output>.png).
   // A machine without an off-screen GL context still gets the fit: the chart is then a warning.
   RenderCommandOptions chart;

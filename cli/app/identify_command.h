@@ -1,6 +1,7 @@
 #pragma once
 // `rotorwake identify DIR [DIR…] --model first_order|pitt_peters [--window t0:t1] [--rotor NAME]
-// [--validate DIR] [--smooth] [--huber C]` (docs/design.md §5, docs/inflow-identification.md): reads the
+// [--validate DIR] [--smooth] [--huber C]` (docs/design.md §5, docs/inflow-identification.md):
+// reads the
 // inflow states and loads from each DIR/history.csv, fits the dynamic inflow model with Ceres
 // (analysis/inflow_identification.h) and writes DIR/identify.json and DIR/identify_fit.csv for
 // the first DIR, with a summary on stdout.

@@ -2,8 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <cstring>
-
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -20,17 +18,17 @@
 #include "csv_reader.h"
 #include "directivity_figure.h"
 #include "flow_figure.h"
+#include "manifest.h"
 #include "png_metadata.h"
 #include "profile_figure.h"
-#include "manifest.h"
-#include "run_reader.h"
-#include "run_schema.h"
-#include "snapshot_ground.h"
 #include "rotorwake/render/canvas.h"
 #include "rotorwake/render/chart.h"
 #include "rotorwake/render/disk_map.h"
 #include "rotorwake/render/video_encoder.h"
 #include "rotorwake/render/wake_scene.h"
+#include "run_reader.h"
+#include "run_schema.h"
+#include "snapshot_ground.h"
 #include "vtp_reader.h"
 #include "wake_snapshot.h"
 
@@ -63,7 +61,8 @@ class RevLookup {
     }
     // A run that never banks gets no bank stamp.
     if (!table.Column(schema::kBankAngle, &phi_deg_).ok() ||
-        std::none_of(phi_deg_.begin(), phi_deg_.end(), [](double p) { return std::abs(p) > 1e-6; })) {
+        std::none_of(phi_deg_.begin(), phi_deg_.end(),
+                     [](double p) { return std::abs(p) > 1e-6; })) {
       phi_deg_.clear();
     }
   }
@@ -332,10 +331,16 @@ int RenderHistory(Context& c) {
        Quantities(schema::kControls)},
       {"history_attitude", "Body attitude", "angle [deg]", Quantities(schema::kAttitude),
        ColumnScope::kBody},
-      {"history_height", "Hub height (above ground, or altitude gained)", "h [m]",
-       {schema::kHeight}, ColumnScope::kBody},
+      {"history_height",
+       "Hub height (above ground, or altitude gained)",
+       "h [m]",
+       {schema::kHeight},
+       ColumnScope::kBody},
       {"history_speed", "Flight speed", "V [m/s]", {schema::kSpeed}, ColumnScope::kBody},
-      {"history_blade_flapping", "Flapping of each blade", "β [deg]", {schema::kBladeFlap},
+      {"history_blade_flapping",
+       "Flapping of each blade",
+       "β [deg]",
+       {schema::kBladeFlap},
        ColumnScope::kBlade},
   };
   CsvTable history, blades;
@@ -428,7 +433,9 @@ int RenderIdentifyFit(Context& c) {
     }
     ++written;
   }
-  if (written == 0) return Fail(c, kExitBadInput, std::string(schema::kIdentifyFitCsv) + " has no '<output>.data' columns");
+  if (written == 0)
+    return Fail(c, kExitBadInput,
+                std::string(schema::kIdentifyFitCsv) + " has no '<output>.data' columns");
   return kExitOk;
 }
 
@@ -465,7 +472,8 @@ int RenderLift(Context& c) {
   if (IoStatus s = table.TextColumn(schema::kRotorName, &rotor); !s.ok()) {
     return Fail(c, kExitBadInput, s.message());
   }
-  if (time_s.empty()) return Fail(c, kExitBadInput, std::string(schema::kSpanwiseCsv) + " has no rows");
+  if (time_s.empty())
+    return Fail(c, kExitBadInput, std::string(schema::kSpanwiseCsv) + " has no rows");
   double t_end = *std::max_element(time_s.begin(), time_s.end());
   double t_start = -INFINITY;
   double rev_end = NAN;
@@ -493,7 +501,7 @@ int RenderLift(Context& c) {
     map.title = c.case_name + " — " + name + ": C_l M² over the " +
                 (c.options.rev && std::isfinite(rev_end)
                      ? fmt::format("revolution ending at rev {:.2f}", rev_end)
-                               : std::string("last revolution"));
+                     : std::string("last revolution"));
     std::map<long long, std::size_t> r_index;
     for (const auto& [psi_key, column] : cells) {
       for (const auto& [r_key, cell] : column) r_index.emplace(r_key, 0);
@@ -530,7 +538,8 @@ int RenderFlow(Context& c) {
   request.probe = c.options.probe;
   request.step = c.options.step;
   request.all = c.options.all;
-  if (const auto wake = RunReader(c.dir).WakeSnapshots(); !wake.empty()) request.first_step = wake.begin()->first;
+  if (const auto wake = RunReader(c.dir).WakeSnapshots(); !wake.empty())
+    request.first_step = wake.begin()->first;
   std::vector<FlowFigure> figures;
   if (IoStatus s = LoadFlowFigures(c.dir, request, c.case_name, &figures); !s.ok()) {
     return Fail(c, kExitBadInput, s.message());
@@ -638,13 +647,15 @@ void RegisterRenderCommand(CLI::App& app, CommandRunner* runner) {
   render
       ->add_option("--what", options->what,
                    "wake | lift | history | identify | flow | directivity | profile")
-      ->check(CLI::IsMember(
-          {"wake", "history", "lift", "identify", "directivity", "flow", "profile"}));
+      ->check(
+          CLI::IsMember({"wake", "history", "lift", "identify", "directivity", "flow", "profile"}));
   render->add_option("--view", options->view, "Camera for 3-D scenes: top | side | rear | iso")
       ->check(CLI::IsMember({"top", "side", "rear", "iso"}));
   auto* step = render->add_option("--step", options->step, "Time step (default: the latest)");
-  auto* rev = render->add_option("--rev", options->rev,
-                                 "wake: the snapshot nearest this revolution of the march; lift: the revolution ending there")
+  auto* rev = render
+                  ->add_option("--rev", options->rev,
+                               "wake: the snapshot nearest this revolution of the march; lift: the "
+                               "revolution ending there")
                   ->excludes(step)
                   ->check(CLI::NonNegativeNumber);
   render->add_flag("--all", options->all, "Every written step")->excludes(step)->excludes(rev);

@@ -23,12 +23,12 @@ struct RenderCommandOptions {
   std::optional<std::int64_t> step;  // default: the latest step
   std::optional<double> rev;  // wake: the snapshot nearest this revolution; lift: the revolution
                               // of loads that ends there (default: the last)
-  bool all = false;                  // every step (implied by --video)
-  std::string out;                   // directory, or a .png file for one figure
-  std::string video;                 // FILE.mp4 of the frames, 24 frame/s
-  std::string probe;                 // --what flow / profile: probe name (default: the first)
+  bool all = false;           // every step (implied by --video)
+  std::string out;            // directory, or a .png file for one figure
+  std::string video;          // FILE.mp4 of the frames, 24 frame/s
+  std::string probe;          // --what flow / profile: probe name (default: the first)
   std::optional<double> frequency_hz;  // --what profile: excitation (default: the case's)
-  std::string color_by = "age";      // age | gamma | core | strain
+  std::string color_by = "age";        // age | gamma | core | strain
   int width_px = 1600;
   int height_px = 1200;
   std::string backend = "osmesa";  // osmesa | egl

@@ -14,18 +14,16 @@
 #include "frame_recorder.h"
 #include "manifest.h"
 #include "progress.h"
-#include "run_directory.h"
-#include "run_writers.h"
 #include "rotorwake/solver/distributed.h"
 #include "rotorwake/solver/simulation.h"
 #include "rotorwake/solver/trim.h"
+#include "run_directory.h"
+#include "run_writers.h"
 
 namespace rotorwake::cli {
 namespace {
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
-
-
 
 nlohmann::json TrimJson(const solver::Case& c, const solver::TrimSummary& t) {
   nlohmann::json j;
@@ -115,7 +113,7 @@ int RunRun(const RunOptions& options) {
   }
   ManifestStart start;
   start.command_line = options.command_line;
-  start.resolved_case = CaseToJson(c);
+  start.resolved_case = CaseToJson(c, loaded.frames);
   start.threads = threads;
   start.ranks = solver::Ranks();
   if (IoStatus s = writes ? WriteManifestStart(dir.manifest_json(), start) : IoStatus::Ok();
@@ -138,8 +136,8 @@ int RunRun(const RunOptions& options) {
         solver::Trim(&*sim, trim_options, [balance](const solver::TrimIteration& it) {
           std::string theta0;  // every rotor's collective, e.g. "8.120 8.870"
           for (const solver::PitchControls& p : it.controls) {
-            theta0 += fmt::format("{}{:.3f}", theta0.empty() ? "" : " ",
-                                  p.collective_rad * kRadToDeg);
+            theta0 +=
+                fmt::format("{}{:.3f}", theta0.empty() ? "" : " ", p.collective_rad * kRadToDeg);
           }
           spdlog::info(
               "trim {:2d}: |dCT| {:.2e}{}  max|beta1| {:.4f} deg  theta0 {} deg  (mean of {} "
@@ -174,7 +172,7 @@ int RunRun(const RunOptions& options) {
   }
   FrameRecorder frames;  // output.frames, rendered from the simulation (frame_recorder.h)
   if (IoStatus s = write([&] {
-        IoStatus open = frames.Open(dir.root(), *sim);
+        IoStatus open = frames.Open(dir.root(), *sim, loaded.frames);
         return open.ok() ? frames.Record(*sim, 0, 0.0) : open;
       });
       !s.ok()) {
@@ -187,7 +185,8 @@ int RunRun(const RunOptions& options) {
   Progress progress(steps, "march");
   for (long n = 1; n <= steps; ++n) {
     const solver::SimulationStatus st = sim->Step();
-    if (!st.ok) return Fail(dir, &writers, "march step " + std::to_string(n) + ": " + st.message, summary);
+    if (!st.ok)
+      return Fail(dir, &writers, "march step " + std::to_string(n) + ": " + st.message, summary);
     if (n > steps - mean_steps) {
       for (std::size_t r = 0; r < sim->rotors().size(); ++r) {
         const solver::RotorLoads& l = sim->rotors()[r].loads;
@@ -196,8 +195,8 @@ int RunRun(const RunOptions& options) {
       }
     }
     const double time_s = sim->time_s() - t0;
-    if (IoStatus s = write([&] { return writers.WriteStep(dir, *sim, time_s, n % every == 0,
-                                                             n % spanwise_every == 0);
+    if (IoStatus s = write([&] {
+          return writers.WriteStep(dir, *sim, time_s, n % every == 0, n % spanwise_every == 0);
         });
         !s.ok()) {
       return Fail(dir, &writers, s.message(), summary);
@@ -217,16 +216,21 @@ int RunRun(const RunOptions& options) {
   nlohmann::json rotors = nlohmann::json::array();
   for (std::size_t r = 0; r < sim->rotors().size(); ++r) {
     const solver::RotorLoads& l = sim->rotors()[r].loads;
-    rotors.push_back({{"name", c.rotors[r].name}, {"CT", l.ct}, {"CP", l.cp}, {"CPi", l.cpi},
-                      {"CP0", l.cp0}, {"lambda0", l.lambda0}});
+    rotors.push_back({{"name", c.rotors[r].name},
+                      {"CT", l.ct},
+                      {"CP", l.cp},
+                      {"CPi", l.cpi},
+                      {"CP0", l.cp0},
+                      {"lambda0", l.lambda0}});
   }
   summary["steps"] = steps;
   // The march's problem size at the end (docs/PERFORMANCE.md "Reference case").
   const solver::Simulation::WakeSize size = sim->wake_size();
-  summary["wake"] = {{"filaments", size.filaments},
-                     {"markers", size.markers},
-                     {"segments", size.segments},
-                     {"biot_savart_method", size.method == solver::FieldMethod::kTree ? "tree" : "direct"}};
+  summary["wake"] = {
+      {"filaments", size.filaments},
+      {"markers", size.markers},
+      {"segments", size.segments},
+      {"biot_savart_method", size.method == solver::FieldMethod::kTree ? "tree" : "direct"}};
   // Ground effect's cost (docs/maneuvers.md §4): one image per source segment.
   if (c.ground) summary["image_segments"] = sim->image_segments();
   if (c.output.bvi) {  // docs/bvi.md §Cost: detection must stay small next to the march
@@ -239,8 +243,12 @@ int RunRun(const RunOptions& options) {
   if (mean_steps > 0) {
     nlohmann::json means = nlohmann::json::array();
     for (std::size_t r = 0; r < mean.size(); ++r) {
-      means.push_back({{"name", c.rotors[r].name}, {"CT", mean[r][0]}, {"CP", mean[r][1]},
-                       {"CPi", mean[r][2]}, {"CP0", mean[r][3]}, {"lambda0", mean[r][4]}});
+      means.push_back({{"name", c.rotors[r].name},
+                       {"CT", mean[r][0]},
+                       {"CP", mean[r][1]},
+                       {"CPi", mean[r][2]},
+                       {"CP0", mean[r][3]},
+                       {"lambda0", mean[r][4]}});
       spdlog::info("last {} steps, {}: mean C_T {:.5f}, C_P {:.6f} (C_Pi {:.6f}, C_P0 {:.6f})",
                    mean_steps, c.rotors[r].name, mean[r][0], mean[r][1], mean[r][2], mean[r][3]);
     }
@@ -274,7 +282,7 @@ void RegisterRunCommand(CLI::App& app, CommandRunner* runner, int argc, const ch
       ->allow_extra_args(false)
       ->take_all();
   run->add_option("--threads", options->threads, "OpenMP threads (default: all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 1024));
   run->add_flag("--force", options->force, "Replace a previous run in the --out directory");
   run->callback([options, runner] { *runner = [options] { return RunRun(*options); }; });
 }

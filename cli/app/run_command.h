@@ -1,5 +1,6 @@
 #pragma once
-// `rotorwake run CASE.yaml --out DIR [--set k=v]… [--threads N] [--force]` (docs/design.md §5): trims,
+// `rotorwake run CASE.yaml --out DIR [--set k=v]… [--threads N] [--force]` (docs/design.md §5):
+// trims,
 // marches and writes the run directory of docs/design.md §6 (docs/output-files.md), with progress.
 // Exit 0 complete, 1 the run failed (trim did not converge, wake blew up), 2 bad input.
 #include <CLI/CLI.hpp>

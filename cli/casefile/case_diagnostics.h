@@ -1,6 +1,7 @@
 #pragma once
 // Errors found in a case file or in its --set overrides, each naming where it is (file and
-// 1-based line, or the --set argument), the dotted key and what was expected (docs/design.md §8 "errors
+// 1-based line, or the --set argument), the dotted key and what was expected (docs/design.md §8
+// "errors
 // that say where"). The loader collects them all instead of stopping at the first.
 #include <string>
 #include <utility>

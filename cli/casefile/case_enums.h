@@ -8,6 +8,7 @@
 #include <string_view>
 #include <variant>
 
+#include "frame_case.h"
 #include "rotorwake/solver/case.h"
 
 namespace rotorwake::cli {
@@ -31,8 +32,8 @@ ROTORWAKE_ENUM_NAMES(solver::FarWakeModel, "tip", "tip_root", "trailers");
 ROTORWAKE_ENUM_NAMES(solver::CoreModel, "vatistas2", "scully", "lamb_oseen", "rankine");
 ROTORWAKE_ENUM_NAMES(solver::FieldMethod, "auto", "direct", "tree");
 ROTORWAKE_ENUM_NAMES(solver::FieldPrecision, "double", "single");
-ROTORWAKE_ENUM_NAMES(solver::FrameWhat, "wake", "lift", "directivity", "flow", "history");
-ROTORWAKE_ENUM_NAMES(solver::FrameView, "top", "side", "rear", "iso");
+ROTORWAKE_ENUM_NAMES(FrameWhat, "wake", "lift", "directivity", "flow", "history");
+ROTORWAKE_ENUM_NAMES(FrameView, "top", "side", "rear", "iso");
 ROTORWAKE_ENUM_NAMES(solver::ProbeType, "point", "line", "plane");
 ROTORWAKE_ENUM_NAMES(solver::ProbeFrame, "hub", "inertial");
 ROTORWAKE_ENUM_NAMES(solver::ProbeAverage, "none", "revolution");

@@ -16,8 +16,9 @@
 #include <utility>
 
 #include "case_overrides.h"
-#include "rotorwake/solver/case_validation.h"
 #include "number_format.h"
+#include "read_file.h"
+#include "rotorwake/solver/case_validation.h"
 #include "schedule_reader.h"
 #include "suggest.h"
 #include "yaml_reader.h"
@@ -29,6 +30,9 @@ namespace fs = std::filesystem;
 using solver::Case;
 
 constexpr double kPi = std::numbers::pi;
+// The most points of one plane probe (a 1000 × 1000 grid): beyond it a probe's samples would
+// take more memory than the wake.
+constexpr long long kMaxPlanePoints = 1'000'000;
 
 // Names that become output column prefixes and file names: a letter, then letters, digits, '_'
 // or '-' (no '.', which separates keys and columns).
@@ -52,6 +56,7 @@ struct Context {
   CaseDiagnostics* diagnostics;
   fs::path base_dir;
   Case* result;
+  std::vector<FrameCase>* frames;
 };
 
 std::vector<std::string> RotorNames(const Case& c) {
@@ -409,8 +414,16 @@ void ReadProbe(const YAML::Node& item, const std::string& path, Context& ctx,
         if (m.Require("origin")) m.Read("origin", &p.origin_m);
         const bool u_ok = m.Require("u") && m.Read("u", &p.u_m);
         const bool ok = m.Require("v") && m.Read("v", &p.v_m) && u_ok;
-        if (m.Require("nu")) m.Read("nu", &p.nu, kCount);
-        if (m.Require("nv")) m.Read("nv", &p.nv, kCount);
+        const bool nu_ok = m.Require("nu") && m.Read("nu", &p.nu, kCount);
+        if (m.Require("nv") && m.Read("nv", &p.nv, kCount) && nu_ok &&
+            static_cast<long long>(p.nu) * p.nv > kMaxPlanePoints) {
+          // Each point holds its position, its velocity and a revolution mean (9 doubles and
+          // more in the writers): memory is checked here, before the run starts.
+          m.Error("nv", "nu × nv = " + std::to_string(static_cast<long long>(p.nu) * p.nv) +
+                            " points (about " +
+                            std::to_string(static_cast<long long>(p.nu) * p.nv * 9 * 8 >> 20) +
+                            " MiB a sample); at most " + std::to_string(kMaxPlanePoints));
+        }
         if (ok && p.u_m.cross(p.v_m).norm() == 0.0) {
           m.Error("v", "u and v must be non-zero and not parallel");
         }
@@ -439,13 +452,13 @@ void ReadOutput(MapReader& top, Context& ctx) {
   ForEachItem(m, "frames", [&](const YAML::Node& item, const std::string& path) {
     MapReader f(item, path, ctx.diagnostics);
     if (!f.is_map()) return;
-    solver::FrameCase frame;
+    FrameCase frame;
     frame.every_deg = o.every_deg;
     if (f.Require("what")) f.ReadEnumKey("what", &frame.what);
     f.ReadEnumKey("view", &frame.view);
     ReadCadence(f, "every_deg", dpsi_deg, &frame.every_deg);
     f.Finish();
-    o.frames.push_back(frame);
+    ctx.frames->push_back(frame);
   });
   std::vector<std::string> probe_names;
   ForEachItem(m, "probes", [&](const YAML::Node& item, const std::string& path) {
@@ -574,7 +587,8 @@ void ReadCase(const YAML::Node& root, Context& ctx) {
 }
 
 // The node a dotted key path names ("rotors.main.airfoil", "output.frames[0].what"): list items
-// by their `name` or by [index]. Where the path leaves the file (a default), the deepest node on it.
+// by their `name` or by [index]. Where the path leaves the file (a default), the deepest node on
+// it.
 YAML::Node NodeAtKey(const YAML::Node& root, const std::string& key) {
   YAML::Node node = root;
   std::size_t begin = 0;
@@ -609,7 +623,7 @@ YAML::Node NodeAtKey(const YAML::Node& root, const std::string& key) {
 // run, located in the file: `check` refuses what `run` would.
 void ValidateWholeCase(const YAML::Node& root, Context& ctx) {
   std::vector<solver::CaseIssue> issues = solver::ValidateCase(*ctx.result);
-  for (solver::CaseIssue& frame : ValidateOutputFrames(*ctx.result)) {
+  for (solver::CaseIssue& frame : ValidateOutputFrames(*ctx.result, *ctx.frames)) {
     issues.push_back(std::move(frame));
   }
   for (const solver::CaseIssue& issue : issues) {
@@ -619,26 +633,29 @@ void ValidateWholeCase(const YAML::Node& root, Context& ctx) {
 
 }  // namespace
 
-std::vector<solver::CaseIssue> ValidateOutputFrames(const Case& c) {
+std::vector<solver::CaseIssue> ValidateOutputFrames(const Case& c,
+                                                    const std::vector<FrameCase>& frames) {
   std::vector<solver::CaseIssue> issues;
   const auto& probes = c.output.probes;
   const bool plane_probe = std::any_of(probes.begin(), probes.end(), [](const auto& p) {
     return p.type == solver::ProbeType::kPlane;
   });
-  for (std::size_t i = 0; i < c.output.frames.size(); ++i) {
-    const solver::FrameCase& frame = c.output.frames[i];
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const FrameCase& frame = frames[i];
     const std::string key = "output.frames[" + std::to_string(i) + "].";
-    if (frame.what == solver::FrameWhat::kDirectivity) {
+    if (frame.what == FrameWhat::kDirectivity) {
       // Drawn from the bvi/ and directivity/ files of the step, written at output.every_deg.
       const double ratio = frame.every_deg / c.output.every_deg;
       if (!c.output.bvi) {
         issues.push_back({key + "what", "directivity frames need output.bvi: true"});
       } else if (std::abs(ratio - std::round(ratio)) > 1e-9 || ratio < 1.0 - 1e-9) {
-        issues.push_back({key + "every_deg", "directivity frames need a multiple of "
-                                             "output.every_deg (" + FormatShortestDouble(c.output.every_deg) +
-                                             "), the cadence of the BVI files they are drawn from"});
+        issues.push_back({key + "every_deg",
+                          "directivity frames need a multiple of "
+                          "output.every_deg (" +
+                              FormatShortestDouble(c.output.every_deg) +
+                              "), the cadence of the BVI files they are drawn from"});
       }
-    } else if (frame.what == solver::FrameWhat::kFlow && !plane_probe) {
+    } else if (frame.what == FrameWhat::kFlow && !plane_probe) {
       std::string names;
       for (const auto& p : probes) names += (names.empty() ? "" : ", ") + p.name;
       issues.push_back({key + "what", "flow frames need a plane probe in output.probes (probes: " +
@@ -661,7 +678,8 @@ LoadedCase LoadCaseText(std::string_view yaml_text, const std::string& source,
     return loaded;
   }
   ApplySetOverrides(set_arguments, &root, &diagnostics);
-  Context ctx{&diagnostics, base_dir.empty() ? fs::path(".") : base_dir, &loaded.resolved};
+  Context ctx{&diagnostics, base_dir.empty() ? fs::path(".") : base_dir, &loaded.resolved,
+              &loaded.frames};
   ReadCase(root, ctx);
   if (!diagnostics.has_errors()) ValidateWholeCase(root, ctx);
   loaded.errors = diagnostics.TakeErrors();
@@ -676,15 +694,16 @@ LoadedCase LoadCaseText(std::string_view yaml_text, const std::string& source,
 }
 
 LoadedCase LoadCaseFile(const fs::path& path, const std::vector<std::string>& set_arguments) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
+  auto refuse = [&path](std::string message) {
     LoadedCase loaded;
-    loaded.errors.push_back({path.string(), 0, "", "cannot open the case file"});
+    loaded.errors.push_back({path.string(), 0, "", std::move(message)});
     return loaded;
+  };
+  std::string text;
+  if (IoStatus s = ReadFileCapped(path, kMaxCaseFileBytes, "case file", &text); !s.ok()) {
+    return refuse(s.message());
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return LoadCaseText(text.str(), path.string(), path.parent_path(), set_arguments);
+  return LoadCaseText(text, path.string(), path.parent_path(), set_arguments);
 }
 
 }  // namespace rotorwake::cli

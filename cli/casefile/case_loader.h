@@ -1,5 +1,6 @@
 #pragma once
-// Case files (docs/design.md §4): YAML → --set overrides → validated solver::Case. Every error of the
+// Case files (docs/design.md §4): YAML → --set overrides → validated solver::Case. Every error of
+// the
 // file is collected, each naming file, line, dotted key and what was expected; docs/case-files.md
 // lists every key with its type, unit, default and range.
 #include <filesystem>
@@ -8,19 +9,23 @@
 #include <vector>
 
 #include "case_diagnostics.h"
+#include "frame_case.h"
 #include "rotorwake/solver/case.h"
 #include "rotorwake/solver/case_validation.h"
 
 namespace rotorwake::cli {
 
 struct LoadedCase {
-  solver::Case resolved;  // complete only when there are no errors
+  solver::Case resolved;          // complete only when there are no errors
+  std::vector<FrameCase> frames;  // output.frames: figures rendered during the run
   std::vector<CaseError> errors;
   bool ok() const { return errors.empty(); }
 };
 
 // Reads the case file at `path` (errors name it as given), applies the `key=value` overrides in
-// order, and validates. Table files are resolved relative to the case file.
+// order, and validates. Table files are resolved relative to the case file. A directory, or a file
+// over kMaxCaseFileBytes, is refused without reading it whole.
+inline constexpr std::size_t kMaxCaseFileBytes = 16u << 20;
 LoadedCase LoadCaseFile(const std::filesystem::path& path,
                         const std::vector<std::string>& set_arguments = {});
 
@@ -32,6 +37,7 @@ LoadedCase LoadCaseText(std::string_view yaml_text, const std::string& source,
 // What `output.frames` needs of the rest of the case (directivity frames: output.bvi and a
 // multiple of output.every_deg; flow frames: a plane probe). The loader reports these with the
 // whole-case checks of solver::ValidateCase; the frame recorder checks them again.
-std::vector<solver::CaseIssue> ValidateOutputFrames(const solver::Case& c);
+std::vector<solver::CaseIssue> ValidateOutputFrames(const solver::Case& c,
+                                                    const std::vector<FrameCase>& frames);
 
 }  // namespace rotorwake::cli

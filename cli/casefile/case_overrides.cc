@@ -114,7 +114,9 @@ std::optional<std::string> Apply(const std::string& path, const YAML::Node& valu
       } else {
         std::vector<std::string> names;
         for (std::size_t i = 0; i < current.size(); ++i) {
-          const YAML::Node name = std::as_const(current)[i]["name"];
+          const YAML::Node entry = std::as_const(current)[i];
+          if (!entry.IsMap()) continue;  // a plain value has no name (and no subscript)
+          const YAML::Node name = entry["name"];
           if (!name.IsDefined() || !name.IsScalar()) continue;
           names.push_back(name.Scalar());
           if (name.Scalar() == segment.name) item = i;

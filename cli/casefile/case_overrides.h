@@ -1,5 +1,6 @@
 #pragma once
-// `--set key=value` (docs/design.md §4): the value is parsed as YAML and put into the case tree at the
+// `--set key=value` (docs/design.md §4): the value is parsed as YAML and put into the case tree at
+// the
 // dotted path before validation, so an override meets the same checks and messages as the file
 // (errors under an overridden path name the --set argument). List items are addressed by name
 // (`rotors.main.blades`) or index (`output.frames[0].view`, `maneuver.1.channel`).

@@ -194,7 +194,7 @@ void Emit(const Json& json, YAML::Emitter* out) {
 }
 
 template <class Json>
-Json BuildCaseJson(const solver::Case& c) {
+Json BuildCaseJson(const solver::Case& c, const std::vector<FrameCase>& frame_list) {
   Json rotors = Json::array();
   for (const solver::RotorCase& rotor : c.rotors) rotors.push_back(RotorJson<Json>(rotor));
   Json controls = Json::object();
@@ -207,7 +207,7 @@ Json BuildCaseJson(const solver::Case& c) {
   for (const solver::ManeuverEntry& entry : c.maneuver)
     maneuver.push_back(ManeuverJson<Json>(entry));
   Json frames = Json::array();
-  for (const solver::FrameCase& f : c.output.frames) {
+  for (const FrameCase& f : frame_list) {
     frames.push_back(
         {{"what", Name<Json>(f.what)}, {"view", Name<Json>(f.view)}, {"every_deg", f.every_deg}});
   }
@@ -246,8 +246,7 @@ Json BuildCaseJson(const solver::Case& c) {
         {"spanwise_panels", n.spanwise_panels},
         {"spacing", Name<Json>(n.spacing)},
         {"near_wake_deg", n.near_wake_deg},
-        {"far_wake",
-         {{"model", Name<Json>(n.far_wake.model)}, {"trailers", n.far_wake.trailers}}},
+        {"far_wake", {{"model", Name<Json>(n.far_wake.model)}, {"trailers", n.far_wake.trailers}}},
         {"coupling_corrector", n.coupling_corrector},
         {"core",
          {{"model", Name<Json>(n.core.model)},
@@ -274,13 +273,13 @@ Json BuildCaseJson(const solver::Case& c) {
 
 }  // namespace
 
-nlohmann::json CaseToJson(const solver::Case& resolved) {
-  return BuildCaseJson<nlohmann::json>(resolved);
+nlohmann::json CaseToJson(const solver::Case& resolved, const std::vector<FrameCase>& frames) {
+  return BuildCaseJson<nlohmann::json>(resolved, frames);
 }
 
-std::string CaseToYaml(const solver::Case& resolved) {
+std::string CaseToYaml(const solver::Case& resolved, const std::vector<FrameCase>& frames) {
   YAML::Emitter out;
-  Emit(BuildCaseJson<nlohmann::ordered_json>(resolved), &out);
+  Emit(BuildCaseJson<nlohmann::ordered_json>(resolved, frames), &out);
   return std::string(out.c_str()) + "\n";
 }
 

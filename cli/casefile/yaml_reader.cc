@@ -1,7 +1,10 @@
 #include "yaml_reader.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <string>
+#include <unordered_set>
 #include <utility>
 
 #include "number_format.h"
@@ -230,32 +233,30 @@ bool MapReader::Read(std::string_view key, Eigen::Vector3d* out) {
 
 void MapReader::Finish() {
   if (!is_map_ || !node_.IsDefined() || !node_.IsMap()) return;
-  std::vector<std::string> seen;
+  // Sets, so that a mapping with very many keys is checked in linear time.
+  std::unordered_set<std::string> seen;
+  const std::unordered_set<std::string> known(known_.begin(), known_.end());
+  // Unique known keys in the order they were asked for, for a stable suggestion.
+  std::vector<std::string> candidates;
+  for (const std::string& k : known_) {
+    if (std::find(candidates.begin(), candidates.end(), k) == candidates.end()) {
+      candidates.push_back(k);
+    }
+  }
   for (auto it = node_.begin(); it != node_.end(); ++it) {
-    const YAML::Node& key_node = it->first;
+    // Copies: the iterator's key/value pair is a temporary, references to it would dangle.
+    const YAML::Node key_node = it->first;
     if (!key_node.IsScalar()) {
       diagnostics_->Error(key_node, path_,
                           "keys must be plain names, got " + DescribeNode(key_node));
       continue;
     }
-    const std::string& key = key_node.Scalar();
-    bool duplicate = false;
-    for (const std::string& s : seen) duplicate = duplicate || s == key;
-    if (duplicate) {
+    const std::string key = key_node.Scalar();
+    if (!seen.insert(key).second) {
       diagnostics_->Error(key_node, KeyPath(key), "duplicate key " + Quote(key));
       continue;
     }
-    seen.push_back(key);
-    bool known = false;
-    for (const std::string& k : known_) known = known || k == key;
-    if (known) continue;
-    // Unique known keys in the order they were asked for, for a stable suggestion.
-    std::vector<std::string> candidates;
-    for (const std::string& k : known_) {
-      bool listed = false;
-      for (const std::string& c : candidates) listed = listed || c == k;
-      if (!listed) candidates.push_back(k);
-    }
+    if (known.contains(key)) continue;
     std::string message = "unknown key " + Quote(key);
     if (const auto nearest = NearestName(key, candidates)) {
       message += " (did you mean " + Quote(*nearest) + "?)";

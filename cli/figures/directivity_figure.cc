@@ -74,8 +74,8 @@ IoStatus LoadStep(const fs::path& dir, std::int64_t step, const fs::path& bvi_pa
   const RunDirectory run(dir);
   Table bvi, lines, focus;
   if (IoStatus s = ReadTable(bvi_path, {"x_m", "y_m", "supersonic"}, &bvi); !s.ok()) return s;
-  if (IoStatus s = ReadTable(run.directivity_csv(step), {"line", "x_m", "y_m", "z_m", "source"},
-                             &lines);
+  if (IoStatus s =
+          ReadTable(run.directivity_csv(step), {"line", "x_m", "y_m", "z_m", "source"}, &lines);
       !s.ok()) {
     return s;
   }
@@ -94,8 +94,8 @@ IoStatus LoadStep(const fs::path& dir, std::int64_t step, const fs::path& bvi_pa
     figure.time_s = time_s;
     for (std::size_t i = 0; i < bvi.rotor.size(); ++i) {
       if (bvi.rotor[i] != name) continue;
-      map.bvis.push_back({{bvi.columns["x_m"][i], bvi.columns["y_m"][i]},
-                          bvi.columns["supersonic"][i] > 0.5});
+      map.bvis.push_back(
+          {{bvi.columns["x_m"][i], bvi.columns["y_m"][i]}, bvi.columns["supersonic"][i] > 0.5});
     }
     std::optional<double> plane_z_m;
     std::map<long long, std::size_t> line_index;  // line id → map.lines entry
@@ -137,7 +137,8 @@ IoStatus LoadStep(const fs::path& dir, std::int64_t step, const fs::path& bvi_pa
     }
     figure.stem = stem;
     char plane[64] = "";
-    if (plane_z_m) std::snprintf(plane, sizeof(plane), ", plane z = %.1f R", *plane_z_m / rotor.radius_m);
+    if (plane_z_m)
+      std::snprintf(plane, sizeof(plane), ", plane z = %.1f R", *plane_z_m / rotor.radius_m);
     map.title = case_name + " — " + name + ": BVI and acoustic lines" + plane;
     figures->push_back(std::move(figure));
   }

@@ -11,12 +11,12 @@
 
 #include "csv_reader.h"
 #include "manifest.h"
-#include "run_directory.h"
-#include "run_schema.h"
 #include "rotorwake/solver/frames.h"
 #include "rotorwake/solver/probes.h"
 #include "rotorwake/solver/schedule.h"
 #include "rotorwake/solver/simulation.h"
+#include "run_directory.h"
+#include "run_schema.h"
 
 namespace rotorwake::cli {
 namespace fs = std::filesystem;
@@ -39,8 +39,10 @@ IoStatus ReadProbeSamples(const fs::path& path, std::string_view key,
   std::vector<double> k, i, j, x, y, z, u, v, w;
   for (const auto& [name, column] :
        {std::pair{key, &k}, std::pair{schema::kProbeI, &i}, std::pair{schema::kProbeJ, &j},
-        std::pair{schema::kProbePosition[0].name, &x}, std::pair{schema::kProbePosition[1].name, &y},
-        std::pair{schema::kProbePosition[2].name, &z}, std::pair{schema::kProbeVelocity[0].name, &u},
+        std::pair{schema::kProbePosition[0].name, &x},
+        std::pair{schema::kProbePosition[1].name, &y},
+        std::pair{schema::kProbePosition[2].name, &z},
+        std::pair{schema::kProbeVelocity[0].name, &u},
         std::pair{schema::kProbeVelocity[1].name, &v},
         std::pair{schema::kProbeVelocity[2].name, &w}}) {
     if (IoStatus s = table.Column(name, column); !s.ok()) return s;
@@ -54,14 +56,16 @@ IoStatus ReadProbeSamples(const fs::path& path, std::string_view key,
       sample.nv = std::max(sample.nv, static_cast<int>(j[r]) + 1);
     }
     if (sample.nv < 2 || sample.nu < 2) {
-      return IoStatus::Error(StrCat(Quoted(path), ": not a plane probe (its rows have j = 0 only)"));
+      return IoStatus::Error(
+          StrCat(Quoted(path), ": not a plane probe (its rows have j = 0 only)"));
     }
     const std::size_t n = static_cast<std::size_t>(sample.nu) * sample.nv;
     const Eigen::Vector3d nan = Eigen::Vector3d::Constant(std::nan(""));
     sample.points_m.assign(n, nan);
     sample.velocity_m_s.assign(n, nan);
     for (const std::size_t r : indices) {
-      const std::size_t flat = static_cast<std::size_t>(i[r]) + sample.nu * static_cast<std::size_t>(j[r]);
+      const std::size_t flat =
+          static_cast<std::size_t>(i[r]) + sample.nu * static_cast<std::size_t>(j[r]);
       sample.points_m[flat] = {x[r], y[r], z[r]};
       sample.velocity_m_s[flat] = {u[r], v[r], w[r]};
     }
@@ -110,7 +114,8 @@ IoStatus CaseFromManifest(const fs::path& dir, solver::Case* c) {
       rotor.omega_rad_s = Number(r, "omega_rad_s", 1.0);
       rotor.hub_m = Vector(r, "hub_m");
       rotor.shaft_tilt_deg = Number(r, "shaft_tilt_deg", 0.0);
-      rotor.rotation = r.value("rotation", "ccw") == "cw" ? solver::Rotation::kCw : solver::Rotation::kCcw;
+      rotor.rotation =
+          r.value("rotation", "ccw") == "cw" ? solver::Rotation::kCw : solver::Rotation::kCcw;
       c->rotors.push_back(rotor);
     }
   }
@@ -172,7 +177,8 @@ FlowSurroundings SurroundingsFromSimulation(const solver::Simulation& sim) {
   const solver::Case& c = sim.case_definition();
   FlowSurroundings s;
   for (std::size_t r = 0; r < c.rotors.size(); ++r) {
-    s.rotors.push_back({c.rotors[r].name, sim.WakeFromHub(static_cast<int>(r)), c.rotors[r].radius_m});
+    s.rotors.push_back(
+        {c.rotors[r].name, sim.WakeFromHub(static_cast<int>(r)), c.rotors[r].radius_m});
   }
   if (const auto height = sim.hub_height_m(); height && !s.rotors.empty()) {
     s.ground_z_wake_m = s.rotors.front().wake_from_hub.translation().z() + *height;
@@ -208,8 +214,9 @@ void AddSurroundings(const FlowSurroundings& s, solver::ProbeFrame frame,
                             probe_from_hub.linear() * Eigen::Vector3d::UnitZ(), r.radius_m});
   }
   if (s.ground_z_wake_m) {
-    plane->ground = render::FlowGround{probe_from_wake * Eigen::Vector3d(0.0, 0.0, *s.ground_z_wake_m),
-                                       probe_from_wake.linear() * -Eigen::Vector3d::UnitZ()};
+    plane->ground =
+        render::FlowGround{probe_from_wake * Eigen::Vector3d(0.0, 0.0, *s.ground_z_wake_m),
+                           probe_from_wake.linear() * -Eigen::Vector3d::UnitZ()};
   }
 }
 
@@ -230,8 +237,8 @@ IoStatus LoadFlowFigures(const fs::path& dir, const FlowFigureRequest& request,
   const auto probe = std::find_if(c.output.probes.begin(), c.output.probes.end(),
                                   [&](const solver::ProbeCase& p) { return p.name == name; });
   if (probe == c.output.probes.end() || probe->type != solver::ProbeType::kPlane) {
-    return IoStatus::Error(StrCat("--probe ", name, ": no plane probe of that name (plane probes: ",
-                                  Join(planes), ")"));
+    return IoStatus::Error(StrCat(
+        "--probe ", name, ": no plane probe of that name (plane probes: ", Join(planes), ")"));
   }
   const fs::path mean_csv = RunDirectory(dir).probe_mean_csv(name);
   const fs::path csv = RunDirectory(dir).probe_csv(name);
@@ -270,7 +277,8 @@ IoStatus LoadFlowFigures(const fs::path& dir, const FlowFigureRequest& request,
   const std::size_t first = figures->size();
   for (const auto& [key, sample] : chosen) {
     FlowFigure figure;
-    figure.plane = FlowPlaneFromSamples(sample->nu, sample->nv, sample->points_m, sample->velocity_m_s);
+    figure.plane =
+        FlowPlaneFromSamples(sample->nu, sample->nv, sample->points_m, sample->velocity_m_s);
     AddSurroundings(surroundings, probe->frame, probe->rotor, &figure.plane);
     const auto [l, h] = render::SpeedRange(figure.plane);
     lo = std::min(lo, l);
@@ -288,8 +296,9 @@ IoStatus LoadFlowFigures(const fs::path& dir, const FlowFigureRequest& request,
       figure.time_s = key;
     }
     figure.stem = stem;
-    figure.plane.title = case_name + " — flow in plane probe " + name +
-                         (probe->frame == solver::ProbeFrame::kHub ? " (hub frame)" : " (inertial frame)");
+    figure.plane.title =
+        case_name + " — flow in plane probe " + name +
+        (probe->frame == solver::ProbeFrame::kHub ? " (hub frame)" : " (inertial frame)");
     figures->push_back(std::move(figure));
   }
   for (std::size_t k = first; k < figures->size(); ++k) {

@@ -51,9 +51,9 @@ struct FlowFigure {
 };
 
 struct FlowFigureRequest {
-  std::string probe;                  // empty: the run's first plane probe
-  std::optional<std::int64_t> step;   // a snapshot step (wake-file numbering)
-  bool all = false;                   // every snapshot step
+  std::string probe;                 // empty: the run's first plane probe
+  std::optional<std::int64_t> step;  // a snapshot step (wake-file numbering)
+  bool all = false;                  // every snapshot step
   // The march's step 0 in the wake files' numbering (the first wake/*.vtp step: the
   // simulation's step counts the trim too); probe rows carry the time since the march started.
   std::int64_t first_step = 0;

@@ -1,7 +1,5 @@
 #include "frame_recorder.h"
 
-#include "directivity_figure.h"
-
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -12,11 +10,9 @@
 
 #include "case_enums.h"
 #include "case_loader.h"
+#include "directivity_figure.h"
 #include "flow_figure.h"
 #include "png_metadata.h"
-#include "run_directory.h"
-#include "run_schema.h"
-#include "snapshot_ground.h"
 #include "rotorwake/render/canvas.h"
 #include "rotorwake/render/chart.h"
 #include "rotorwake/render/disk_map.h"
@@ -26,6 +22,9 @@
 #include "rotorwake/solver/frames.h"
 #include "rotorwake/solver/probes.h"
 #include "rotorwake/solver/simulation.h"
+#include "run_directory.h"
+#include "run_schema.h"
+#include "snapshot_ground.h"
 
 namespace rotorwake::cli {
 namespace fs = std::filesystem;
@@ -36,15 +35,15 @@ constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 // The z-up output frame of the wake files (docs/output-files.md).
 Eigen::Vector3d Output(const Eigen::Vector3d& wake) { return solver::OutputFromWake() * wake; }
 
-render::ViewPreset Preset(solver::FrameView view) {
+render::ViewPreset Preset(FrameView view) {
   switch (view) {
-    case solver::FrameView::kTop:
+    case FrameView::kTop:
       return render::ViewPreset::kTop;
-    case solver::FrameView::kSide:
+    case FrameView::kSide:
       return render::ViewPreset::kSide;
-    case solver::FrameView::kRear:
+    case FrameView::kRear:
       return render::ViewPreset::kRear;
-    case solver::FrameView::kIso:
+    case FrameView::kIso:
       break;
   }
   return render::ViewPreset::kIso;
@@ -69,7 +68,7 @@ struct LiftBuffer {
 
 struct FrameRecorder::State {
   struct Group {
-    solver::FrameCase def;
+    FrameCase def;
     long every_steps = 1;
     int rotor = 0;     // lift: which rotor
     std::string stem;  // "<what>_<view>" (lift of several rotors: "lift_<rotor>_<view>")
@@ -109,24 +108,25 @@ std::size_t FrameRecorder::frames_written() const {
   return n;
 }
 
-IoStatus FrameRecorder::Check(const solver::Case& c) {
-  const std::vector<solver::CaseIssue> issues = ValidateOutputFrames(c);
+IoStatus FrameRecorder::Check(const solver::Case& c, const std::vector<FrameCase>& frames) {
+  const std::vector<solver::CaseIssue> issues = ValidateOutputFrames(c, frames);
   return issues.empty() ? IoStatus::Ok() : IoStatus::Error(solver::FormatCaseIssues(issues));
 }
 
-IoStatus FrameRecorder::Open(const fs::path& run_root, const solver::Simulation& sim) {
+IoStatus FrameRecorder::Open(const fs::path& run_root, const solver::Simulation& sim,
+                             const std::vector<FrameCase>& frames) {
   const solver::Case& c = sim.case_definition();
-  if (c.output.frames.empty()) return IoStatus::Ok();
-  if (IoStatus s = Check(c); !s.ok()) return s;
+  if (frames.empty()) return IoStatus::Ok();
+  if (IoStatus s = Check(c, frames); !s.ok()) return s;
   state_ = std::make_unique<State>();
   State& st = *state_;
   st.figures = RunDirectory(run_root).figures_dir();
   st.case_name = c.name;
   st.dpsi_deg = c.numerics.dpsi_deg;
-  for (const solver::FrameCase& f : c.output.frames) {
+  for (const FrameCase& f : frames) {
     const std::string view(EnumName(f.view));
     const long every = std::max(1L, std::lround(f.every_deg / c.numerics.dpsi_deg));
-    const int rotors = f.what == solver::FrameWhat::kLift ? static_cast<int>(c.rotors.size()) : 1;
+    const int rotors = f.what == FrameWhat::kLift ? static_cast<int>(c.rotors.size()) : 1;
     for (int r = 0; r < rotors; ++r) {
       State::Group g{f, every, r, {}, {}, std::nullopt};
       g.stem = std::string(EnumName(f.what)) + "_" +
@@ -161,7 +161,8 @@ IoStatus FrameRecorder::Open(const fs::path& run_root, const solver::Simulation&
   for (const solver::RotorOutput& o : sim.rotors()) {
     LiftBuffer b;
     if (!o.blades.empty()) {
-      for (const solver::SectionOutput& s : o.blades.front().sections) b.r_R.push_back(s.r_over_radius);
+      for (const solver::SectionOutput& s : o.blades.front().sections)
+        b.r_R.push_back(s.r_over_radius);
     }
     b.bins = std::max(1, sim.steps_per_revolution());
     b.values.assign(static_cast<std::size_t>(b.bins) * b.r_R.size(), std::nan(""));
@@ -170,7 +171,7 @@ IoStatus FrameRecorder::Open(const fs::path& run_root, const solver::Simulation&
   st.ct.assign(c.rotors.size(), {});
   st.march_s = c.run.revolutions * sim.steps_per_revolution() * sim.time_step_s();
   if (std::any_of(st.groups.begin(), st.groups.end(),
-                  [](const State::Group& g) { return g.def.what == solver::FrameWhat::kFlow; })) {
+                  [](const State::Group& g) { return g.def.what == FrameWhat::kFlow; })) {
     std::string error;
     auto probes = solver::ProbeSet::Create(c, sim.steps_per_revolution(), &error);
     if (!probes) return IoStatus::Error("output.probes: " + error);
@@ -195,7 +196,8 @@ IoStatus FrameRecorder::Record(const solver::Simulation& sim, long march_step, d
   for (std::size_t r = 0; r < sim.rotors().size() && r < st.lift.size(); ++r) {
     LiftBuffer& b = st.lift[r];
     for (const solver::BladeOutput& blade : sim.rotors()[r].blades) {
-      const double psi_deg = std::fmod(std::fmod(blade.azimuth_rad * kRadToDeg, 360.0) + 360.0, 360.0);
+      const double psi_deg =
+          std::fmod(std::fmod(blade.azimuth_rad * kRadToDeg, 360.0) + 360.0, 360.0);
       const long bin = std::lround(psi_deg / st.dpsi_deg) % b.bins;
       for (std::size_t j = 0; j < blade.sections.size() && j < b.r_R.size(); ++j) {
         b.values[bin * b.r_R.size() + j] = blade.sections[j].cl_mach2;
@@ -210,7 +212,7 @@ IoStatus FrameRecorder::Record(const solver::Simulation& sim, long march_step, d
     if (march_step % g.every_steps != 0) continue;
     st.canvas->Clear();
     switch (g.def.what) {
-      case solver::FrameWhat::kWake: {
+      case FrameWhat::kWake: {
         render::WakeScene scene;
         for (std::size_t r = 0; r < c.rotors.size(); ++r) {
           // The tip vortices, blade k's first far-wake filament (as render --what wake draws).
@@ -240,9 +242,11 @@ IoStatus FrameRecorder::Record(const solver::Simulation& sim, long march_step, d
                                      Output(t * Eigen::Vector3d(r0, c0, 0.0))}});
           }
           scene.rotors.push_back({Output(wake_from_hub.translation()),
-                                  Output(wake_from_hub.linear() * Eigen::Vector3d::UnitZ()), radius});
+                                  Output(wake_from_hub.linear() * Eigen::Vector3d::UnitZ()),
+                                  radius});
         }
-        scene.title = st.case_name + " — tip vortices, " + std::string(EnumName(g.def.view)) + " view";
+        scene.title =
+            st.case_name + " — tip vortices, " + std::string(EnumName(g.def.view)) + " view";
         scene.scalar_min = 0.0;
         scene.scalar_max = st.age_max_deg;
         scene.time_s = time_s;
@@ -256,12 +260,12 @@ IoStatus FrameRecorder::Record(const solver::Simulation& sim, long march_step, d
                                                     st.camera_ground, {&scene, 1},
                                                     st.canvas->width_px(), st.canvas->height_px());
         }
-        const render::Camera camera = render::WakeSceneCamera(Preset(g.def.view), st.centre_m,
-                                                              *g.extent_m, st.camera_ground);
+        const render::Camera camera =
+            render::WakeSceneCamera(Preset(g.def.view), st.centre_m, *g.extent_m, st.camera_ground);
         render::DrawWakeScene(scene, camera, render::WakeStyle{}, st.canvas.get());
         break;
       }
-      case solver::FrameWhat::kLift: {
+      case FrameWhat::kLift: {
         const LiftBuffer& b = st.lift[g.rotor];
         render::DiskMap map;
         for (int k = 0; k < b.bins; ++k) map.psi_deg.push_back(k * st.dpsi_deg);
@@ -275,7 +279,7 @@ IoStatus FrameRecorder::Record(const solver::Simulation& sim, long march_step, d
         render::DrawDiskMap(map, st.canvas.get());
         break;
       }
-      case solver::FrameWhat::kHistory: {
+      case FrameWhat::kHistory: {
         render::Chart chart;
         chart.title = st.case_name + " — Thrust coefficient";
         chart.x_label = "time [s]";
@@ -285,12 +289,15 @@ IoStatus FrameRecorder::Record(const solver::Simulation& sim, long march_step, d
         for (std::size_t r = 0; r < c.rotors.size(); ++r) {
           chart.series.push_back(
               {run_schema::RotorColumn(c.rotors[r].name, run_schema::kThrustCoefficient),
-               st.time_s, st.ct[r], {}, 2.5});
+               st.time_s,
+               st.ct[r],
+               {},
+               2.5});
         }
         render::DrawChart(chart, render::ChartStyle{}, st.canvas.get());
         break;
       }
-      case solver::FrameWhat::kFlow: {
+      case FrameWhat::kFlow: {
         st.probes->Sample(sim, true, false);
         const std::size_t p = static_cast<std::size_t>(st.plane);
         const int nu = st.probes->grid_width(p);
@@ -309,14 +316,14 @@ IoStatus FrameRecorder::Record(const solver::Simulation& sim, long march_step, d
         render::DrawFlowPlane(plane, render::FlowStyle{}, st.canvas.get());
         break;
       }
-      case solver::FrameWhat::kDirectivity: {
+      case FrameWhat::kDirectivity: {
         // The BVI recorder has just written this step's files (run_command.cc calls the
         // writers first); the first rotor's map.
         std::vector<DirectivityFigure> figures;
         DirectivityRequest request;
         request.step = sim.step();
-        if (IoStatus s = LoadDirectivityFigures(st.figures.parent_path(), request, st.case_name,
-                                                &figures);
+        if (IoStatus s =
+                LoadDirectivityFigures(st.figures.parent_path(), request, st.case_name, &figures);
             !s.ok()) {
           return IoStatus::Error("output.frames (directivity): " + s.message());
         }

@@ -12,10 +12,10 @@
 #include "manifest.h"
 #include "number_format.h"
 #include "png_metadata.h"
-#include "run_directory.h"
-#include "run_schema.h"
 #include "rotorwake/analysis/harmonic.h"
 #include "rotorwake/render/chart.h"
+#include "run_directory.h"
+#include "run_schema.h"
 
 namespace rotorwake::cli {
 namespace fs = std::filesystem;
@@ -190,7 +190,8 @@ IoStatus LoadProfileFigure(const fs::path& dir, const ProfileRequest& request,
   std::vector<double> time_s, point, x, y, z, w;
   for (const auto& [column, values] :
        {std::pair{schema::kTime, &time_s}, std::pair{schema::kProbePoint, &point},
-        std::pair{schema::kProbePosition[0].name, &x}, std::pair{schema::kProbePosition[1].name, &y},
+        std::pair{schema::kProbePosition[0].name, &x},
+        std::pair{schema::kProbePosition[1].name, &y},
         std::pair{schema::kProbePosition[2].name, &z},
         std::pair{schema::kProbeVelocity[2].name, &w}}) {
     if (IoStatus s = table.Column(column, values); !s.ok()) return s;

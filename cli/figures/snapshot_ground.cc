@@ -7,11 +7,11 @@
 
 #include "csv_reader.h"
 #include "manifest.h"
-#include "run_reader.h"
-#include "run_schema.h"
 #include "rotorwake/solver/frames.h"
 #include "rotorwake/solver/probes.h"
 #include "rotorwake/solver/simulation.h"
+#include "run_reader.h"
+#include "run_schema.h"
 
 namespace rotorwake::cli {
 namespace fs = std::filesystem;
@@ -44,8 +44,8 @@ IoStatus RunGround::Read(const fs::path& dir, RunGround* ground) {
   if (!c.contains("ground") || !c["ground"].is_object()) return IoStatus::Ok();
   const nlohmann::json& g = c["ground"];
   if (!g.contains("height_m") || !g["height_m"].is_number()) {
-    return IoStatus::Error(
-        StrCat(Quoted(RunDirectory(dir).manifest_json()), ": case.ground.height_m is not a number"));
+    return IoStatus::Error(StrCat(Quoted(RunDirectory(dir).manifest_json()),
+                                  ": case.ground.height_m is not a number"));
   }
   ground->present_ = true;
   ground->height_m_ = g["height_m"].get<double>();

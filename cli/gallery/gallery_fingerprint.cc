@@ -60,8 +60,7 @@ void CollectFiles(const YAML::Node& node, std::vector<std::string>* files) {
 
 }  // namespace
 
-std::string GalleryFingerprint(const GalleryCase& c, bool quick_mode, int width_px,
-                               int height_px) {
+std::string GalleryFingerprint(const GalleryCase& c, bool quick_mode, int width_px, int height_px) {
   Fnv1a h;
   h.Add(kVersion);
   h.Add(kGitSha);

@@ -15,8 +15,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::array<std::string_view, 6> kWhat = {"wake",  "lift",        "history",
-                                                   "flow",  "directivity", "profile"};
+constexpr std::array<std::string_view, 6> kWhat = {"wake", "lift",        "history",
+                                                   "flow", "directivity", "profile"};
 constexpr std::array<std::string_view, 4> kViews = {"top", "side", "rear", "iso"};
 constexpr std::array<std::string_view, 4> kColorBy = {"age", "gamma", "core", "strain"};
 
@@ -34,8 +34,8 @@ void ReadStrings(MapReader& map, std::string_view key, std::vector<std::string>*
     return;
   }
   for (std::size_t i = 0; i < node.size(); ++i) {
-    const std::optional<std::string> s = ReadString(
-        node[i], map.KeyPath(key) + "[" + std::to_string(i) + "]", map.diagnostics());
+    const std::optional<std::string> s =
+        ReadString(node[i], map.KeyPath(key) + "[" + std::to_string(i) + "]", map.diagnostics());
     if (s) out->push_back(*s);
   }
 }
@@ -61,8 +61,8 @@ void ReadId(MapReader& map, std::set<std::string>* ids, std::string* id) {
   }
 }
 
-GalleryFigure ReadFigure(const YAML::Node& node, const std::string& path, std::set<std::string>* ids,
-                         CaseDiagnostics* diagnostics) {
+GalleryFigure ReadFigure(const YAML::Node& node, const std::string& path,
+                         std::set<std::string>* ids, CaseDiagnostics* diagnostics) {
   GalleryFigure f;
   MapReader map(node, path, diagnostics);
   if (!map.is_map()) return f;
@@ -90,8 +90,9 @@ GalleryAnimation ReadAnimation(const YAML::Node& node, const std::string& path,
   if (!map.is_map()) return a;
   ReadId(map, ids, &a.id);
   if (map.Require("file")) map.Read("file", &a.file);
-  if (!a.file.empty() && (fs::path(a.file).is_absolute() || a.file.find("..") != std::string::npos ||
-                          fs::path(a.file).extension() != ".mp4")) {
+  if (!a.file.empty() &&
+      (fs::path(a.file).is_absolute() || a.file.find("..") != std::string::npos ||
+       fs::path(a.file).extension() != ".mp4")) {
     map.Error("file", "must be an .mp4 path inside the run directory, got '" + a.file + "'");
   }
   if (map.Require("caption")) map.Read("caption", &a.caption);
@@ -135,16 +136,18 @@ GalleryCase ReadCase(const YAML::Node& node, const std::string& path, const fs::
   ReadStrings(map, "quick", &c.quick);
   ReadStrings(map, "full", &c.full);
   std::set<std::string> ids;
-  ReadList(map, "figures",
-           [&](const YAML::Node& n, const std::string& p) {
-             return ReadFigure(n, p, &ids, diagnostics);
-           },
-           &c.figures);
-  ReadList(map, "animations",
-           [&](const YAML::Node& n, const std::string& p) {
-             return ReadAnimation(n, p, &ids, diagnostics);
-           },
-           &c.animations);
+  ReadList(
+      map, "figures",
+      [&](const YAML::Node& n, const std::string& p) {
+        return ReadFigure(n, p, &ids, diagnostics);
+      },
+      &c.figures);
+  ReadList(
+      map, "animations",
+      [&](const YAML::Node& n, const std::string& p) {
+        return ReadAnimation(n, p, &ids, diagnostics);
+      },
+      &c.animations);
   if (c.figures.empty() && c.animations.empty()) {
     map.Error("figures", "a gallery case needs at least one figure or animation");
   }
@@ -183,11 +186,12 @@ bool LoadGalleryManifest(const fs::path& path, GalleryManifest* manifest,
       }
       const fs::path base = path.parent_path();
       if (top.Require("cases")) {
-        ReadList(top, "cases",
-                 [&](const YAML::Node& n, const std::string& p) {
-                   return ReadCase(n, p, base, &diagnostics);
-                 },
-                 &manifest->cases);
+        ReadList(
+            top, "cases",
+            [&](const YAML::Node& n, const std::string& p) {
+              return ReadCase(n, p, base, &diagnostics);
+            },
+            &manifest->cases);
       }
       std::set<std::string> names;
       for (const GalleryCase& c : manifest->cases) {

@@ -14,14 +14,14 @@ namespace rotorwake::cli {
 
 // One still figure: a `rotorwake render` call on the case's run directory.
 struct GalleryFigure {
-  std::string id;       // file stem in the gallery: <case>/<id>.png
-  std::string what;     // wake | lift | history | flow | directivity | profile
-  std::string view;     // wake: top | side | rear | iso
-  std::string select;   // which output of a multi-figure render to keep (e.g. history_thrust)
+  std::string id;      // file stem in the gallery: <case>/<id>.png
+  std::string what;    // wake | lift | history | flow | directivity | profile
+  std::string view;    // wake: top | side | rear | iso
+  std::string select;  // which output of a multi-figure render to keep (e.g. history_thrust)
   // wake, directivity: the snapshot nearest this revolution of the march; lift: the revolution of
   // loads ending there (default: the last)
   std::optional<double> rev;
-  std::string color_by;       // wake: age | gamma | core | strain (empty: render's default)
+  std::string color_by;  // wake: age | gamma | core | strain (empty: render's default)
   std::string caption;
   std::string seed_figure;  // e.g. "3.7"; empty when it reproduces none
 };
@@ -35,7 +35,7 @@ struct GalleryAnimation {
 };
 
 struct GalleryCase {
-  std::string name;  // [a-z0-9-]+, the --only name and the output folder
+  std::string name;                 // [a-z0-9-]+, the --only name and the output folder
   std::filesystem::path case_file;  // resolved against the manifest's folder
   std::string title;
   std::string seed_section;  // e.g. "§3.1.1, figs 3.4–3.9"

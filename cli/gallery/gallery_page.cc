@@ -40,11 +40,12 @@ void WriteFigure(std::ostream& out, const std::string& file, const std::string& 
   if (video) {
     out << "<video controls preload=\"metadata\" src=\"" << EscapeHtml(file) << "\"></video>";
   } else {
-    out << "<a href=\"" << EscapeHtml(file) << "\"><img src=\"" << EscapeHtml(file)
-        << "\" alt=\"" << EscapeHtml(caption) << "\"></a>";
+    out << "<a href=\"" << EscapeHtml(file) << "\"><img src=\"" << EscapeHtml(file) << "\" alt=\""
+        << EscapeHtml(caption) << "\"></a>";
   }
   out << "<figcaption>";
-  if (!seed_figure.empty()) out << "<span class=\"seed\">Seed fig. " << EscapeHtml(seed_figure) << ".</span> ";
+  if (!seed_figure.empty())
+    out << "<span class=\"seed\">Seed fig. " << EscapeHtml(seed_figure) << ".</span> ";
   out << EscapeHtml(caption) << "</figcaption></figure>\n";
 }
 
@@ -83,8 +84,9 @@ void WriteCase(std::ostream& out, const GalleryCase& c, const GalleryCaseRecord*
   out << "</div>\n<details><summary>Provenance</summary><ul>";
   out << "<li>rotorwake " << EscapeHtml(record->version) << " (" << EscapeHtml(record->git_sha)
       << "), " << (record->quick ? "quick" : "full") << " mode</li>";
-  out << "<li>built " << EscapeHtml(record->built_at) << " in " << fmt::format("{:.1f}", record->wall_s)
-      << " s (the run " << fmt::format("{:.1f}", record->run_elapsed_s) << " s on " << record->threads
+  out << "<li>built " << EscapeHtml(record->built_at) << " in "
+      << fmt::format("{:.1f}", record->wall_s) << " s (the run "
+      << fmt::format("{:.1f}", record->run_elapsed_s) << " s on " << record->threads
       << (record->threads == 1 ? " thread" : " threads")
       << (record->rank > 0 ? ", MPI rank " + std::to_string(record->rank) : std::string())
       << ")</li>";
@@ -105,11 +107,20 @@ std::string EscapeHtml(std::string_view text) {
   out.reserve(text.size());
   for (const char ch : text) {
     switch (ch) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += ch;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += ch;
     }
   }
   return out;
@@ -129,8 +140,10 @@ IoStatus WriteGalleryPage(const GalleryManifest& manifest,
   for (const GalleryCase& c : manifest.cases) {
     const auto it = records.find(c.name);
     out << "<li><a href=\"#" << c.name << "\">" << EscapeHtml(c.title) << "</a>";
-    if (it == records.end()) out << " <span class=\"missing\">(not built)</span>";
-    else if (it->second.status != "complete") out << " <span class=\"failed\">(failed)</span>";
+    if (it == records.end())
+      out << " <span class=\"missing\">(not built)</span>";
+    else if (it->second.status != "complete")
+      out << " <span class=\"failed\">(failed)</span>";
     out << "</li>\n";
   }
   out << "</ul></nav>\n";

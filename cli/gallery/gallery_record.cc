@@ -58,7 +58,7 @@ IoStatus WriteGalleryRecord(const std::filesystem::path& path, const GalleryCase
                   {"threads", r.threads},
                   {"log_file", r.log_file},
                   {"rank", r.rank}};
-  return WriteFileAtomically(path, j.dump(2) + "\n");
+  return WriteFileAtomically(path, j.dump(2, ' ', false, json::error_handler_t::replace) + "\n");
 }
 
 bool ReadGalleryRecord(const std::filesystem::path& path, GalleryCaseRecord* record) {

@@ -21,11 +21,11 @@ struct GalleryOutput {
 
 struct GalleryCaseRecord {
   std::string name;
-  std::string status;  // complete | failed
+  std::string status;   // complete | failed
   std::string message;  // why it failed
   std::string fingerprint;
   bool quick = false;
-  double wall_s = 0.0;  // run and renders, when it was built
+  double wall_s = 0.0;   // run and renders, when it was built
   std::string built_at;  // ISO 8601 UTC
   std::vector<GalleryOutput> figures;
   std::vector<GalleryOutput> animations;

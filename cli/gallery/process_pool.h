@@ -24,7 +24,7 @@ struct ProcessJob {
 };
 
 struct ProcessJobResult {
-  int exit_code = 0;            // the first non-zero exit code, 0 when every command succeeded
+  int exit_code = 0;               // the first non-zero exit code, 0 when every command succeeded
   std::size_t failed_command = 0;  // index of the command that failed (when exit_code != 0)
   double wall_s = 0.0;
   std::string error;  // the job could not start (spawn or log file failure)

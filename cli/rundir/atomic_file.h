@@ -1,7 +1,8 @@
 #pragma once
 // Atomic file output: bytes go to a temporary file beside the target and are renamed onto the
 // target only on Commit(), so a killed or failed run never leaves a truncated file under the final
-// name (docs/design.md §6). rename(2) within one directory is atomic on POSIX file systems: a reader sees
+// name (docs/design.md §6). rename(2) within one directory is atomic on POSIX file systems: a
+// reader sees
 // either the old file or the complete new one. This protects against a killed process, not against
 // power loss (no fsync: the cost per wake snapshot would buy nothing the run needs).
 #include <filesystem>

@@ -45,8 +45,8 @@ void BviRecorder::AppendHistoryColumns(const solver::Case& c, std::vector<CsvCol
   }
 }
 
-IoStatus BviRecorder::Record(const RunDirectory& dir, const solver::Simulation& sim,
-                             double time_s, bool snapshot) {
+IoStatus BviRecorder::Record(const RunDirectory& dir, const solver::Simulation& sim, double time_s,
+                             bool snapshot) {
   const solver::Case& c = sim.case_definition();
   if (!c.output.bvi) return IoStatus::Ok();
   const auto start = std::chrono::steady_clock::now();
@@ -108,16 +108,24 @@ IoStatus BviRecorder::WriteSnapshot(const RunDirectory& dir, const solver::Simul
 
   // bvi/<step>.csv: docs/design.md §6 columns first, then the detail; hub frame of the rotor.
   CsvWriter points;
-  const std::vector<CsvColumn> point_columns = {
-      {"x_m", "m"},           {"y_m", "m"},
-      {"z_m", "m"},           {"psi_deg", "deg"},
-      {"r_R", "-"},           {"gamma_deg", "deg"},
-      {"trace_mach", "-"},    {"supersonic", "-"},
-      {"rotor", ""},          {"blade", "-"},
-      {"vortex_blade", "-"},  {"vortex_age_deg", "deg"},
-      {"miss_distance_chords", "-"}, {"vortex_gamma_m2_s", "m2_s"},
-      {"core_radius_m", "m"}, {"side", ""},
-      {"parallel", "-"},      {"time_s", "s"}};
+  const std::vector<CsvColumn> point_columns = {{"x_m", "m"},
+                                                {"y_m", "m"},
+                                                {"z_m", "m"},
+                                                {"psi_deg", "deg"},
+                                                {"r_R", "-"},
+                                                {"gamma_deg", "deg"},
+                                                {"trace_mach", "-"},
+                                                {"supersonic", "-"},
+                                                {"rotor", ""},
+                                                {"blade", "-"},
+                                                {"vortex_blade", "-"},
+                                                {"vortex_age_deg", "deg"},
+                                                {"miss_distance_chords", "-"},
+                                                {"vortex_gamma_m2_s", "m2_s"},
+                                                {"core_radius_m", "m"},
+                                                {"side", ""},
+                                                {"parallel", "-"},
+                                                {"time_s", "s"}};
   if (IoStatus s = points.Open(dir.bvi_csv(sim.step()), point_columns, options); !s.ok()) return s;
   constexpr double kRadToDeg = 180.0 / std::numbers::pi;
   for (std::size_t r = 0; r < found.size(); ++r) {
@@ -175,7 +183,8 @@ IoStatus BviRecorder::WriteSnapshot(const RunDirectory& dir, const solver::Simul
     }
     const solver::WaveTracingResult traced =
         solver::TraceWaves(sources, def.radius_m, TracingOptions(sim, static_cast<int>(r)));
-    if (!traced.ok) return IoStatus::Error("wave tracing, rotor " + def.name + ": " + traced.message);
+    if (!traced.ok)
+      return IoStatus::Error("wave tracing, rotor " + def.name + ": " + traced.message);
     const std::string_view rotor(def.name);
     for (const solver::AcousticLine& line : traced.lines) {
       const double source = static_cast<double>(first_source + line.source);

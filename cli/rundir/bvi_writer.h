@@ -1,5 +1,6 @@
 #pragma once
-// BVI outputs of `rotorwake run` with `output.bvi: true` (docs/design.md §6, docs/bvi.md §Run outputs):
+// BVI outputs of `rotorwake run` with `output.bvi: true` (docs/design.md §6, docs/bvi.md §Run
+// outputs):
 //   bvi/<step>.csv                BVI points of every rotor at a snapshot step (seed §2.7)
 //   directivity/<step>.csv        acoustic lines on the observer plane (eqs. 2.92–2.95)
 //   directivity/<step>_focus.csv  the focusing grid: acoustic lines crossing each cell
@@ -11,9 +12,9 @@
 
 #include "csv_writer.h"
 #include "io_status.h"
-#include "run_directory.h"
 #include "rotorwake/solver/bvi.h"
 #include "rotorwake/solver/simulation.h"
+#include "run_directory.h"
 
 namespace rotorwake::cli {
 

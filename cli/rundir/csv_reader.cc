@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "number_format.h"
+#include "read_file.h"
 
 namespace rotorwake::cli {
 namespace {
@@ -86,12 +87,9 @@ bool ReadRecord(std::string_view text, std::size_t* pos, int* line,
 
 IoStatus CsvTable::Read(const std::filesystem::path& path, CsvTable* table) {
   *table = CsvTable();
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return IoStatus::Error(StrCat("cannot open ", Quoted(path), " for reading"));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) return IoStatus::Error(StrCat("cannot read ", Quoted(path)));
-  return Parse(text.str(), path.string(), table);
+  std::string text;
+  if (IoStatus s = ReadFileCapped(path, kMaxBytes, "CSV file", &text); !s.ok()) return s;
+  return Parse(text, path.string(), table);
 }
 
 IoStatus CsvTable::Parse(std::string_view text, std::string_view source_name, CsvTable* table) {

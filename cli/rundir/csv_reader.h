@@ -14,7 +14,9 @@ namespace rotorwake::cli {
 
 class CsvTable {
  public:
-  // Reads a whole file; `table` is left empty on error. The message names the file and line.
+  // Reads a whole file of at most kMaxBytes; `table` is left empty on error. The message names
+  // the file and line.
+  static constexpr std::size_t kMaxBytes = std::size_t{1} << 30;
   static IoStatus Read(const std::filesystem::path& path, CsvTable* table);
   // Same from text; `source_name` is used in messages.
   static IoStatus Parse(std::string_view text, std::string_view source_name, CsvTable* table);

@@ -6,8 +6,8 @@
 #include <sstream>
 
 #include "atomic_file.h"
-#include "run_directory.h"
 #include "rotorwake/cli/version.h"
+#include "run_directory.h"
 
 namespace rotorwake::cli {
 namespace {

@@ -1,9 +1,10 @@
 #pragma once
-// manifest.json of a run directory (docs/design.md §6): provenance and the run's status. Written with
+// manifest.json of a run directory (docs/design.md §6): provenance and the run's status. Written
+// with
 // status "running" when the run starts and rewritten (atomically) at the end as "complete" or
 // "failed" with a message; a manifest still saying "running" with no live process means the run
-// was killed. Keys, in file order: version, git_sha, command_line, threads, ranks, start_time, status,
-// message, end_time, elapsed_s, case, summary (see docs/output-files.md).
+// was killed. Keys, in file order: version, git_sha, command_line, threads, ranks, start_time,
+// status, message, end_time, elapsed_s, case, summary (see docs/output-files.md).
 #include <chrono>
 #include <filesystem>
 #include <nlohmann/json.hpp>

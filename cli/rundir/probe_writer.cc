@@ -15,7 +15,8 @@ std::vector<CsvColumn> Columns(std::string_view first, const char* first_unit) {
                                     {std::string(schema::kProbeI), "-"},
                                     {std::string(schema::kProbeJ), "-"}};
   for (const auto& group : {schema::kProbePosition, schema::kProbeVelocity}) {
-    for (const schema::Column& c : group) columns.push_back({std::string(c.name), std::string(c.unit)});
+    for (const schema::Column& c : group)
+      columns.push_back({std::string(c.name), std::string(c.unit)});
   }
   return columns;
 }
@@ -75,16 +76,16 @@ IoStatus ProbeWriter::Open(const std::filesystem::path& run_root, const solver::
                                def.frame == solver::ProbeFrame::kHub ? "hub of rotor " + def.rotor
                                                                      : std::string("inertial"))};
     files_.push_back(std::make_unique<CsvWriter>());
-    if (IoStatus s =
-            files_.back()->Open(ProbeCsv(run_root, def.name), Columns(run_schema::kTime, "s"), options);
+    if (IoStatus s = files_.back()->Open(ProbeCsv(run_root, def.name),
+                                         Columns(run_schema::kTime, "s"), options);
         !s.ok()) {
       return s;
     }
     means_.push_back(nullptr);
     if (def.average != solver::ProbeAverage::kRevolution) continue;
     means_.back() = std::make_unique<CsvWriter>();
-    if (IoStatus s =
-            means_.back()->Open(ProbeMeanCsv(run_root, def.name), Columns(run_schema::kRev, "-"), options);
+    if (IoStatus s = means_.back()->Open(ProbeMeanCsv(run_root, def.name),
+                                         Columns(run_schema::kRev, "-"), options);
         !s.ok()) {
       return s;
     }

@@ -18,10 +18,10 @@ std::string StepText(std::int64_t step) {
 // Removes what a previous run wrote (the contract's names only).
 IoStatus RemovePreviousRun(const RunDirectory& directory) {
   const std::array<std::filesystem::path, 12> outputs = {
-      directory.manifest_json(),   directory.history_csv(),      directory.blades_csv(),
-      directory.spanwise_csv(),    directory.identify_json(),    directory.identify_fit_csv(),
-      directory.wake_pvd(),        directory.wake_dir(),         directory.bvi_dir(),
-      directory.figures_dir(),     directory.directivity_dir(),  directory.probes_dir()};
+      directory.manifest_json(), directory.history_csv(),     directory.blades_csv(),
+      directory.spanwise_csv(),  directory.identify_json(),   directory.identify_fit_csv(),
+      directory.wake_pvd(),      directory.wake_dir(),        directory.bvi_dir(),
+      directory.figures_dir(),   directory.directivity_dir(), directory.probes_dir()};
   for (const std::filesystem::path& output : outputs) {
     for (const std::filesystem::path& path : {output, RunDirectory::Partial(output)}) {
       std::error_code error;

@@ -1,5 +1,6 @@
 #pragma once
-// The run directory layout (docs/design.md §6, docs/output-files.md): one place that knows every path,
+// The run directory layout (docs/design.md §6, docs/output-files.md): one place that knows every
+// path,
 // used by `run` to write and by `render`, `identify` and the gallery to read (names: run_schema.h).
 //   DIR/manifest.json  history.csv  blades.csv  spanwise.csv  identify.json  identify_fit.csv
 //   DIR/wake.pvd  DIR/wake/<rotor>_<step>.vtp  DIR/bvi/<step>.csv  DIR/figures/

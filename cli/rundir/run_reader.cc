@@ -18,9 +18,8 @@ namespace fs = std::filesystem;
 
 // A step index written by RunDirectory: decimal digits only, fitting an int64.
 std::optional<std::int64_t> StepOf(std::string_view digits) {
-  if (digits.empty() || !std::all_of(digits.begin(), digits.end(), [](char c) {
-        return c >= '0' && c <= '9';
-      })) {
+  if (digits.empty() ||
+      !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; })) {
     return std::nullopt;
   }
   std::int64_t step = 0;

@@ -33,11 +33,22 @@ struct Column {
 inline constexpr std::string_view kTime = "time_s";
 // history.csv: time, revolutions, then per rotor "<rotor>.<quantity>", then the body state.
 inline constexpr std::string_view kRev = "rev";
-inline constexpr std::array<Column, 16> kRotorHistory = {{
-    {"CT", "-"}, {"CQ", "-"}, {"CP", "-"}, {"CPi", "-"}, {"CP0", "-"}, {"CMx", "-"},
-    {"CMy", "-"}, {"lambda0", "-"}, {"lambda1c", "-"}, {"lambda1s", "-"},
-    {"theta0_deg", "deg"}, {"theta1c_deg", "deg"}, {"theta1s_deg", "deg"},
-    {"beta0_deg", "deg"}, {"beta1c_deg", "deg"}, {"beta1s_deg", "deg"}}};
+inline constexpr std::array<Column, 16> kRotorHistory = {{{"CT", "-"},
+                                                          {"CQ", "-"},
+                                                          {"CP", "-"},
+                                                          {"CPi", "-"},
+                                                          {"CP0", "-"},
+                                                          {"CMx", "-"},
+                                                          {"CMy", "-"},
+                                                          {"lambda0", "-"},
+                                                          {"lambda1c", "-"},
+                                                          {"lambda1s", "-"},
+                                                          {"theta0_deg", "deg"},
+                                                          {"theta1c_deg", "deg"},
+                                                          {"theta1s_deg", "deg"},
+                                                          {"beta0_deg", "deg"},
+                                                          {"beta1c_deg", "deg"},
+                                                          {"beta1s_deg", "deg"}}};
 // Groups of history quantities that figures and fits look up.
 inline constexpr std::string_view kThrustCoefficient = "CT";
 inline constexpr std::string_view kMeanInflow = "lambda0";
@@ -45,10 +56,10 @@ inline constexpr std::string_view kRollMomentCoefficient = "CMx";
 inline constexpr std::string_view kPitchMomentCoefficient = "CMy";
 inline constexpr std::array<std::string_view, 3> kPowerCoefficients = {"CP", "CPi", "CP0"};
 inline constexpr std::array<std::string_view, 3> kFlapping = {"beta0_deg", "beta1c_deg",
-                                                               "beta1s_deg"};
+                                                              "beta1s_deg"};
 inline constexpr std::array<std::string_view, 3> kInflow = {"lambda0", "lambda1c", "lambda1s"};
 inline constexpr std::array<std::string_view, 3> kControls = {"theta0_deg", "theta1c_deg",
-                                                               "theta1s_deg"};
+                                                              "theta1s_deg"};
 inline constexpr std::string_view kBankAngle = "phi_deg";
 inline constexpr std::array<std::string_view, 2> kAttitude = {"phi_deg", "theta_deg"};
 inline constexpr std::string_view kSpeed = "V_m_s";
@@ -87,7 +98,8 @@ inline constexpr std::string_view kFitModel = ".model";
 inline constexpr std::string_view kProbePoint = "point";
 inline constexpr std::string_view kProbeI = "i";
 inline constexpr std::string_view kProbeJ = "j";
-inline constexpr std::array<Column, 3> kProbePosition = {{{"x_m", "m"}, {"y_m", "m"}, {"z_m", "m"}}};
+inline constexpr std::array<Column, 3> kProbePosition = {
+    {{"x_m", "m"}, {"y_m", "m"}, {"z_m", "m"}}};
 inline constexpr std::array<Column, 3> kProbeVelocity = {
     {{"u_m_s", "m_s"}, {"v_m_s", "m_s"}, {"w_m_s", "m_s"}}};
 

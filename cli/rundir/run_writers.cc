@@ -87,16 +87,16 @@ IoStatus RunWriters::WriteHistoryRow(const RunDirectory& dir, const solver::Simu
   std::vector<double> row = {time_s, time_s * omega / (2.0 * std::numbers::pi)};
   for (const solver::RotorOutput& o : sim.rotors()) {
     const solver::RotorLoads& l = o.loads;
-    for (double v : {l.ct, l.cq, l.cp, l.cpi, l.cp0, l.cmx, l.cmy, l.lambda0, l.lambda1c,
-                     l.lambda1s}) {
+    for (double v :
+         {l.ct, l.cq, l.cp, l.cpi, l.cp0, l.cmx, l.cmy, l.lambda0, l.lambda1c, l.lambda1s}) {
       row.push_back(v);
     }
     const double nan = std::nan("");
-    for (double v : {o.controls.collective_rad * kRadToDeg, o.controls.cyclic_cos_rad * kRadToDeg,
-                     o.controls.cyclic_sin_rad * kRadToDeg,
-                     o.flap.valid ? o.flap.beta0_rad * kRadToDeg : nan,
-                     o.flap.valid ? o.flap.beta1c_rad * kRadToDeg : nan,
-                     o.flap.valid ? o.flap.beta1s_rad * kRadToDeg : nan}) {
+    for (double v :
+         {o.controls.collective_rad * kRadToDeg, o.controls.cyclic_cos_rad * kRadToDeg,
+          o.controls.cyclic_sin_rad * kRadToDeg, o.flap.valid ? o.flap.beta0_rad * kRadToDeg : nan,
+          o.flap.valid ? o.flap.beta1c_rad * kRadToDeg : nan,
+          o.flap.valid ? o.flap.beta1s_rad * kRadToDeg : nan}) {
       row.push_back(v);
     }
   }

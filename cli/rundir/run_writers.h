@@ -11,8 +11,8 @@
 #include "csv_writer.h"
 #include "io_status.h"
 #include "probe_writer.h"
-#include "run_directory.h"
 #include "rotorwake/solver/simulation.h"
+#include "run_directory.h"
 #include "vtk_writer.h"
 
 namespace rotorwake::cli {

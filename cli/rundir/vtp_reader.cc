@@ -1,6 +1,7 @@
 #include "vtp_reader.h"
 
 #include <bit>
+#include <charconv>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "base64.h"
+#include "read_file.h"
 
 namespace rotorwake::cli {
 namespace {
@@ -92,8 +94,17 @@ IoStatus ParseVtp(std::string_view xml, std::string_view source_name, VtkPolyDat
     const std::string name = Attribute(tag, "Name");
     const std::string format = Attribute(tag, "format");
     const std::string components_text = Attribute(tag, "NumberOfComponents");
-    const int components = components_text.empty() ? 1 : std::stoi(components_text);
     const auto where = [&] { return StrCat("array '", name, "' in ", section, ": "); };
+    int components = 1;
+    if (!components_text.empty()) {
+      const char* first = components_text.data();
+      const char* last = first + components_text.size();
+      const auto [end, error] = std::from_chars(first, last, components);
+      if (error != std::errc() || end != last || components < 1 || components > 9) {
+        return fail(StrCat(where(), "NumberOfComponents '", components_text,
+                           "' is not a count from 1 to 9"));
+      }
+    }
     if (type == "Int64") {
       std::vector<std::int64_t> values;
       if (IoStatus s = DecodeArray(format, body, &values); !s.ok()) {
@@ -148,11 +159,10 @@ IoStatus ParseVtp(std::string_view xml, std::string_view source_name, VtkPolyDat
 }
 
 IoStatus ReadVtp(const std::filesystem::path& path, VtkPolyData* data) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return IoStatus::Error(StrCat("cannot open ", Quoted(path)));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParseVtp(text.str(), path.string(), data);
+  // A wake snapshot of a long, fine run is tens of MB; 1 GiB is far beyond any the writer makes.
+  std::string text;
+  if (IoStatus s = ReadFileCapped(path, std::size_t{1} << 30, "VTK file", &text); !s.ok()) return s;
+  return ParseVtp(text, path.string(), data);
 }
 
 }  // namespace rotorwake::cli

@@ -96,8 +96,8 @@ StartingInflow StartingInflowOf(const Case& c, std::size_t r, const RotorMount& 
   return s;
 }
 
-std::optional<WeissingerBlade> MakeBlade(const Case& c, const RotorCase& def,
-                                         double collective_rad, std::string* why) {
+std::optional<WeissingerBlade> MakeBlade(const Case& c, const RotorCase& def, double collective_rad,
+                                         std::string* why) {
   RotorBladePlanformOptions po;
   po.radius_m = def.radius_m;
   po.root_cutout = def.root_cutout;
@@ -218,27 +218,25 @@ bool Simulation::InitializeRotors(std::vector<double>* inflow_guess_m_s, std::st
                          (start.theta75_rad - 4.0 / 3.0 * (start.lambda_i + start.lambda_climb));
     const std::size_t inflow_window =
         def.blades >= 3 ? 1 : static_cast<std::size_t>(std::max(1, steps_per_rev_ / def.blades));
-    RotorState rs{
-        .def = def,
-        .mount = mount,
-        .flap = fp,
-        .blade = *blade,
-        .far_wake = FarWakeLayout(c.numerics.far_wake, *blade),
-        .flap_inertia_kg_m2 = FlapInertiaKgM2(c.atmosphere.density_kg_m3, kLiftSlope, def.chord_m,
-                                              def.radius_m, def.lock_number),
-        .base_controls = base,
-        .blades = {},
-        .first_filament = 0,
-        .flap_window = FirstHarmonicWindow(static_cast<std::size_t>(steps_per_rev_)),
-        .inflow_window = FirstHarmonicWindow(inflow_window)};
+    RotorState rs{.def = def,
+                  .mount = mount,
+                  .flap = fp,
+                  .blade = *blade,
+                  .far_wake = FarWakeLayout(c.numerics.far_wake, *blade),
+                  .flap_inertia_kg_m2 = FlapInertiaKgM2(c.atmosphere.density_kg_m3, kLiftSlope,
+                                                        def.chord_m, def.radius_m, def.lock_number),
+                  .base_controls = base,
+                  .blades = {},
+                  .first_filament = 0,
+                  .flap_window = FirstHarmonicWindow(static_cast<std::size_t>(steps_per_rev_)),
+                  .inflow_window = FirstHarmonicWindow(inflow_window)};
     for (int k = 0; k < def.blades; ++k) {
       const double psi_k = BladeAzimuthRad(0.0, k, def.blades);
-      rs.blades.push_back(BladeState{
-          .flap = BladeFlapState(dpsi_rad_, psi_k, beta0, 0.0),
-          .flap_rhs_now = Eigen::VectorXd::Zero(2),
-          .sections = std::vector<IndicialSectionState>(blade->panels()),
-          .gamma = Eigen::VectorXd::Zero(blade->panels()),
-          .flap_moment_normalised = 0.0});
+      rs.blades.push_back(BladeState{.flap = BladeFlapState(dpsi_rad_, psi_k, beta0, 0.0),
+                                     .flap_rhs_now = Eigen::VectorXd::Zero(2),
+                                     .sections = std::vector<IndicialSectionState>(blade->panels()),
+                                     .gamma = Eigen::VectorXd::Zero(blade->panels()),
+                                     .flap_moment_normalised = 0.0});
     }
     rotors_.push_back(std::move(rs));
   }
@@ -298,8 +296,8 @@ bool Simulation::InitializeWake(const std::vector<double>& inflow_guess_m_s, std
   return true;
 }
 
-void Simulation::AppendInitialHelix(std::size_t r, const WakeOptions& wopt,
-                                    double inflow_guess_m_s, std::vector<FilamentInit>* init) const {
+void Simulation::AppendInitialHelix(std::size_t r, const WakeOptions& wopt, double inflow_guess_m_s,
+                                    std::vector<FilamentInit>* init) const {
   const Case& c = case_;
   const RotorState& rs = rotors_[r];
   const BodyPose pose = PoseAt(0.0);
@@ -310,7 +308,7 @@ void Simulation::AppendInitialHelix(std::size_t r, const WakeOptions& wopt,
       MotionAt(0.0).freestream_m_s - inflow_guess_m_s * hub.linear().col(2);
   const double sign =
       InertialFromBladeTransform(rs.mount, pose, 0.0, 0.0).linear().determinant() < 0.0 ? -1.0
-                                                                                         : 1.0;
+                                                                                        : 1.0;
   for (int k = 0; k < rs.def.blades; ++k) {
     const std::vector<FarWakeShed> shed = rs.far_wake.Shed(rs.blades[k].gamma);
     for (std::size_t f = 0; f < shed.size(); ++f) {

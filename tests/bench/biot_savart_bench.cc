@@ -1,4 +1,5 @@
-// Throughput of the Biot–Savart kernel (docs/design.md §7): segment–point interactions per second of
+// Throughput of the Biot–Savart kernel (docs/design.md §7): segment–point interactions per second
+// of
 // AddInducedVelocity, at 1 and 2 OpenMP threads, for 10³ … 10⁵ source segments against a fixed
 // target set. Run: build-dir/tests/bench/biot_savart_bench --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>

@@ -88,12 +88,13 @@ inline void ExpectEnvelopePointTrims(const EnvelopePoint& p) {
   const TrimSummary summary = TrimAndCheckThrust(&*sim);
   ASSERT_FALSE(summary.iterations.empty());
   const TrimIteration& last = summary.iterations.back();
-  std::printf("%s: %s in %zu iterations, %.0f revolutions; |dCT| %.1e, |beta1| %.3f deg "
-              "(scatter %.1e, %.3f deg)%s\n",
-              p.name.c_str(), summary.converged() ? "converged" : "not converged",
-              summary.iterations.size(), summary.revolutions_run, last.thrust_residual,
-              last.flapping_residual_rad * kTrimRadToDeg, last.thrust_scatter,
-              last.flapping_scatter_rad * kTrimRadToDeg, TrimLog(summary).c_str());
+  std::printf(
+      "%s: %s in %zu iterations, %.0f revolutions; |dCT| %.1e, |beta1| %.3f deg "
+      "(scatter %.1e, %.3f deg)%s\n",
+      p.name.c_str(), summary.converged() ? "converged" : "not converged",
+      summary.iterations.size(), summary.revolutions_run, last.thrust_residual,
+      last.flapping_residual_rad * kTrimRadToDeg, last.thrust_scatter,
+      last.flapping_scatter_rad * kTrimRadToDeg, TrimLog(summary).c_str());
 }
 
 }  // namespace rotorwake::solver::testing

@@ -72,7 +72,8 @@ StudyCounts RunStudy(Case c, const PitchControls& controls) {
       const bool advancing = std::sin(p.psi_deg * kDegToRad) > 0.0;
       if (!advancing || !p.parallel) continue;
       ++counts.advancing_parallel_points;
-      const int turn = static_cast<int>(std::floor(p.vortex_age_s * omega / (2.0 * std::numbers::pi)));
+      const int turn =
+          static_cast<int>(std::floor(p.vortex_age_s * omega / (2.0 * std::numbers::pi)));
       interactions.insert({p.blade, p.vortex_blade, turn});
     }
     counts.advancing_parallel += static_cast<int>(interactions.size());
@@ -97,17 +98,18 @@ TEST(BviResolutionStudy, CoarseWakeMissesAdvancingSideParallelInteractions) {
 
   const StudyCounts coarse = RunStudy(coarse_case, controls);
   const StudyCounts fine = RunStudy(StudyCase(2.5, 5.0), controls);
-  std::printf("trim: theta0 %.2f theta1c %.2f theta1s %.2f deg\n"
-              "mu 0.1, third revolution at the 36 instants psi = 0, 10, ... 350 deg:\n"
-              "  dpsi 10  / dzeta 10: %d advancing-side parallel BVIs (%d points); %d BVI points, "
-              "%d supersonic\n"
-              "  dpsi 2.5 / dzeta 5 : %d advancing-side parallel BVIs (%d points); %d BVI points, "
-              "%d supersonic\n",
-              controls.collective_rad / kDegToRad, controls.cyclic_cos_rad / kDegToRad,
-              controls.cyclic_sin_rad / kDegToRad, coarse.advancing_parallel,
-              coarse.advancing_parallel_points, coarse.all_points, coarse.supersonic_points,
-              fine.advancing_parallel, fine.advancing_parallel_points, fine.all_points,
-              fine.supersonic_points);
+  std::printf(
+      "trim: theta0 %.2f theta1c %.2f theta1s %.2f deg\n"
+      "mu 0.1, third revolution at the 36 instants psi = 0, 10, ... 350 deg:\n"
+      "  dpsi 10  / dzeta 10: %d advancing-side parallel BVIs (%d points); %d BVI points, "
+      "%d supersonic\n"
+      "  dpsi 2.5 / dzeta 5 : %d advancing-side parallel BVIs (%d points); %d BVI points, "
+      "%d supersonic\n",
+      controls.collective_rad / kDegToRad, controls.cyclic_cos_rad / kDegToRad,
+      controls.cyclic_sin_rad / kDegToRad, coarse.advancing_parallel,
+      coarse.advancing_parallel_points, coarse.all_points, coarse.supersonic_points,
+      fine.advancing_parallel, fine.advancing_parallel_points, fine.all_points,
+      fine.supersonic_points);
   // Seed §4.1, fig. 4.1: fewer advancing-side parallel interactions on the coarse grid. A
   // strict inequality of counts: the finding is qualitative (the seed gives no numbers).
   EXPECT_LT(coarse.advancing_parallel, fine.advancing_parallel);

@@ -132,13 +132,13 @@ double PeakOverFinal(const RampResponse& r) {
 }
 
 // The same ramp on Carpenter & Fridovich's apparent-mass inflow, which is the uniform Pitt–Peters
-// mode in hover (docs/references.md "Dynamic inflow"): k M11 dλ/dψ + 2 λ |λ| = C_T, M11 = 8/(3π), with
-// the time constant scaled by k. Blade elements on the case's rotor (uniform inflow, no tip loss,
-// a = 5.73 /rad, cut-out x0 = 0.2): C_T = σa/2 [θ (1 − x0³)/3 − λ (1 − x0²)/2 − β' (1 − x0³)/3]
-// and the articulated coning (e = 0, ν_β = 1) β'' + β = γ [θ (1 − x0⁴)/8 − λ (1 − x0³)/6
-// − β' (1 − x0⁴)/8] (Leishman, Principles of Helicopter Aerodynamics §4.4), ' = d/dψ. RK4 at
-// 0.1° from rest; the final value is the mean over the tenth revolution. Peak / final for k = 1:
-// 1.11 at 20 °/s, 1.45 at 200 °/s.
+// mode in hover (docs/references.md "Dynamic inflow"): k M11 dλ/dψ + 2 λ |λ| = C_T, M11 = 8/(3π),
+// with the time constant scaled by k. Blade elements on the case's rotor (uniform inflow, no tip
+// loss, a = 5.73 /rad, cut-out x0 = 0.2): C_T = σa/2 [θ (1 − x0³)/3 − λ (1 − x0²)/2 − β' (1 −
+// x0³)/3] and the articulated coning (e = 0, ν_β = 1) β'' + β = γ [θ (1 − x0⁴)/8 − λ (1 − x0³)/6 −
+// β' (1 − x0⁴)/8] (Leishman, Principles of Helicopter Aerodynamics §4.4), ' = d/dψ. RK4 at 0.1°
+// from rest; the final value is the mean over the tenth revolution. Peak / final for k = 1: 1.11 at
+// 20 °/s, 1.45 at 200 °/s.
 double ApparentMassPeakOverFinal(double rate_deg_s, double tau_factor) {
   constexpr double sigma_a = 0.042 * 5.73, lock = 8.0, x0 = 0.2, omega = 23.04;
   const double m11 = tau_factor * 8.0 / (3.0 * kPi);
@@ -258,8 +258,8 @@ TEST_F(CarpenterFridovich, FinalThrustIsReachedWithinFourRevolutions) {
 
 // Seed figs 3.7b–3.9b: the coning builds up with the thrust. At the end β0 is the quasi-steady
 // coning of the final thrust (Leishman eq. 4.51, ±10 %: uniform inflow and uniform lift along the
-// blade are the approximations; measured −3 %), and at 200 °/s the flapping overshoots with the thrust (β peak ≥ 1.3 × final,
-// the same bound as the thrust's).
+// blade are the approximations; measured −3 %), and at 200 °/s the flapping overshoots with the
+// thrust (β peak ≥ 1.3 × final, the same bound as the thrust's).
 TEST_F(CarpenterFridovich, FlappingBuildsUpWithTheThrust) {
   for (const RampResponse* r : {fast_, slow_}) {
     ASSERT_FALSE(r->ct.empty());

@@ -67,12 +67,13 @@ CoaxialResult TrimCoaxial(double spacing_over_radius) {
   o.revolutions_per_iteration = 4;
   o.measured_revolutions = 4;
   out.summary = Trim(&*sim, o, [&](const TrimIteration& it) {
-    std::printf("  h/R %.1f it %2d: CT %.5f/%.5f CQ %.6f/%.6f sumCQ %+.2e max|b1| %.3f deg "
-                "theta0 %.3f/%.3f%s\n",
-                spacing_over_radius, it.iteration, it.measured[0].ct, it.measured[1].ct,
-                it.measured[0].cq, it.measured[1].cq, it.system.cq, it.flapping_residual_rad * kRadToDeg,
-                it.controls[0].collective_rad * kRadToDeg,
-                it.controls[1].collective_rad * kRadToDeg, it.jacobian_rebuilt ? " (J)" : "");
+    std::printf(
+        "  h/R %.1f it %2d: CT %.5f/%.5f CQ %.6f/%.6f sumCQ %+.2e max|b1| %.3f deg "
+        "theta0 %.3f/%.3f%s\n",
+        spacing_over_radius, it.iteration, it.measured[0].ct, it.measured[1].ct, it.measured[0].cq,
+        it.measured[1].cq, it.system.cq, it.flapping_residual_rad * kRadToDeg,
+        it.controls[0].collective_rad * kRadToDeg, it.controls[1].collective_rad * kRadToDeg,
+        it.jacobian_rebuilt ? " (J)" : "");
   });
   if (!out.summary.iterations.empty()) out.last = out.summary.iterations.back();
   return out;
@@ -101,12 +102,13 @@ TEST(CoaxialValidation, TorqueBalanceShiftsThrustToTheUpperRotor) {
     const double upper = last.measured[0].ct, lower = last.measured[1].ct;
     EXPECT_GT(upper, lower) << "h/R " << spacings[i];
     difference[i] = upper - lower;
-    std::printf("h/R %.1f: C_Tu %.4f C_Tl %.4f (seed table 3.1: %.4f %.4f); C_Qu %.7f C_Ql %.7f; "
-                "theta0 u %.2f l %.2f deg; %zu iterations, %.0f revolutions\n",
-                spacings[i], upper, lower, seed_upper[i], seed_lower[i], last.measured[0].cq,
-                last.measured[1].cq, last.controls[0].collective_rad * kRadToDeg,
-                last.controls[1].collective_rad * kRadToDeg, r.summary.iterations.size(),
-                r.summary.revolutions_run);
+    std::printf(
+        "h/R %.1f: C_Tu %.4f C_Tl %.4f (seed table 3.1: %.4f %.4f); C_Qu %.7f C_Ql %.7f; "
+        "theta0 u %.2f l %.2f deg; %zu iterations, %.0f revolutions\n",
+        spacings[i], upper, lower, seed_upper[i], seed_lower[i], last.measured[0].cq,
+        last.measured[1].cq, last.controls[0].collective_rad * kRadToDeg,
+        last.controls[1].collective_rad * kRadToDeg, r.summary.iterations.size(),
+        r.summary.revolutions_run);
   }
   EXPECT_GT(difference[1], difference[0]);
 }

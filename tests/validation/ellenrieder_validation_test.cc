@@ -195,10 +195,11 @@ class Ellenrieder : public ::testing::Test {
                   low_->stations[k].amplitude, low_->stations[k].lag_deg,
                   high_->stations[k].amplitude, high_->stations[k].lag_deg);
     }
-    std::printf("mean C_T: 5 Hz %.5f, 17.2 Hz %.5f; C_T harmonic: 5 Hz %.5f lag %.1f deg, 17.2 Hz "
-                "%.5f lag %.1f deg\n",
-                low_->ct_mean, high_->ct_mean, low_->ct.amplitude, low_->ct.lag_deg,
-                high_->ct.amplitude, high_->ct.lag_deg);
+    std::printf(
+        "mean C_T: 5 Hz %.5f, 17.2 Hz %.5f; C_T harmonic: 5 Hz %.5f lag %.1f deg, 17.2 Hz "
+        "%.5f lag %.1f deg\n",
+        low_->ct_mean, high_->ct_mean, low_->ct.amplitude, low_->ct.lag_deg, high_->ct.amplitude,
+        high_->ct.lag_deg);
   }
   static void TearDownTestSuite() {
     delete low_;

@@ -70,8 +70,8 @@ Power TrimmedPower(std::optional<double> height_over_radius) {
   for (int it = 0; it < 8; ++it) {
     const double ct = MeanPower(&*sim, 4).ct;
     if (std::abs(ct - 0.008) < 5e-5) break;
-    const double step = std::clamp((0.008 - ct) / gain, -std::numbers::pi / 180.0,
-                                   std::numbers::pi / 180.0);
+    const double step =
+        std::clamp((0.008 - ct) / gain, -std::numbers::pi / 180.0, std::numbers::pi / 180.0);
     controls.collective_rad += step;
     sim->set_base_controls(0, controls);
   }
@@ -113,7 +113,8 @@ TEST(GroundEffect, PowerRatioFallsTowardTheGroundAndVanishesHigh) {
   // ask for at least a 10 % drop in total power.
   EXPECT_LT(ratio(0.5), 0.90);
   // It is the induced power that drops: the induced part accounts for most (> 70 %) of the drop.
-  const double scale = std::pow(0.008 / ige[0.5].ct, 1.5), scale_oge = std::pow(0.008 / oge.ct, 1.5);
+  const double scale = std::pow(0.008 / ige[0.5].ct, 1.5),
+               scale_oge = std::pow(0.008 / oge.ct, 1.5);
   const double drop = at_target(oge) - at_target(ige[0.5]);
   const double induced_drop = oge.cpi * scale_oge - ige[0.5].cpi * scale;
   EXPECT_GT(induced_drop, 0.7 * drop);

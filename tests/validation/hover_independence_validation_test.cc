@@ -107,8 +107,8 @@ double MaxGammaDifference(const testing::HoverMean& coarse, const testing::Hover
     if (r < std::max(r_min, coarse.r_over_radius.front()) || r > last_coarse) continue;
     std::size_t k = 1;
     while (coarse.r_over_radius[k] < r) ++k;
-    const double w = (r - coarse.r_over_radius[k - 1]) /
-                     (coarse.r_over_radius[k] - coarse.r_over_radius[k - 1]);
+    const double w =
+        (r - coarse.r_over_radius[k - 1]) / (coarse.r_over_radius[k] - coarse.r_over_radius[k - 1]);
     const double g = (1 - w) * coarse.gamma_m2_s[k - 1] + w * coarse.gamma_m2_s[k];
     worst = std::max(worst, std::abs(g - fine.gamma_m2_s[i]));
   }

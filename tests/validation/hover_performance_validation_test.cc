@@ -56,10 +56,11 @@ TEST_P(HoverPerformance, InducedPowerAndThrustAgreeWithBladeElementMomentumTheor
   const testing::HoverMean m = Measure(p);
   const testing::BemtResult bemt =
       testing::HoverBemt(c.rotors[0], p.collective_deg, c.atmosphere.speed_of_sound_m_s);
-  std::printf("%s: C_T %.5f (BEMT %.5f, ratio %.3f), C_T/sigma %.3f, kappa %.3f (BEMT %.3f), "
-              "FM %.3f\n",
-              p.name.c_str(), m.ct, bemt.ct, m.ct / bemt.ct, m.ct / Solidity(c.rotors[0]),
-              m.kappa(), bemt.kappa(), m.figure_of_merit());
+  std::printf(
+      "%s: C_T %.5f (BEMT %.5f, ratio %.3f), C_T/sigma %.3f, kappa %.3f (BEMT %.3f), "
+      "FM %.3f\n",
+      p.name.c_str(), m.ct, bemt.ct, m.ct / bemt.ct, m.ct / Solidity(c.rotors[0]), m.kappa(),
+      bemt.kappa(), m.figure_of_merit());
   EXPECT_GE(m.kappa(), std::max(1.0, 0.97 * bemt.kappa()));
   EXPECT_LT(m.kappa(), 1.35);
   EXPECT_GT(m.ct / bemt.ct, 0.70);
@@ -68,13 +69,13 @@ TEST_P(HoverPerformance, InducedPowerAndThrustAgreeWithBladeElementMomentumTheor
 
 INSTANTIATE_TEST_SUITE_P(
     Rotors, HoverPerformance,
-    ::testing::Values(HoverPoint{"untwisted_5deg", [] { return testing::CaradonnaTungCase(); }, 5.0},
-                      HoverPoint{"untwisted_8deg", [] { return testing::CaradonnaTungCase(); }, 8.0},
-                      HoverPoint{"untwisted_12deg", [] { return testing::CaradonnaTungCase(); },
-                                 12.0},
-                      HoverPoint{"uh60_15deg", [] { return testing::Uh60Case(10.0); }, 15.0},
-                      HoverPoint{"uh60_18deg", [] { return testing::Uh60Case(10.0); }, 18.0},
-                      HoverPoint{"uh60_21deg", [] { return testing::Uh60Case(10.0); }, 21.0}),
+    ::testing::Values(
+        HoverPoint{"untwisted_5deg", [] { return testing::CaradonnaTungCase(); }, 5.0},
+        HoverPoint{"untwisted_8deg", [] { return testing::CaradonnaTungCase(); }, 8.0},
+        HoverPoint{"untwisted_12deg", [] { return testing::CaradonnaTungCase(); }, 12.0},
+        HoverPoint{"uh60_15deg", [] { return testing::Uh60Case(10.0); }, 15.0},
+        HoverPoint{"uh60_18deg", [] { return testing::Uh60Case(10.0); }, 18.0},
+        HoverPoint{"uh60_21deg", [] { return testing::Uh60Case(10.0); }, 21.0}),
     [](const ::testing::TestParamInfo<HoverPoint>& info) { return info.param.name; });
 
 // The UH-60-like rotor's figure of merit near C_T = 0.008 (θ0 = 20°, C_T/σ ≈ 0.1) lies between
@@ -82,7 +83,8 @@ INSTANTIATE_TEST_SUITE_P(
 // Beddoes profile drag of a NACA 0012 (C_d0 ≈ 0.011 at these Mach numbers, airfoil.h) is somewhat
 // above the SC1095's.
 TEST(HoverFigureOfMerit, Uh60LikeRotorNearDesignThrust) {
-  const testing::HoverMean m = Measure({"uh60_20deg", [] { return testing::Uh60Case(10.0); }, 20.0});
+  const testing::HoverMean m =
+      Measure({"uh60_20deg", [] { return testing::Uh60Case(10.0); }, 20.0});
   std::printf("UH-60-like, theta0 20 deg: C_T %.5f, FM %.3f, kappa %.3f\n", m.ct,
               m.figure_of_merit(), m.kappa());
   EXPECT_NEAR(m.ct, 0.008, 0.001);

@@ -2,8 +2,8 @@
 // hover rotor of tests/support/rotor_cases.h marched by the coupled solver (solver/simulation.h)
 // through a collective ramp, then τ dλ0/dt + λ0 = K C_T + offset fitted to its λ0 and C_T
 // histories with Ceres (analysis/inflow_identification.h). Theory: the linearised uniform
-// Pitt–Peters mode in hover, τ = M11 / (4 λ Ω) = 0.849 / (4 λ Ω) (docs/references.md "Dynamic inflow";
-// Carpenter & Fridovich's apparent mass gives the same 0.849). The ratio is printed, not
+// Pitt–Peters mode in hover, τ = M11 / (4 λ Ω) = 0.849 / (4 λ Ω) (docs/references.md "Dynamic
+// inflow"; Carpenter & Fridovich's apparent mass gives the same 0.849). The ratio is printed, not
 // asserted: the free wake is what is being measured (docs/inflow-identification.md).
 #include <gtest/gtest.h>
 

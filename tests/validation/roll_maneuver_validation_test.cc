@@ -22,8 +22,8 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 struct RollRun {
-  std::vector<double> cp;           // per step
-  std::vector<double> roll_deg;     // bank
+  std::vector<double> cp;                       // per step
+  std::vector<double> roll_deg;                 // bank
   std::vector<std::vector<double>> beta_at_90;  // per blade: β each time it crosses ψ = 90°
   double steady_beta_spread_deg = 0.0;  // before the roll: spread of β at ψ = 90° over blades
 };

@@ -9,9 +9,9 @@
 #include <numbers>
 
 #include "rotor_cases.h"
-#include "thrust_trim_check.h"
 #include "rotorwake/solver/simulation.h"
 #include "rotorwake/solver/trim.h"
+#include "thrust_trim_check.h"
 
 namespace rotorwake::solver {
 namespace {
@@ -60,14 +60,14 @@ TEST_P(ForwardFlightTrim, ConvergesToThrustWithLevelDisk) {
     cpi += sim->rotors()[0].loads.cpi / n;
   }
   const double ratio = cpi / (ct * GlauertInflow(ct, mu));
-  std::printf("mu %.2f: %zu iterations, %.0f revolutions; theta0 %.3f theta1c %.3f theta1s %.3f deg; "
-              "CT %.6f beta1c %.4f beta1s %.4f deg; C_Pi / Glauert %.3f%s\n",
-              mu, summary.iterations.size(), summary.revolutions_run,
-              last.controls[0].collective_rad * kRadToDeg,
-              last.controls[0].cyclic_cos_rad * kRadToDeg,
-              last.controls[0].cyclic_sin_rad * kRadToDeg, last.measured[0].ct,
-              last.measured[0].beta1c_rad * kRadToDeg, last.measured[0].beta1s_rad * kRadToDeg,
-              ratio, testing::TrimLog(summary).c_str());
+  std::printf(
+      "mu %.2f: %zu iterations, %.0f revolutions; theta0 %.3f theta1c %.3f theta1s %.3f deg; "
+      "CT %.6f beta1c %.4f beta1s %.4f deg; C_Pi / Glauert %.3f%s\n",
+      mu, summary.iterations.size(), summary.revolutions_run,
+      last.controls[0].collective_rad * kRadToDeg, last.controls[0].cyclic_cos_rad * kRadToDeg,
+      last.controls[0].cyclic_sin_rad * kRadToDeg, last.measured[0].ct,
+      last.measured[0].beta1c_rad * kRadToDeg, last.measured[0].beta1s_rad * kRadToDeg, ratio,
+      testing::TrimLog(summary).c_str());
   EXPECT_GT(ratio, 1.05);
   EXPECT_LT(ratio, 2.0);
 }

@@ -20,11 +20,10 @@ TEST_P(TrimEnvelopeFine, ConvergesOnTheDefaultTrimSettings) {
 
 Case Uh60Fine() { return testing::Uh60Case(5.0); }
 
-INSTANTIATE_TEST_SUITE_P(
-    Dpsi5, TrimEnvelopeFine,
-    ::testing::Values(EnvelopePoint{"uh60_hover", Uh60Fine, 0.0, 0.0},
-                      EnvelopePoint{"uh60_mu01_descent6", Uh60Fine, 0.1, 6.0}),
-    [](const auto& info) { return info.param.name; });
+INSTANTIATE_TEST_SUITE_P(Dpsi5, TrimEnvelopeFine,
+                         ::testing::Values(EnvelopePoint{"uh60_hover", Uh60Fine, 0.0, 0.0},
+                                           EnvelopePoint{"uh60_mu01_descent6", Uh60Fine, 0.1, 6.0}),
+                         [](const auto& info) { return info.param.name; });
 
 }  // namespace
 }  // namespace rotorwake::solver

@@ -24,14 +24,14 @@ TEST_P(TrimEnvelope, ConvergesOnTheDefaultTrimSettings) {
 Case Uh60() { return testing::Uh60Case(10.0); }
 Case GroundEffectRotor() { return testing::SeedGroundEffectRotor(10.0); }
 
-INSTANTIATE_TEST_SUITE_P(
-    Dpsi10, TrimEnvelope,
-    ::testing::Values(EnvelopePoint{"uh60_hover", Uh60, 0.0, 0.0},
-                      EnvelopePoint{"uh60_mu01_descent4", Uh60, 0.1, 4.0},
-                      EnvelopePoint{"uh60_mu01_descent8", Uh60, 0.1, 8.0},
-                      EnvelopePoint{"uh60_mu03", Uh60, 0.3, 0.0},
-                      EnvelopePoint{"three_blade_hover", GroundEffectRotor, 0.0, 0.0}),
-    [](const auto& info) { return info.param.name; });
+INSTANTIATE_TEST_SUITE_P(Dpsi10, TrimEnvelope,
+                         ::testing::Values(EnvelopePoint{"uh60_hover", Uh60, 0.0, 0.0},
+                                           EnvelopePoint{"uh60_mu01_descent4", Uh60, 0.1, 4.0},
+                                           EnvelopePoint{"uh60_mu01_descent8", Uh60, 0.1, 8.0},
+                                           EnvelopePoint{"uh60_mu03", Uh60, 0.3, 0.0},
+                                           EnvelopePoint{"three_blade_hover", GroundEffectRotor,
+                                                         0.0, 0.0}),
+                         [](const auto& info) { return info.param.name; });
 
 }  // namespace
 }  // namespace rotorwake::solver

@@ -56,16 +56,14 @@ TEST(Trim, TorqueBalanceConvergesOnACoaxialPairInForwardFlight) {
   // Forward flight needs forward cyclic on both rotors (θ1s < 0 in eq. 2.22, Leishman §4.7).
   EXPECT_LT(last.controls[0].cyclic_sin_rad, 0.0);
   EXPECT_LT(last.controls[1].cyclic_sin_rad, 0.0);
-  std::printf("%zu iterations, %.0f revolutions; CT %.6f / %.6f; CQ %.7f / %.7f; theta0 %.3f / "
-              "%.3f, theta1s %.3f / %.3f deg\n",
-              summary.iterations.size(), summary.revolutions_run, last.measured[0].ct,
-              last.measured[1].ct, last.measured[0].cq, last.measured[1].cq,
-              last.controls[0].collective_rad * kRadToDeg,
-              last.controls[1].collective_rad * kRadToDeg,
-              last.controls[0].cyclic_sin_rad * kRadToDeg,
-              last.controls[1].cyclic_sin_rad * kRadToDeg);
+  std::printf(
+      "%zu iterations, %.0f revolutions; CT %.6f / %.6f; CQ %.7f / %.7f; theta0 %.3f / "
+      "%.3f, theta1s %.3f / %.3f deg\n",
+      summary.iterations.size(), summary.revolutions_run, last.measured[0].ct, last.measured[1].ct,
+      last.measured[0].cq, last.measured[1].cq, last.controls[0].collective_rad * kRadToDeg,
+      last.controls[1].collective_rad * kRadToDeg, last.controls[0].cyclic_sin_rad * kRadToDeg,
+      last.controls[1].cyclic_sin_rad * kRadToDeg);
 }
-
 
 }  // namespace
 }  // namespace rotorwake::solver

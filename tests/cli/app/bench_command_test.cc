@@ -1,8 +1,8 @@
 // `rotorwake bench --json --quick` (cli/app/bench_command.h): the real
 // executable prints exactly one JSON object on stdout with the keys scripts track, every measured
-// figure a positive finite number, the approximations' RMS errors within the accuracy target's 1e-4 (docs/PERFORMANCE.md); the
-// reference case is skipped in quick mode (null, with the reason on stderr). Speeds are not
-// asserted (shared machine).
+// figure a positive finite number, the approximations' RMS errors within the accuracy target's 1e-4
+// (docs/PERFORMANCE.md); the reference case is skipped in quick mode (null, with the reason on
+// stderr). Speeds are not asserted (shared machine).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 

@@ -37,7 +37,8 @@ TEST(CaseVerdict, EveryGalleryCasePassesCheckAndCreatesASimulation) {
     const LoadedCase loaded = LoadCaseFile(entry.path());
     ASSERT_TRUE(loaded.ok()) << entry.path();
     std::string error;
-    EXPECT_TRUE(solver::Simulation::Create(loaded.resolved, &error)) << entry.path() << ": " << error;
+    EXPECT_TRUE(solver::Simulation::Create(loaded.resolved, &error))
+        << entry.path() << ": " << error;
   }
   EXPECT_GE(cases, 15);  // the gallery's case files (its 23 cases share some of them)
 }
@@ -95,8 +96,8 @@ std::string With(const std::string& from, const std::string& to) {
 INSTANTIATE_TEST_SUITE_P(
     Cases, CaseVerdictBad,
     ::testing::Values(
-        BadCase{"UnknownAirfoil", With("    omega_rad_s: 100.0\n",
-                                       "    omega_rad_s: 100.0\n    airfoil: sc1095\n"),
+        BadCase{"UnknownAirfoil",
+                With("    omega_rad_s: 100.0\n", "    omega_rad_s: 100.0\n    airfoil: sc1095\n"),
                 "rotors.main.airfoil"},
         BadCase{"RotorsAtDifferentSpeeds",
                 With(kRotor, kRotor + "  - name: lower\n    blades: 2\n    radius_m: 1.0\n"

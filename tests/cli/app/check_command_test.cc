@@ -1,4 +1,5 @@
-// `rotorwake check` (cli/app/check_command.h, docs/design.md §5): the real executable is run and its exit
+// `rotorwake check` (cli/app/check_command.h, docs/design.md §5): the real executable is run and
+// its exit
 // code, stdout and stderr inspected. Exit codes are the contract's: 0 ok, 2 bad input or usage.
 #include "check_command.h"
 
@@ -68,9 +69,9 @@ TEST(CheckCommand, GoodCasePrintsResolvedCaseWithDefaults) {
   const YAML::Node printed = YAML::Load(r.out);
   EXPECT_EQ(printed["rotors"][0]["chord_m"].as<double>(), 0.527);
   // The print is a case file: `check` accepts it as it is and prints it again unchanged.
-  const std::filesystem::path again = std::filesystem::temp_directory_path() /
-                                      ("rotorwake_check_again_" + std::to_string(::getpid()) +
-                                       ".yaml");
+  const std::filesystem::path again =
+      std::filesystem::temp_directory_path() /
+      ("rotorwake_check_again_" + std::to_string(::getpid()) + ".yaml");
   std::ofstream(again) << r.out;
   const Result reloaded = RunRotorwake("check '" + again.string() + "'");
   std::filesystem::remove(again);

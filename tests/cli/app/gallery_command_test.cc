@@ -1,13 +1,14 @@
 // `rotorwake gallery` bad input (cli/app/gallery_command.h): an unknown --only name and a case
 // that does not load with its overrides are refused with exit 2 before anything runs, naming the
 // case and the allowed names; nothing is built.
+#include "gallery_command.h"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <sstream>
 
 #include "app.h"
-#include "gallery_command.h"
 #include "scratch_dir.h"
 
 namespace rotorwake::cli {

@@ -117,18 +117,18 @@ TEST_F(GallerySlowTest, QuickGalleryOfTwoCasesHasEveryFigureAndAWorkingPage) {
                               "--virtual-time-budget=10000 --window-size=1280,2000 ";
   const std::string page = "'file://" + fs::absolute(gallery / "index.html").string() + "'";
   const fs::path dom = dir() / "dom.html", shot = dir() / "screenshot.png";
-  ASSERT_EQ(std::system((browser + "--dump-dom " + page + " >'" + dom.string() + "' 2>/dev/null")
-                            .c_str()),
+  ASSERT_EQ(std::system(
+                (browser + "--dump-dom " + page + " >'" + dom.string() + "' 2>/dev/null").c_str()),
             0);
   const std::string rendered = ReadText(dom);
   EXPECT_NE(rendered.find("data-images-broken=\"0\""), std::string::npos)
       << "images failed to load in chromium";
   EXPECT_NE(rendered.find("data-images-loaded=\"" + std::to_string(figures) + "\""),
             std::string::npos);
-  ASSERT_EQ(std::system((browser + "--screenshot='" + shot.string() + "' " + page +
-                         " >/dev/null 2>&1")
-                            .c_str()),
-            0);
+  ASSERT_EQ(
+      std::system(
+          (browser + "--screenshot='" + shot.string() + "' " + page + " >/dev/null 2>&1").c_str()),
+      0);
   render::Image screenshot;
   ASSERT_TRUE(render::ReadPng(shot.string(), &screenshot).ok);
   EXPECT_EQ(screenshot.width, 1280);

@@ -1,6 +1,7 @@
 // `rotorwake identify` (cli/app/identify_command.h, docs/inflow-identification.md): the binary
 // run on hand-written history.csv files in a scratch directory. Good input gives identify.json
-// with the docs/design.md §5 parameter layout; bad input (missing columns, a window outside the data, too
+// with the docs/design.md §5 parameter layout; bad input (missing columns, a window outside the
+// data, too
 // few samples) exits 2 with a message naming the file and the column.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -84,7 +85,8 @@ bool Contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
 
-// docs/design.md §5: parameters.<name>.{value, std_error, ci95, unit}; τ = 0.1 s inside its interval;
+// docs/design.md §5: parameters.<name>.{value, std_error, ci95, unit}; τ = 0.1 s inside its
+// interval;
 // Ω taken from the rev column (no manifest) so tau_rev = τ Ω / 2π; fit, correlation, theory,
 // window, runs, series present; identify_fit.csv written beside it.
 TEST_F(IdentifyCommand, FirstOrderWritesIdentifyJson) {
@@ -115,8 +117,8 @@ TEST_F(IdentifyCommand, FirstOrderWritesIdentifyJson) {
   EXPECT_TRUE(Contains(ReadText(dir / "identify_fit.csv"), "time_s,lambda0.data,lambda0.model"));
 }
 
-// pitt_peters names its parameters M11 … M33, L11 … L33 (docs/inflow-identification.md); without moment
-// excitation the moment rows are held at theory (docs/inflow-identification.md), and the
+// pitt_peters names its parameters M11 … M33, L11 … L33 (docs/inflow-identification.md); without
+// moment excitation the moment rows are held at theory (docs/inflow-identification.md), and the
 // uniform-mode time constant τ0 = M11 L11/(VΩ) is the generating τ = 0.1 s.
 TEST_F(IdentifyCommand, PittPetersNamesMatrixEntries) {
   const auto dir = WriteHistory("run", true, 3, /*moments=*/true);

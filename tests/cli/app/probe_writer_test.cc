@@ -1,5 +1,5 @@
-// Probe files of `rotorwake run` (cli/rundir/probe_writer.h; docs/output-files.md "Probe files"; the
-// probe file format of docs/output-files.md): a tiny hover (2 blades, Δψ = 20°, 2 revolutions,
+// Probe files of `rotorwake run` (cli/rundir/probe_writer.h; docs/output-files.md "Probe files";
+// the probe file format of docs/output-files.md): a tiny hover (2 blades, Δψ = 20°, 2 revolutions,
 // snapshots every 180°) with a point, an averaged line and a plane probe, run in-process through
 // RunRun. Row counts and indices are exact; the revolution mean is recomputed from the
 // instantaneous rows (shortest round-trip numbers, so to 1e-12 relative).

@@ -244,8 +244,8 @@ TEST_F(RenderCommandTest, RendersARealRunDirectory) {
   EXPECT_TRUE(std::filesystem::exists(run / "figures" / "wake_top_000018.png"));
   EXPECT_TRUE(std::filesystem::exists(run / "figures" / "history_thrust.png"));
   // Controls, body attitude (history.csv) and each blade's flapping (blades.csv) of a real run.
-  for (const char* name : {"history_controls.png", "history_attitude.png",
-                           "history_blade_flapping.png"}) {
+  for (const char* name :
+       {"history_controls.png", "history_attitude.png", "history_blade_flapping.png"}) {
     EXPECT_TRUE(std::filesystem::exists(run / "figures" / name)) << name;
   }
   render::Image image;
@@ -300,11 +300,11 @@ class RenderFlowTest : public RenderCommandTest {
           const double dx = x - 0.8, dz = z + 0.4, r2 = dx * dx + dz * dz + 1e-12;
           const double k = 4.0 / (2.0 * std::numbers::pi * r2) * (1.0 - std::exp(-r2 / 0.09));
           const double u = -k * dz, w = k * dx - 3.0 - 0.1 * step;
-          csv << step * dt_s << "," << i + 21 * j << "," << i << "," << j << "," << x << ",0,"
-              << z << "," << u << ",0," << w << "\n";
+          csv << step * dt_s << "," << i + 21 * j << "," << i << "," << j << "," << x << ",0," << z
+              << "," << u << ",0," << w << "\n";
           if (step > 0) {
-            mean << step / 3 << "," << i + 21 * j << "," << i << "," << j << "," << x << ",0,"
-                 << z << "," << u << ",0," << w << "\n";
+            mean << step / 3 << "," << i + 21 * j << "," << i << "," << j << "," << x << ",0," << z
+                 << "," << u << ",0," << w << "\n";
           }
         }
       }
@@ -381,11 +381,12 @@ TEST_F(RenderCommandTest, DirectivityMapsOfABviRun) {
   const auto run = dir() / "bvi_run";
   const std::string quiet = " >" + (dir() / "log.txt").string() + " 2>&1";
   const std::string binary = std::string("'") + ROTORWAKE_BINARY + "'";
-  ASSERT_EQ(std::system((binary + " run '" ROTORWAKE_SOURCE_DIR
-                                  "/gallery/resolution-study.yaml' --out '" +
+  ASSERT_EQ(std::system((binary +
+                         " run '" ROTORWAKE_SOURCE_DIR "/gallery/resolution-study.yaml' --out '" +
                          run.string() +
                          "' --set numerics.dpsi_deg=10 --set numerics.dzeta_deg=10 --set "
-                         "trim.mode=none --set run.revolutions=2" + quiet)
+                         "trim.mode=none --set run.revolutions=2" +
+                         quiet)
                             .c_str()),
             0);
   std::vector<std::string> steps;

@@ -74,9 +74,9 @@ TEST_F(RenderGroundTest, RunGroundFollowsHubHeightAndAttitude) {
 // tiny_hover in ground effect (hub 1 R above the ground, one revolution of 18 steps): the side
 // frame at step 18 (1600 × 1200) has the ground line where its camera puts z = −1 — the camera
 // frames the hub with the extent fitted to the first frame's wake (1.15 · FitWakeExtent of the
-// step-0 snapshot, which holds the same wake, from the rotor's R = 1 m); the rendered snapshot (320 × 240) has it where
-// the command's framing (FitWakeExtent of the last snapshot) puts it, and ink below it in the
-// middle of the image: the image wake (the real one stays above the ground).
+// step-0 snapshot, which holds the same wake, from the rotor's R = 1 m); the rendered snapshot (320
+// × 240) has it where the command's framing (FitWakeExtent of the last snapshot) puts it, and ink
+// below it in the middle of the image: the image wake (the real one stays above the ground).
 TEST_F(RenderGroundTest, TinyHoverInGroundEffectDrawsGroundAndImageWake) {
   const fs::path run = dir() / "run";
   const std::string command =
@@ -101,13 +101,11 @@ TEST_F(RenderGroundTest, TinyHoverInGroundEffectDrawsGroundAndImageWake) {
   const render::WakeScene first_scene = WakeSceneFromSnapshots(first, "age_deg", &first_geometry);
   const double frame_extent =
       1.15 * render::FitWakeExtent(render::ViewPreset::kSide, kHub, /*extent_m=*/1.0,
-                                   ground.At(std::nullopt),
-                                   {&first_scene, 1}, 1600, 1200);
-  const double frame_row =
-      render::WakeSceneCamera(render::ViewPreset::kSide, kHub, frame_extent,
-                              ground.At(std::nullopt))
-          .Project(ground.At(std::nullopt)->point_m, 1600, 1200)
-          .y();
+                                   ground.At(std::nullopt), {&first_scene, 1}, 1600, 1200);
+  const double frame_row = render::WakeSceneCamera(render::ViewPreset::kSide, kHub, frame_extent,
+                                                   ground.At(std::nullopt))
+                               .Project(ground.At(std::nullopt)->point_m, 1600, 1200)
+                               .y();
   render::Image frame;
   ASSERT_TRUE(render::ReadPng((run / "figures" / "wake_side_000018.png").string(), &frame).ok);
   for (int x : {100, 1200}) {
@@ -140,9 +138,8 @@ TEST_F(RenderGroundTest, TinyHoverInGroundEffectDrawsGroundAndImageWake) {
   const double extent =
       render::FitWakeExtent(render::ViewPreset::kSide, geometry.centre_m, geometry.extent_m,
                             ground.At(std::nullopt), {&last, 1}, 320, 240);
-  const render::Camera camera = render::WakeSceneCamera(render::ViewPreset::kSide,
-                                                        geometry.centre_m, extent,
-                                                        ground.At(std::nullopt));
+  const render::Camera camera = render::WakeSceneCamera(
+      render::ViewPreset::kSide, geometry.centre_m, extent, ground.At(std::nullopt));
   const double row = camera.Project(ground.At(std::nullopt)->point_m, 320, 240).y();
   // A 1 px line of the grid grey 0.62 (WakeStyle::ground_grid) centred on `row`, not
   // pixel-aligned: MSAA spreads it over the rows it straddles, so the ink summed over the rows

@@ -1,5 +1,6 @@
 // `rotorwake run CASE.yaml --out DIR [--set k=v]… [--threads N] [--force]` end to end
-// (cli/app/run_command.h, docs/design.md §5–§7, docs/output-files.md): the real executable is run on
+// (cli/app/run_command.h, docs/design.md §5–§7, docs/output-files.md): the real executable is run
+// on
 // tests/data/cases/tiny_hover.yaml (2 blades, Δψ = Δζ = 20°, 1 wake turn, 6 panels, 1 revolution,
 // snapshots every 180°; about 20 ms a run) and the run directory is read back with CsvTable,
 // ReadManifest and a small VTK XML reader. Counts are exact; times are compared with the
@@ -24,11 +25,11 @@
 #include <vector>
 
 #include "app.h"
-#include "rotorwake/solver/far_wake.h"
 #include "base64.h"
 #include "csv_reader.h"
 #include "manifest.h"
 #include "rotorwake/cli/version.h"
+#include "rotorwake/solver/far_wake.h"
 #include "scratch_dir.h"
 #include "shell_quote.h"
 
@@ -254,8 +255,8 @@ TEST_F(RunCommandTest, HistoryHasTheContractColumnsAndOneRowPerStep) {
     EXPECT_NEAR(rev[n], t[n] * kOmegaRadS / (2.0 * std::numbers::pi), 1e-12) << n;
     // Blade-element theory: positive collective (10°, θ_0.75 = 5.6°) gives positive thrust.
     EXPECT_TRUE(std::isfinite(ct[n]) && ct[n] > 0.0) << n << ": " << ct[n];
-    EXPECT_EQ(theta0[n], 10.0) << n;       // trim none: the case's collective, unchanged
-    EXPECT_EQ(h_m[n], 0.0) << n;  // output-files.md: altitude gained, none without a maneuver
+    EXPECT_EQ(theta0[n], 10.0) << n;  // trim none: the case's collective, unchanged
+    EXPECT_EQ(h_m[n], 0.0) << n;      // output-files.md: altitude gained, none without a maneuver
   }
   EXPECT_NEAR(rev.back(), 1.0, 1e-12);  // run.revolutions = 1
 }
@@ -263,7 +264,8 @@ TEST_F(RunCommandTest, HistoryHasTheContractColumnsAndOneRowPerStep) {
 TEST_F(RunCommandTest, BladesCsvHasFlapAndWrappedAzimuthPerBlade) {
   RunTiny(Out());
   const CsvTable b = ReadCsv(Out() / "blades.csv");
-  // docs/design.md §6: time_s, then per blade k = 1…N_b <rotor>.b<k>.beta_deg, <rotor>.b<k>.psi_deg.
+  // docs/design.md §6: time_s, then per blade k = 1…N_b <rotor>.b<k>.beta_deg,
+  // <rotor>.b<k>.psi_deg.
   EXPECT_EQ(b.column_names(),
             (std::vector<std::string>{"time_s", "main.b1.beta_deg", "main.b1.psi_deg",
                                       "main.b2.beta_deg", "main.b2.psi_deg"}));
@@ -374,7 +376,8 @@ TEST_F(RunCommandTest, WakePvdListsExistingVtpFilesWithOnePolylinePerBlade) {
     // output-files.md: one polyline per far-wake filament, kFilamentsPerBlade per blade.
     const long points = Attribute(vtp, "NumberOfPoints");
     EXPECT_EQ(Attribute(vtp, "NumberOfLines"), kBlades * kFilamentsPerBlade);
-    // docs/design.md §6: point data age_deg, gamma_m2_s, core_radius_m, strain, one value per marker.
+    // docs/design.md §6: point data age_deg, gamma_m2_s, core_radius_m, strain, one value per
+    // marker.
     const std::map<std::string, std::string> point_data = SectionArrays(vtp, "PointData");
     for (const char* name : {"age_deg", "gamma_m2_s", "core_radius_m", "strain"}) {
       ASSERT_TRUE(point_data.count(name)) << name;
@@ -470,7 +473,8 @@ TEST_F(RunCommandTest, TrimThatDoesNotConvergeExitsOneWithFailedManifest) {
 }
 
 TEST_F(RunCommandTest, MisspeltKeyExitsTwoWithSuggestion) {
-  // docs/design.md §4: unknown keys are errors with the nearest valid key; §5: exit 2 for bad input.
+  // docs/design.md §4: unknown keys are errors with the nearest valid key; §5: exit 2 for bad
+  // input.
   Invocation r = Rotorwake(TinyArgs(Out(), {"--set", "numerics.dpsy_deg=10"}));
   EXPECT_EQ(r.exit_code, kExitBadInput);
   EXPECT_NE(r.err.find("did you mean `dpsi_deg`"), std::string::npos) << r.err;
@@ -497,7 +501,8 @@ TEST_F(RunCommandTest, ExistingRunIsRefusedWithoutForceAndReplacedWithIt) {
   const std::string manifest = ReadText(Out() / "manifest.json");
   const std::string history = ReadText(Out() / "history.csv");
 
-  // output-files.md: a directory that holds manifest.json is refused (exit 2, docs/design.md §5) and
+  // output-files.md: a directory that holds manifest.json is refused (exit 2, docs/design.md §5)
+  // and
   // left as it was.
   Invocation r = Rotorwake(TinyArgs(Out()));
   EXPECT_EQ(r.exit_code, kExitBadInput) << r.err;

@@ -1,4 +1,5 @@
-// Case files (cli/casefile/case_loader.h, docs/design.md §4, docs/case-files.md): every key arrives with its
+// Case files (cli/casefile/case_loader.h, docs/design.md §4, docs/case-files.md): every key
+// arrives with its
 // value, omitted keys take their documented defaults, and every kind of bad input is reported
 // with file, 1-based line, dotted key and what was expected. Numbers read from YAML text are
 // compared exactly (they are parsed, not computed); derived values to 1e-12 relative.
@@ -198,13 +199,14 @@ TEST(CaseLoader, EveryKeyParsesWithItsValue) {
   EXPECT_EQ(o.every_deg, 45.0);
   EXPECT_EQ(o.spanwise_every_deg, 15.0);
   EXPECT_TRUE(o.bvi);
-  ASSERT_EQ(o.frames.size(), 2u);
-  EXPECT_EQ(o.frames[0].what, solver::FrameWhat::kLift);
-  EXPECT_EQ(o.frames[0].view, solver::FrameView::kTop);
-  EXPECT_EQ(o.frames[0].every_deg, 15.0);
-  EXPECT_EQ(o.frames[1].what, solver::FrameWhat::kWake);
-  EXPECT_EQ(o.frames[1].view, solver::FrameView::kIso);  // default
-  EXPECT_EQ(o.frames[1].every_deg, 45.0);                // default: output.every_deg
+  const std::vector<FrameCase>& frames = loaded.frames;
+  ASSERT_EQ(frames.size(), 2u);
+  EXPECT_EQ(frames[0].what, FrameWhat::kLift);
+  EXPECT_EQ(frames[0].view, FrameView::kTop);
+  EXPECT_EQ(frames[0].every_deg, 15.0);
+  EXPECT_EQ(frames[1].what, FrameWhat::kWake);
+  EXPECT_EQ(frames[1].view, FrameView::kIso);  // default
+  EXPECT_EQ(frames[1].every_deg, 45.0);        // default: output.every_deg
   ASSERT_EQ(o.probes.size(), 3u);
   EXPECT_EQ(o.probes[0].name, "below");
   EXPECT_EQ(o.probes[0].type, solver::ProbeType::kPoint);
@@ -269,13 +271,13 @@ TEST(CaseLoader, OmittedKeysTakeDocumentedDefaults) {
   EXPECT_FALSE(c.numerics.coupling_corrector);
   EXPECT_EQ(c.numerics.core.model, solver::CoreModel::kVatistas2);
   EXPECT_FALSE(c.numerics.core.initial_radius_chords.has_value());  // resolution-aware default
-  EXPECT_EQ(c.numerics.core.lattice_radius_chords, 0.0);  // the classical lattice
+  EXPECT_EQ(c.numerics.core.lattice_radius_chords, 0.0);            // the classical lattice
   EXPECT_EQ(c.numerics.core.a1, 2.0e-4);
   EXPECT_EQ(c.run.revolutions, 10.0);
   EXPECT_EQ(c.output.every_deg, 90.0);
   EXPECT_EQ(c.output.spanwise_every_deg, 90.0);  // = every_deg
   EXPECT_FALSE(c.output.bvi);
-  EXPECT_TRUE(c.output.frames.empty());
+  EXPECT_TRUE(loaded.frames.empty());
   EXPECT_TRUE(c.output.probes.empty());
 }
 
@@ -608,8 +610,8 @@ TEST(CaseLoader, BiotSavartOptionsAreReadAndChecked) {
 // The whole-case checks of solver::ValidateCase and of output.frames, located in the file: the
 // key's own line where the file gives it, a --set argument where that put it there.
 TEST(CaseLoader, WholeCaseChecksNameTheLineOfTheKey) {
-  LoadedCase loaded = Load(Replace(kValid, "    omega_rad_s: 27.0\n",
-                                   "    omega_rad_s: 27.0\n    airfoil: sc1095\n"));
+  LoadedCase loaded = Load(
+      Replace(kValid, "    omega_rad_s: 27.0\n", "    omega_rad_s: 27.0\n    airfoil: sc1095\n"));
   CaseError e = ErrorAt(loaded, "rotors.main.airfoil");
   EXPECT_EQ(e.line, 8);
   EXPECT_TRUE(Contains(e.message, "allowed: naca0012")) << e.message;

@@ -1,5 +1,5 @@
-// Resolved-case printing (cli/casefile/case_printer.h): the YAML that `check` prints holds every key
-// and reads back through the loader to the same case; the JSON for manifest.json keeps value
+// Resolved-case printing (cli/casefile/case_printer.h): the YAML that `check` prints holds every
+// key and reads back through the loader to the same case; the JSON for manifest.json keeps value
 // types. Exact comparison: doubles print in shortest round-trip form, so they parse back equal.
 #include "case_printer.h"
 
@@ -27,10 +27,11 @@ TEST(CasePrinter, PrintedYamlLoadsBackToTheSameCase) {
   const LoadedCase first = LoadCaseFile(kCases + "/full.yaml");
   ASSERT_TRUE(first.ok()) << AllErrors(first);
   // The print, as it is, is a case file (the chord is printed, the solidity derived from it).
-  const std::string printed = CaseToYaml(first.resolved);
+  const std::string printed = CaseToYaml(first.resolved, first.frames);
   const LoadedCase second = LoadCaseText(printed, "printed.yaml", kCases);
   ASSERT_TRUE(second.ok()) << AllErrors(second) << printed;
-  const nlohmann::json a = CaseToJson(first.resolved), b = CaseToJson(second.resolved);
+  const nlohmann::json a = CaseToJson(first.resolved, first.frames),
+                       b = CaseToJson(second.resolved, second.frames);
   EXPECT_EQ(a, b) << a.dump(1) << "\n" << b.dump(1);
   EXPECT_EQ(second.resolved.maneuver.size(), 7u);
 }
@@ -38,7 +39,7 @@ TEST(CasePrinter, PrintedYamlLoadsBackToTheSameCase) {
 TEST(CasePrinter, JsonKeepsTypesAndShowsAbsentGroundAsNull) {
   const LoadedCase loaded = LoadCaseFile(kCases + "/minimal.yaml");
   ASSERT_TRUE(loaded.ok()) << AllErrors(loaded);
-  const nlohmann::json json = CaseToJson(loaded.resolved);
+  const nlohmann::json json = CaseToJson(loaded.resolved, loaded.frames);
   EXPECT_EQ(json["case"], "minimal");
   EXPECT_TRUE(json["rotors"][0]["blades"].is_number_integer());
   EXPECT_EQ(json["rotors"][0]["blades"], 4);
@@ -59,7 +60,7 @@ TEST(CasePrinter, JsonKeepsTypesAndShowsAbsentGroundAsNull) {
 TEST(CasePrinter, YamlKeepsCaseFileKeyOrderAndShortestNumbers) {
   const LoadedCase loaded = LoadCaseFile(kCases + "/minimal.yaml");
   ASSERT_TRUE(loaded.ok()) << AllErrors(loaded);
-  const std::string yaml = CaseToYaml(loaded.resolved);
+  const std::string yaml = CaseToYaml(loaded.resolved, loaded.frames);
   const std::size_t at_case = yaml.find("case: minimal"), at_rotors = yaml.find("rotors:"),
                     at_output = yaml.find("output:");
   EXPECT_EQ(at_case, 0u) << yaml;

@@ -1,4 +1,5 @@
-// `--set key=value` (cli/casefile/case_overrides.h, docs/design.md §4): each override lands at its dotted
+// `--set key=value` (cli/casefile/case_overrides.h, docs/design.md §4): each override lands at its
+// dotted
 // path before validation, meets the same checks as the file, and its errors name the --set
 // argument rather than a file line. Values compared exactly (parsed, not computed) unless derived.
 #include <gtest/gtest.h>
@@ -58,7 +59,7 @@ TEST(CaseSetOverride, ListItemsByIndexAndNewSections) {
       LoadWith("full.yaml", {"output.frames[1].view=side", "maneuver.0.constant.value=3",
                              "rotors.1.blades=4", "flight.velocity_m_s[0]=20"});
   ASSERT_TRUE(loaded.ok()) << AllErrors(loaded);
-  EXPECT_EQ(loaded.resolved.output.frames[1].view, solver::FrameView::kSide);
+  EXPECT_EQ(loaded.frames[1].view, FrameView::kSide);
   EXPECT_EQ(std::get<solver::ConstantSchedule>(
                 std::get<solver::ChannelScheduleCase>(loaded.resolved.maneuver[0]).schedule)
                 .value,

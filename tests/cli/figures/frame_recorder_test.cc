@@ -61,7 +61,8 @@ TEST_F(FrameRecorderTest, TwoFramesAndAVideo) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
   for (const char* stem : {"wake_top"}) {
     for (const char* step : {"000000", "000018"}) {
-      EXPECT_TRUE(fs::exists(Figures() / (std::string(stem) + "_" + step + ".png"))) << stem << step;
+      EXPECT_TRUE(fs::exists(Figures() / (std::string(stem) + "_" + step + ".png")))
+          << stem << step;
     }
     EXPECT_FALSE(fs::exists(Figures() / (std::string(stem) + "_000009.png"))) << stem;
   }
@@ -82,7 +83,8 @@ TEST_F(FrameRecorderTest, TwoFramesAndAVideo) {
     ASSERT_TRUE(fs::exists(mp4)) << stem;
     const std::string command =
         "ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames "
-        "-of csv=p=0 '" + mp4.string() + "'";
+        "-of csv=p=0 '" +
+        mp4.string() + "'";
     FILE* pipe = popen(command.c_str(), "r");
     ASSERT_NE(pipe, nullptr);
     char buffer[64] = {};

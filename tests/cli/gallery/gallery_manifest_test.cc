@@ -2,13 +2,14 @@
 // (cli/gallery/gallery_fingerprint.h): the shipped manifest loads and every case in it
 // loads with its quick and full overrides; errors name the key and the allowed values; the
 // fingerprint changes with each input that changes the outputs and not with a caption.
+#include "gallery_manifest.h"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
 
 #include "case_loader.h"
 #include "gallery_fingerprint.h"
-#include "gallery_manifest.h"
 #include "scratch_dir.h"
 
 namespace rotorwake::cli {
@@ -18,9 +19,7 @@ namespace fs = std::filesystem;
 
 class GalleryManifestTest : public testing::ScratchDirTest {
  protected:
-  void Write(const fs::path& path, const std::string& text) {
-    std::ofstream(path) << text;
-  }
+  void Write(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
   std::string Errors(const std::string& manifest_text) {
     Write(dir() / "manifest.yaml", manifest_text);
     GalleryManifest m;
@@ -35,8 +34,8 @@ class GalleryManifestTest : public testing::ScratchDirTest {
 TEST_F(GalleryManifestTest, ShippedManifestAndEveryCaseLoadInBothModes) {
   GalleryManifest m;
   std::vector<CaseError> errors;
-  ASSERT_TRUE(LoadGalleryManifest(fs::path(ROTORWAKE_SOURCE_DIR) / "gallery" / "manifest.yaml",
-                                  &m, &errors))
+  ASSERT_TRUE(LoadGalleryManifest(fs::path(ROTORWAKE_SOURCE_DIR) / "gallery" / "manifest.yaml", &m,
+                                  &errors))
       << (errors.empty() ? "" : FormatCaseError(errors.front()));
   EXPECT_GE(m.cases.size(), 10u);
   EXPECT_EQ(m.width_px % 2, 0);
@@ -47,7 +46,7 @@ TEST_F(GalleryManifestTest, ShippedManifestAndEveryCaseLoadInBothModes) {
                                << (loaded.ok() ? "" : FormatCaseError(loaded.errors.front()));
       // Animations come from in-run frames, so the run must record some.
       if (loaded.ok() && !c.animations.empty()) {
-        EXPECT_FALSE(loaded.resolved.output.frames.empty()) << c.name;
+        EXPECT_FALSE(loaded.frames.empty()) << c.name;
       }
     }
   }

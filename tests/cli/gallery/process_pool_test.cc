@@ -1,12 +1,13 @@
 // The gallery's process pool (cli/gallery/process_pool.h): jobs run side by side up to the limit,
 // a job's commands run in order and stop at the first failure, output goes to the job's log,
 // and the listed environment prefixes are removed from the children.
+#include "process_pool.h"
+
 #include <gtest/gtest.h>
 #include <stdlib.h>
 
 #include <filesystem>
 
-#include "process_pool.h"
 #include "scratch_dir.h"
 
 namespace rotorwake::cli {
@@ -66,7 +67,8 @@ TEST_F(ProcessPoolTest, DroppedEnvironmentPrefixesDoNotReachTheChildren) {
   ::setenv("OMPI_COMM_WORLD_SIZE", "2", 1);
   ::setenv("ROTORWAKE_POOL_TEST_KEPT", "yes", 1);
   std::vector<ProcessJob> jobs = {
-      {"env", {Shell("echo size=${OMPI_COMM_WORLD_SIZE:-unset} kept=$ROTORWAKE_POOL_TEST_KEPT")},
+      {"env",
+       {Shell("echo size=${OMPI_COMM_WORLD_SIZE:-unset} kept=$ROTORWAKE_POOL_TEST_KEPT")},
        dir() / "env.log"}};
   ProcessPoolOptions options;
   options.drop_env_prefixes = {"OMPI_"};

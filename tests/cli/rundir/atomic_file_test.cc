@@ -1,4 +1,5 @@
-// AtomicFile: the run-directory guarantee (docs/design.md §6) that a file appears under its final name
+// AtomicFile: the run-directory guarantee (docs/design.md §6) that a file appears under its final
+// name
 // only complete. Source of truth: POSIX rename(2) atomicity within one directory. Exact checks
 // (file names and contents), no tolerances.
 #include "atomic_file.h"

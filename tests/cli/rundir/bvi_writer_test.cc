@@ -1,7 +1,8 @@
 // BviRecorder (cli/rundir/bvi_writer.h) on a running simulation: the UH-60-like rotor of
 // gallery/resolution-study.yaml at Δψ = 10° (μ = 0.1, 6° descent, its trimmed controls).
 // Checks against FindBvi called independently on the same steps (exact: the same inputs give
-// the same numbers): bvi/<step>.csv rows and columns (docs/design.md §6 first), directivity files, and
+// the same numbers): bvi/<step>.csv rows and columns (docs/design.md §6 first), directivity files,
+// and
 // history's per-revolution counts (NaN until the first revolution is complete).
 #include "bvi_writer.h"
 
@@ -11,8 +12,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "rotor_cases.h"
 #include "csv_reader.h"
+#include "rotor_cases.h"
 #include "rotorwake/solver/bvi_simulation.h"
 #include "scratch_dir.h"
 
@@ -75,8 +76,8 @@ TEST_F(BviRecorderTest, SnapshotsAndRevolutionCountsMatchFindBvi) {
     if (!snapshot) continue;
     CsvTable bvi;
     ASSERT_TRUE(CsvTable::Read(run.bvi_csv(sim->step()), &bvi).ok());
-    const std::vector<std::string> design = {"x_m",     "y_m",       "z_m",        "psi_deg",
-                                             "r_R",     "gamma_deg", "trace_mach", "supersonic"};
+    const std::vector<std::string> design = {"x_m", "y_m",       "z_m",        "psi_deg",
+                                             "r_R", "gamma_deg", "trace_mach", "supersonic"};
     ASSERT_GE(bvi.column_names().size(), design.size());
     for (std::size_t k = 0; k < design.size(); ++k) EXPECT_EQ(bvi.column_names()[k], design[k]);
     ASSERT_EQ(bvi.num_rows(), expected.interactions.size()) << n;
@@ -94,8 +95,8 @@ TEST_F(BviRecorderTest, SnapshotsAndRevolutionCountsMatchFindBvi) {
       EXPECT_EQ(mach[i], p.trace_mach);
       EXPECT_EQ(flag[i], mach[i] > 1.0 ? 1.0 : 0.0);
       EXPECT_LE(std::abs(miss[i]), 1.0 + 1e-12);  // detection limit: one chord
-      EXPECT_EQ(side[i], std::sin(psi[i] * std::numbers::pi / 180.0) > 0.0 ? "advancing"
-                                                                           : "retreating");
+      EXPECT_EQ(side[i],
+                std::sin(psi[i] * std::numbers::pi / 180.0) > 0.0 ? "advancing" : "retreating");
     }
     rows_total += static_cast<int>(x.size());
     CsvTable lines, focus;

@@ -1,4 +1,5 @@
-// CsvWriter: the CSV contract of docs/design.md §6 (a "# units:" line before the header, one row per
+// CsvWriter: the CSV contract of docs/design.md §6 (a "# units:" line before the header, one row
+// per
 // call, history.csv visible as history.csv.partial while running). Doubles must round-trip
 // bit-exactly (std::to_chars shortest form, C++17 [charconv]); comparisons are exact.
 #include "csv_writer.h"

@@ -1,4 +1,5 @@
-// manifest.json (docs/design.md §6): status "running" at start, "complete" only at the end, "failed"
+// manifest.json (docs/design.md §6): status "running" at start, "complete" only at the end,
+// "failed"
 // with a message otherwise; version/SHA from the generated version.h; times in ISO 8601 UTC.
 // Exact comparisons; the epoch values are checked against `date -u -d @1700000000` =
 // 2023-11-14T22:13:20Z.

@@ -1,4 +1,5 @@
-// RunDirectory: the run-directory layout of docs/design.md §6 / docs/output-files.md (exact names), and
+// RunDirectory: the run-directory layout of docs/design.md §6 / docs/output-files.md (exact
+// names), and
 // the rule that a previous run is never silently mixed with a new one.
 #include "run_directory.h"
 

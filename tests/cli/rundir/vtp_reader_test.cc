@@ -1,6 +1,6 @@
-// .vtp reader (cli/rundir/vtp_reader.h) against the writer (cli/rundir/vtk_writer.h): everything the
-// writer puts in a file comes back bit for bit (Float64 copied as bytes, so exact equality), and
-// files it cannot have written are rejected with a message.
+// .vtp reader (cli/rundir/vtp_reader.h) against the writer (cli/rundir/vtk_writer.h): everything
+// the writer puts in a file comes back bit for bit (Float64 copied as bytes, so exact equality),
+// and files it cannot have written are rejected with a message.
 #include "vtp_reader.h"
 
 #include <gtest/gtest.h>
@@ -63,6 +63,30 @@ TEST_F(VtpReaderTest, MissingFileNamesThePath) {
   const IoStatus status = ReadVtp(dir() / "nope.vtp", &data);
   EXPECT_FALSE(status.ok());
   EXPECT_NE(status.message().find("nope.vtp"), std::string::npos);
+}
+
+// A hand-edited NumberOfComponents that is not a count is an error naming the array, not a
+// std::stoi exception.
+TEST_F(VtpReaderTest, NumberOfComponentsThatIsNotACountIsAnError) {
+  VtkPolyData data;
+  data.points = {{0, 0, 0}, {1, 0, 0}};
+  data.polylines = {{0, 2}};
+  data.point_data = {{"age_deg", 1, {0, 10}}};
+  const auto path = dir() / "main_000001.vtp";
+  ASSERT_TRUE(WriteVtp(path, data).ok());
+  std::string text = ReadText(path);
+  const std::string from = "Name=\"age_deg\" NumberOfComponents=\"1\"";
+  const std::size_t at = text.find(from);
+  ASSERT_NE(at, std::string::npos) << text.substr(0, 600);
+  for (const char* bad : {"x", "99999999999", "0"}) {
+    std::string edited = text;
+    edited.replace(at, from.size(),
+                   std::string("Name=\"age_deg\" NumberOfComponents=\"") + bad + "\"");
+    VtkPolyData back;
+    const IoStatus s = ParseVtp(edited, "edited.vtp", &back);
+    ASSERT_FALSE(s.ok()) << bad;
+    EXPECT_NE(s.message().find("NumberOfComponents"), std::string::npos) << s.message();
+  }
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 #pragma once
 // Induced velocity of straight vortex segments (seed §2.2.1, eq. 2.3) with a desingularised
 // vortex core (seed eqs. 2.74–2.76). The data are structure-of-arrays so that the inner loop over
-// sources vectorises; the kernel is one template on the core model (docs/design.md §8), instantiated for
+// sources vectorises; the kernel is one template on the core model (docs/design.md §8),
+// instantiated for
 // each CoreModel value behind the runtime switch below.
 //
 // How the core enters (docs/wake-core.md §1): the segment integral of the Biot–Savart law is taken

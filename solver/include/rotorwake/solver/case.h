@@ -1,5 +1,6 @@
 #pragma once
-// A simulation case as typed data: the resolved form of a case file (docs/design.md §4). Every member has
+// A simulation case as typed data: the resolved form of a case file (docs/design.md §4). Every
+// member has
 // the case file's default; the CLI's loader fills it from YAML and checks ranges, so the solver
 // may rely on the documented invariants (docs/case-files.md). Units are in the member names;
 // angles are degrees as in the case file, converted where the physics uses them.
@@ -196,15 +197,6 @@ struct RunCase {
   double revolutions = 10.0;  // of the time march after trim
 };
 
-enum class FrameWhat { kWake, kLift, kDirectivity, kFlow, kHistory };
-enum class FrameView { kTop, kSide, kRear, kIso };
-
-struct FrameCase {
-  FrameWhat what = FrameWhat::kWake;
-  FrameView view = FrameView::kIso;
-  double every_deg = 90.0;  // a multiple of Δψ; defaults to output.every_deg
-};
-
 enum class ProbeType { kPoint, kLine, kPlane };
 enum class ProbeFrame { kHub, kInertial };
 enum class ProbeAverage { kNone, kRevolution };
@@ -239,7 +231,6 @@ struct OutputCase {
   // an interaction, and the observer plane's depth below the tip-path plane.
   double bvi_miss_distance_chords = 1.0;
   double bvi_observer_below_radii = 3.0;
-  std::vector<FrameCase> frames;
   std::vector<ProbeCase> probes;
 };
 

@@ -1,5 +1,6 @@
 #pragma once
-// Time histories of control and flight channels (docs/design.md §4 `maneuver`): a channel is a number or
+// Time histories of control and flight channels (docs/design.md §4 `maneuver`): a channel is a
+// number or
 // a schedule. Absolute kinds (constant, ramp, table) give the channel's value; increment kinds
 // (harmonic, half_doublet, pulses) are superimposed on the value below them. Evaluation is a pure
 // function of time, blade and rotor speed, so the march and the trim can call it at any instant.
