@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "app.h"
+#include "case_enums.h"
 #include "csv_reader.h"
 #include "directivity_figure.h"
 #include "flow_figure.h"
@@ -37,6 +38,15 @@ namespace fs = std::filesystem;
 namespace {
 
 namespace schema = run_schema;
+
+// Every figure kind's name, joined (the --what help and its error).
+std::string FigureKindNames(std::string_view separator) {
+  std::string text;
+  for (std::string_view name : EnumNameList<FigureKind>()) {
+    text += (text.empty() ? "" : std::string(separator)) + std::string(name);
+  }
+  return text;
+}
 
 struct ColorBy {
   const char* option;
@@ -274,8 +284,9 @@ int RenderWake(Context& c) {
     char stem[64];
     std::snprintf(stem, sizeof(stem), "wake_%s_%06lld", c.options.view.c_str(),
                   static_cast<long long>(selected[i]));
-    if (int code = WritePng(c, OutputPath(c, stem, scenes.size() == 1), image,
-                            PngMetadata(c.case_name, "wake", scene.time_s));
+    if (int code = WritePng(
+            c, OutputPath(c, stem, scenes.size() == 1), image,
+            PngMetadata(c.case_name, std::string(EnumName(FigureKind::kWake)), scene.time_s));
         code != kExitOk) {
       return code;
     }
@@ -522,8 +533,9 @@ int RenderLift(Context& c) {
     if (render::RenderStatus s = c.canvas->Render(&image); !s.ok) {
       return Fail(c, kExitRunFailed, s.message);
     }
-    if (int code = WritePng(c, OutputPath(c, "lift_" + name, rotors.size() == 1), image,
-                            PngMetadata(c.case_name, "lift", t_end));
+    if (int code =
+            WritePng(c, OutputPath(c, "lift_" + name, rotors.size() == 1), image,
+                     PngMetadata(c.case_name, std::string(EnumName(FigureKind::kLift)), t_end));
         code != kExitOk) {
       return code;
     }
@@ -551,8 +563,9 @@ int RenderFlow(Context& c) {
     if (render::RenderStatus s = c.canvas->Render(&image); !s.ok) {
       return Fail(c, kExitRunFailed, s.message);
     }
-    if (int code = WritePng(c, OutputPath(c, figure.stem, figures.size() == 1), image,
-                            PngMetadata(c.case_name, "flow", figure.time_s));
+    if (int code = WritePng(
+            c, OutputPath(c, figure.stem, figures.size() == 1), image,
+            PngMetadata(c.case_name, std::string(EnumName(FigureKind::kFlow)), figure.time_s));
         code != kExitOk) {
       return code;
     }
@@ -582,8 +595,10 @@ int RenderDirectivity(Context& c) {
     if (render::RenderStatus s = c.canvas->Render(&image); !s.ok) {
       return Fail(c, kExitRunFailed, s.message);
     }
-    if (int code = WritePng(c, OutputPath(c, figure.stem, figures.size() == 1), image,
-                            PngMetadata(c.case_name, "directivity", figure.time_s));
+    if (int code =
+            WritePng(c, OutputPath(c, figure.stem, figures.size() == 1), image,
+                     PngMetadata(c.case_name, std::string(EnumName(FigureKind::kDirectivity)),
+                                 figure.time_s));
         code != kExitOk) {
       return code;
     }
@@ -604,8 +619,9 @@ int RenderProfile(Context& c) {
   if (render::RenderStatus s = DrawProfileFigure(figure, c.canvas->options(), &image); !s.ok) {
     return Fail(c, kExitRunFailed, s.message);
   }
-  return WritePng(c, OutputPath(c, figure.stem, true), image,
-                  PngMetadata(c.case_name, "profile", std::nullopt));
+  return WritePng(
+      c, OutputPath(c, figure.stem, true), image,
+      PngMetadata(c.case_name, std::string(EnumName(FigureKind::kProfile)), std::nullopt));
 }
 
 }  // namespace
@@ -614,12 +630,10 @@ int RunRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
   Context c{options, out, err, fs::path(options.run_dir), {}, nullptr};
   if (!fs::is_directory(c.dir))
     return Fail(c, kExitBadInput, Quoted(c.dir) + " is not a directory");
-  if (options.what != "wake" && options.what != "history" && options.what != "lift" &&
-      options.what != "identify" && options.what != "flow" && options.what != "directivity" &&
-      options.what != "profile") {
+  const std::optional<FigureKind> kind = EnumFromName<FigureKind>(options.what);
+  if (!kind) {
     return Fail(c, kExitBadInput,
-                "--what " + options.what +
-                    ": must be wake, lift, history, identify, flow, directivity or profile");
+                "--what " + options.what + ": must be one of " + FigureKindNames(", "));
   }
   c.case_name = RunReader(c.dir).CaseName();
   render::CanvasOptions canvas_options;
@@ -631,12 +645,23 @@ int RunRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
   if (render::RenderStatus s = render::Canvas::Create(canvas_options, &c.canvas); !s.ok) {
     return Fail(c, s.unavailable ? kExitBadInput : kExitRunFailed, s.message);
   }
-  if (options.what == "wake") return RenderWake(c);
-  if (options.what == "identify") return RenderIdentifyFit(c);
-  if (options.what == "flow") return RenderFlow(c);
-  if (options.what == "directivity") return RenderDirectivity(c);
-  if (options.what == "profile") return RenderProfile(c);
-  return options.what == "lift" ? RenderLift(c) : RenderHistory(c);
+  switch (*kind) {
+    case FigureKind::kWake:
+      return RenderWake(c);
+    case FigureKind::kLift:
+      return RenderLift(c);
+    case FigureKind::kDirectivity:
+      return RenderDirectivity(c);
+    case FigureKind::kFlow:
+      return RenderFlow(c);
+    case FigureKind::kHistory:
+      return RenderHistory(c);
+    case FigureKind::kIdentify:
+      return RenderIdentifyFit(c);
+    case FigureKind::kProfile:
+      return RenderProfile(c);
+  }
+  return kExitBadInput;
 }
 
 void RegisterRenderCommand(CLI::App& app, CommandRunner* runner) {
@@ -644,13 +669,11 @@ void RegisterRenderCommand(CLI::App& app, CommandRunner* runner) {
   CLI::App* render = app.add_subcommand("render", "Render figures (PNG, MP4) of a run directory");
   render->add_option("dir", options->run_dir, "Run directory written by `rotorwake run`")
       ->required();
-  render
-      ->add_option("--what", options->what,
-                   "wake | lift | history | identify | flow | directivity | profile")
-      ->check(
-          CLI::IsMember({"wake", "history", "lift", "identify", "directivity", "flow", "profile"}));
+  const auto names = [](auto list) { return std::vector<std::string>(list.begin(), list.end()); };
+  render->add_option("--what", options->what, FigureKindNames(" | "))
+      ->check(CLI::IsMember(names(EnumNameList<FigureKind>())));
   render->add_option("--view", options->view, "Camera for 3-D scenes: top | side | rear | iso")
-      ->check(CLI::IsMember({"top", "side", "rear", "iso"}));
+      ->check(CLI::IsMember(names(EnumNameList<FrameView>())));
   auto* step = render->add_option("--step", options->step, "Time step (default: the latest)");
   auto* rev = render
                   ->add_option("--rev", options->rev,

@@ -32,7 +32,8 @@ ROTORWAKE_ENUM_NAMES(solver::FarWakeModel, "tip", "tip_root", "trailers");
 ROTORWAKE_ENUM_NAMES(solver::CoreModel, "vatistas2", "scully", "lamb_oseen", "rankine");
 ROTORWAKE_ENUM_NAMES(solver::FieldMethod, "auto", "direct", "tree");
 ROTORWAKE_ENUM_NAMES(solver::FieldPrecision, "double", "single");
-ROTORWAKE_ENUM_NAMES(FrameWhat, "wake", "lift", "directivity", "flow", "history");
+ROTORWAKE_ENUM_NAMES(FigureKind, "wake", "lift", "directivity", "flow", "history", "identify",
+                     "profile");
 ROTORWAKE_ENUM_NAMES(FrameView, "top", "side", "rear", "iso");
 ROTORWAKE_ENUM_NAMES(solver::ProbeType, "point", "line", "plane");
 ROTORWAKE_ENUM_NAMES(solver::ProbeFrame, "hub", "inertial");

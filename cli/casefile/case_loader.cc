@@ -454,7 +454,12 @@ void ReadOutput(MapReader& top, Context& ctx) {
     if (!f.is_map()) return;
     FrameCase frame;
     frame.every_deg = o.every_deg;
-    if (f.Require("what")) f.ReadEnumKey("what", &frame.what);
+    if (f.Require("what") && f.ReadEnumKey("what", &frame.what) && !DrawnDuringRun(frame.what)) {
+      f.Error("what", Quote(EnumName(frame.what)) +
+                          " needs the finished run's files; draw it with `rotorwake render "
+                          "--what " +
+                          std::string(EnumName(frame.what)) + "` after the run");
+    }
     f.ReadEnumKey("view", &frame.view);
     ReadCadence(f, "every_deg", dpsi_deg, &frame.every_deg);
     f.Finish();
@@ -643,7 +648,7 @@ std::vector<solver::CaseIssue> ValidateOutputFrames(const Case& c,
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const FrameCase& frame = frames[i];
     const std::string key = "output.frames[" + std::to_string(i) + "].";
-    if (frame.what == FrameWhat::kDirectivity) {
+    if (frame.what == FigureKind::kDirectivity) {
       // Drawn from the bvi/ and directivity/ files of the step, written at output.every_deg.
       const double ratio = frame.every_deg / c.output.every_deg;
       if (!c.output.bvi) {
@@ -655,7 +660,7 @@ std::vector<solver::CaseIssue> ValidateOutputFrames(const Case& c,
                               FormatShortestDouble(c.output.every_deg) +
                               "), the cadence of the BVI files they are drawn from"});
       }
-    } else if (frame.what == FrameWhat::kFlow && !plane_probe) {
+    } else if (frame.what == FigureKind::kFlow && !plane_probe) {
       std::string names;
       for (const auto& p : probes) names += (names.empty() ? "" : ", ") + p.name;
       issues.push_back({key + "what", "flow frames need a plane probe in output.probes (probes: " +

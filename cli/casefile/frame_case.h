@@ -4,13 +4,14 @@
 // the frame recorder draws them.
 #include <vector>
 
+#include "figure_kind.h"
+
 namespace rotorwake::cli {
 
-enum class FrameWhat { kWake, kLift, kDirectivity, kFlow, kHistory };
 enum class FrameView { kTop, kSide, kRear, kIso };
 
 struct FrameCase {
-  FrameWhat what = FrameWhat::kWake;
+  FigureKind what = FigureKind::kWake;  // one that DrawnDuringRun
   FrameView view = FrameView::kIso;
   double every_deg = 90.0;  // a multiple of Δψ; defaults to output.every_deg
 };

@@ -126,7 +126,7 @@ IoStatus FrameRecorder::Open(const fs::path& run_root, const solver::Simulation&
   for (const FrameCase& f : frames) {
     const std::string view(EnumName(f.view));
     const long every = std::max(1L, std::lround(f.every_deg / c.numerics.dpsi_deg));
-    const int rotors = f.what == FrameWhat::kLift ? static_cast<int>(c.rotors.size()) : 1;
+    const int rotors = f.what == FigureKind::kLift ? static_cast<int>(c.rotors.size()) : 1;
     for (int r = 0; r < rotors; ++r) {
       State::Group g{f, every, r, {}, {}, std::nullopt};
       g.stem = std::string(EnumName(f.what)) + "_" +
@@ -171,7 +171,7 @@ IoStatus FrameRecorder::Open(const fs::path& run_root, const solver::Simulation&
   st.ct.assign(c.rotors.size(), {});
   st.march_s = c.run.revolutions * sim.steps_per_revolution() * sim.time_step_s();
   if (std::any_of(st.groups.begin(), st.groups.end(),
-                  [](const State::Group& g) { return g.def.what == FrameWhat::kFlow; })) {
+                  [](const State::Group& g) { return g.def.what == FigureKind::kFlow; })) {
     std::string error;
     auto probes = solver::ProbeSet::Create(c, sim.steps_per_revolution(), &error);
     if (!probes) return IoStatus::Error("output.probes: " + error);
@@ -212,7 +212,7 @@ IoStatus FrameRecorder::Record(const solver::Simulation& sim, long march_step, d
     if (march_step % g.every_steps != 0) continue;
     st.canvas->Clear();
     switch (g.def.what) {
-      case FrameWhat::kWake: {
+      case FigureKind::kWake: {
         render::WakeScene scene;
         for (std::size_t r = 0; r < c.rotors.size(); ++r) {
           // The tip vortices, blade k's first far-wake filament (as render --what wake draws).
@@ -265,7 +265,7 @@ IoStatus FrameRecorder::Record(const solver::Simulation& sim, long march_step, d
         render::DrawWakeScene(scene, camera, render::WakeStyle{}, st.canvas.get());
         break;
       }
-      case FrameWhat::kLift: {
+      case FigureKind::kLift: {
         const LiftBuffer& b = st.lift[g.rotor];
         render::DiskMap map;
         for (int k = 0; k < b.bins; ++k) map.psi_deg.push_back(k * st.dpsi_deg);
@@ -279,7 +279,7 @@ IoStatus FrameRecorder::Record(const solver::Simulation& sim, long march_step, d
         render::DrawDiskMap(map, st.canvas.get());
         break;
       }
-      case FrameWhat::kHistory: {
+      case FigureKind::kHistory: {
         render::Chart chart;
         chart.title = st.case_name + " — Thrust coefficient";
         chart.x_label = "time [s]";
@@ -297,7 +297,7 @@ IoStatus FrameRecorder::Record(const solver::Simulation& sim, long march_step, d
         render::DrawChart(chart, render::ChartStyle{}, st.canvas.get());
         break;
       }
-      case FrameWhat::kFlow: {
+      case FigureKind::kFlow: {
         st.probes->Sample(sim, true, false);
         const std::size_t p = static_cast<std::size_t>(st.plane);
         const int nu = st.probes->grid_width(p);
@@ -316,7 +316,7 @@ IoStatus FrameRecorder::Record(const solver::Simulation& sim, long march_step, d
         render::DrawFlowPlane(plane, render::FlowStyle{}, st.canvas.get());
         break;
       }
-      case FrameWhat::kDirectivity: {
+      case FigureKind::kDirectivity: {
         // The BVI recorder has just written this step's files (run_command.cc calls the
         // writers first); the first rotor's map.
         std::vector<DirectivityFigure> figures;
@@ -330,6 +330,11 @@ IoStatus FrameRecorder::Record(const solver::Simulation& sim, long march_step, d
         render::DrawDirectivityMap(figures.front().map, st.canvas.get());
         break;
       }
+      case FigureKind::kIdentify:
+      case FigureKind::kProfile:
+        // Refused by the loader (DrawnDuringRun): they need the finished run's files.
+        return IoStatus::Error(
+            StrCat("output.frames: ", EnumName(g.def.what), " cannot be drawn during a run"));
     }
     render::Image image;
     if (render::RenderStatus s = st.canvas->Render(&image); !s.ok) {

@@ -3,10 +3,13 @@
 #include <yaml-cpp/yaml.h>
 
 #include <array>
+#include <optional>
 #include <regex>
 #include <set>
 #include <string_view>
+#include <vector>
 
+#include "case_enums.h"
 #include "rotorwake/cli/version.h"
 #include "yaml_reader.h"
 
@@ -15,9 +18,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::array<std::string_view, 6> kWhat = {"wake", "lift",        "history",
-                                                   "flow", "directivity", "profile"};
-constexpr std::array<std::string_view, 4> kViews = {"top", "side", "rear", "iso"};
+// The figure kinds a gallery case may show (figure_kind.h).
+std::vector<std::string_view> GalleryKinds() {
+  std::vector<std::string_view> kinds;
+  for (std::size_t k = 0; k < EnumNameList<FigureKind>().size(); ++k) {
+    if (InGallery(static_cast<FigureKind>(k))) kinds.push_back(EnumNameList<FigureKind>()[k]);
+  }
+  return kinds;
+}
 constexpr std::array<std::string_view, 4> kColorBy = {"age", "gamma", "core", "strain"};
 
 bool ValidName(const std::string& name) {
@@ -67,16 +75,17 @@ GalleryFigure ReadFigure(const YAML::Node& node, const std::string& path,
   MapReader map(node, path, diagnostics);
   if (!map.is_map()) return f;
   ReadId(map, ids, &f.id);
-  if (map.Require("what")) ReadChoiceKey(map, "what", kWhat, &f.what);
+  if (map.Require("what")) ReadChoiceKey(map, "what", GalleryKinds(), &f.what);
   f.view = "iso";
-  ReadChoiceKey(map, "view", kViews, &f.view);
+  ReadChoiceKey(map, "view", EnumNameList<FrameView>(), &f.view);
   map.Read("select", &f.select);
   double rev = 0.0;
   if (map.Read("rev", &rev, NumberRange::NonNegative())) f.rev = rev;
   ReadChoiceKey(map, "color_by", kColorBy, &f.color_by);
   if (map.Require("caption")) map.Read("caption", &f.caption);
   map.Read("seed_figure", &f.seed_figure);
-  if (f.rev && f.what != "wake" && f.what != "lift" && f.what != "directivity") {
+  if (const std::optional<FigureKind> kind = EnumFromName<FigureKind>(f.what);
+      f.rev && kind && !ChosenByRevolution(*kind)) {
     map.Error("rev", "applies to what: wake, lift and directivity only");
   }
   map.Finish();

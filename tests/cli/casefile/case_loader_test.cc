@@ -201,10 +201,10 @@ TEST(CaseLoader, EveryKeyParsesWithItsValue) {
   EXPECT_TRUE(o.bvi);
   const std::vector<FrameCase>& frames = loaded.frames;
   ASSERT_EQ(frames.size(), 2u);
-  EXPECT_EQ(frames[0].what, FrameWhat::kLift);
+  EXPECT_EQ(frames[0].what, FigureKind::kLift);
   EXPECT_EQ(frames[0].view, FrameView::kTop);
   EXPECT_EQ(frames[0].every_deg, 15.0);
-  EXPECT_EQ(frames[1].what, FrameWhat::kWake);
+  EXPECT_EQ(frames[1].what, FigureKind::kWake);
   EXPECT_EQ(frames[1].view, FrameView::kIso);  // default
   EXPECT_EQ(frames[1].every_deg, 45.0);        // default: output.every_deg
   ASSERT_EQ(o.probes.size(), 3u);
@@ -619,6 +619,10 @@ TEST(CaseLoader, WholeCaseChecksNameTheLineOfTheKey) {
   e = ErrorAt(loaded, "output.frames[1].what");
   EXPECT_EQ(e.line, 15);
   EXPECT_TRUE(Contains(e.message, "output.bvi: true")) << e.message;
+  // A figure of the finished run's files cannot be drawn during it (figure_kind.h).
+  loaded = Load(kValid + "output:\n  frames:\n    - {what: profile}\n");
+  e = ErrorAt(loaded, "output.frames[0].what");
+  EXPECT_TRUE(Contains(e.message, "rotorwake render --what profile")) << e.message;
   loaded = LoadCaseText(kValid, "test.yaml", kCases, {"rotors.main.airfoil=sc1095"});
   e = ErrorAt(loaded, "rotors.main.airfoil");
   EXPECT_EQ(e.source, "--set rotors.main.airfoil=sc1095");
