@@ -7,10 +7,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <sstream>
 
@@ -49,6 +51,17 @@ VtkPolyData Snapshot(double psi0, double time_s) {
   }
   data.point_data.push_back(age);
   return data;
+}
+
+// Fraction of pixels that are neither grey nor white (chart text, axes and grid are grey or
+// black; series and colour maps are not).
+double ColouredFraction(const render::Image& image) {
+  std::size_t coloured = 0;
+  for (std::size_t i = 0; i + 3 < image.rgba.size(); i += 4) {
+    const int r = image.rgba[i], g = image.rgba[i + 1], b = image.rgba[i + 2];
+    if (std::max({r, g, b}) - std::min({r, g, b}) > 40) ++coloured;
+  }
+  return static_cast<double>(coloured) / (image.rgba.size() / 4);
 }
 
 class RenderCommandTest : public testing::ScratchDirTest {
@@ -145,9 +158,23 @@ TEST_F(RenderCommandTest, HistoryChartsFromHistoryCsv) {
   RenderCommandOptions options;
   options.what = "history";
   ASSERT_EQ(Run(options), kExitOk) << err_.str();
-  EXPECT_TRUE(std::filesystem::exists(dir() / "figures" / "history_thrust.png"));
-  EXPECT_TRUE(std::filesystem::exists(dir() / "figures" / "history_power.png"));
-  EXPECT_TRUE(std::filesystem::exists(dir() / "figures" / "history_flapping.png"));
+  // One chart per panel with columns in the file, at the requested size, stamped with the case
+  // and the panel, and with its series drawn in colour: measured 0.66–2.3 % of the pixels, a
+  // chart without series 0 (axes, grid and text are grey); bound 0.2 %.
+  for (const char* panel : {"history_thrust", "history_power", "history_flapping"}) {
+    render::Image image;
+    std::map<std::string, std::string> text;
+    ASSERT_TRUE(render::ReadPng((dir() / "figures" / (std::string(panel) + ".png")).string(),
+                                &image, &text)
+                    .ok)
+        << panel;
+    EXPECT_EQ(image.width, 320);
+    EXPECT_EQ(image.height, 240);
+    EXPECT_EQ(text["case"], "synthetic-hover");
+    EXPECT_EQ(text["figure"], panel);
+    std::printf("%s: coloured fraction %.4f\n", panel, ColouredFraction(image));
+    EXPECT_GT(ColouredFraction(image), 0.002) << panel << ": no series drawn";
+  }
   // No lambda columns in this file: no inflow chart.
   EXPECT_FALSE(std::filesystem::exists(dir() / "figures" / "history_inflow.png"));
 }
@@ -253,6 +280,14 @@ TEST_F(RenderCommandTest, RendersARealRunDirectory) {
   ASSERT_TRUE(
       render::ReadPng((run / "figures" / "wake_top_000018.png").string(), &image, &text).ok);
   EXPECT_EQ(text["case"], "tiny_hover");
+  std::printf("wake: coloured fraction %.4f\n", ColouredFraction(image));
+  EXPECT_GT(ColouredFraction(image), 0.002) << "the wake's filaments are coloured by age";
+  // The lift map fills the disk with its colour map: measured 31 % of the figure, bound 10 %
+  // (the wake: 2.0 %, bound 0.2 %, as the charts).
+  ASSERT_TRUE(render::ReadPng((run / "figures" / "lift_main.png").string(), &image, &text).ok);
+  EXPECT_EQ(text["figure"], "lift");
+  std::printf("lift: coloured fraction %.4f\n", ColouredFraction(image));
+  EXPECT_GT(ColouredFraction(image), 0.1);
 }
 
 TEST_F(RenderCommandTest, MissingFfmpegIsAClearError) {
