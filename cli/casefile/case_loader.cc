@@ -676,7 +676,16 @@ LoadedCase LoadCaseText(std::string_view yaml_text, const std::string& source,
   CaseDiagnostics diagnostics(source);
   YAML::Node root;
   try {
-    root = YAML::Load(std::string(yaml_text));
+    // Every document, so that a second one (after `---`) is refused rather than ignored.
+    const std::vector<YAML::Node> documents = YAML::LoadAll(std::string(yaml_text));
+    if (documents.size() > 1) {
+      diagnostics.ErrorAtLine(LineOf(documents[1]), "",
+                              "holds " + std::to_string(documents.size()) +
+                                  " YAML documents; a case file is one (remove the `---`)");
+      loaded.errors = diagnostics.TakeErrors();
+      return loaded;
+    }
+    if (!documents.empty()) root = documents.front();
   } catch (const YAML::Exception& e) {
     diagnostics.ErrorAtLine(e.mark.line < 0 ? 0 : e.mark.line + 1, "", "not valid YAML: " + e.msg);
     loaded.errors = diagnostics.TakeErrors();

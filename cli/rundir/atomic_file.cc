@@ -12,7 +12,12 @@
 namespace rotorwake::cli {
 namespace {
 
-std::string ErrnoText() { return std::error_code(errno, std::generic_category()).message(); }
+// The system's reason; a stream can fail on an earlier buffered write and leave errno 0, and
+// "Success" would then be the message.
+std::string ErrnoText() {
+  if (errno == 0) return "the system gave no reason (a full disk or a quota is the usual one)";
+  return std::error_code(errno, std::generic_category()).message();
+}
 
 }  // namespace
 

@@ -98,7 +98,8 @@ IoStatus CsvTable::Parse(std::string_view text, std::string_view source_name, Cs
   std::vector<std::pair<std::string, std::string>> units;
   std::vector<std::string> fields;
   bool have_header = false;
-  std::size_t pos = 0;
+  // A UTF-8 byte-order mark (spreadsheet exports write one) is not part of the first column name.
+  std::size_t pos = text.starts_with("\xEF\xBB\xBF") ? 3 : 0;
   int line = 1;
   while (pos < text.size()) {
     const std::size_t eol = std::min(text.find('\n', pos), text.size());

@@ -628,5 +628,13 @@ TEST(CaseLoader, WholeCaseChecksNameTheLineOfTheKey) {
   EXPECT_EQ(e.source, "--set rotors.main.airfoil=sc1095");
 }
 
+// A second YAML document is refused, not silently ignored.
+TEST(CaseLoader, ASecondYamlDocumentIsAnError) {
+  const LoadedCase loaded = Load(kValid + "---\ncase: other\n");
+  ASSERT_EQ(loaded.errors.size(), 1u) << AllErrors(loaded);
+  EXPECT_TRUE(Contains(loaded.errors[0].message, "holds 2 YAML documents")) << AllErrors(loaded);
+  EXPECT_EQ(loaded.errors[0].line, 13);
+}
+
 }  // namespace
 }  // namespace rotorwake::cli

@@ -74,5 +74,14 @@ TEST(CsvReader, MissingFileNamesThePath) {
   EXPECT_NE(status.message().find("/nonexistent/rotorwake/roll.csv"), std::string::npos);
 }
 
+// A spreadsheet's UTF-8 byte-order mark does not become part of the first column's name.
+TEST(CsvReader, ByteOrderMarkIsNotPartOfTheHeader) {
+  CsvTable table;
+  ASSERT_TRUE(CsvTable::Parse("\xEF\xBB\xBFtime_s,p_deg_s\n0,1\n", "roll.csv", &table).ok());
+  EXPECT_TRUE(table.HasColumn("time_s"));
+  std::vector<double> t;
+  EXPECT_TRUE(table.Column("time_s", &t).ok());
+}
+
 }  // namespace
 }  // namespace rotorwake::cli
