@@ -17,6 +17,7 @@ int RunCheck(const CheckOptions& options, std::ostream& out, std::ostream& err) 
         << options.case_path << '\n';
     return kExitBadInput;
   }
+  for (const CaseError& w : loaded.warnings) err << "warning: " << FormatCaseError(w) << '\n';
   out << CaseToYaml(loaded.resolved, loaded.frames);
   return kExitOk;
 }

@@ -88,6 +88,7 @@ int RunRun(const RunOptions& options) {
     for (const CaseError& e : loaded.errors) spdlog::error("{}", FormatCaseError(e));
     return kExitBadInput;
   }
+  for (const CaseError& w : loaded.warnings) spdlog::warn("{}", FormatCaseError(w));
   const solver::Case& c = loaded.resolved;
   if (options.threads > 0) omp_set_num_threads(options.threads);
   const int threads = omp_get_max_threads();

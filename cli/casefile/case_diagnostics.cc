@@ -32,6 +32,14 @@ void CaseDiagnostics::Error(const YAML::Node& where, std::string key, std::strin
 }
 
 void CaseDiagnostics::ErrorAtLine(int line, std::string key, std::string message) {
+  errors_.push_back(Locate(line, std::move(key), std::move(message)));
+}
+
+void CaseDiagnostics::Warning(const YAML::Node& where, std::string key, std::string message) {
+  warnings_.push_back(Locate(LineOf(where), std::move(key), std::move(message)));
+}
+
+CaseError CaseDiagnostics::Locate(int line, std::string key, std::string message) const {
   CaseError error{file_, line, std::move(key), std::move(message)};
   for (auto it = attributions_.rbegin(); it != attributions_.rend(); ++it) {
     if (Covers(it->first, error.key)) {
@@ -40,7 +48,7 @@ void CaseDiagnostics::ErrorAtLine(int line, std::string key, std::string message
       break;
     }
   }
-  errors_.push_back(std::move(error));
+  return error;
 }
 
 int LineOf(const YAML::Node& node) {

@@ -41,10 +41,16 @@ class CaseDiagnostics {
   const std::vector<CaseError>& errors() const { return errors_; }
   std::vector<CaseError> TakeErrors() { return std::move(errors_); }
 
+  // What is valid but probably not meant (a supersonic tip): located like an error, not one.
+  void Warning(const YAML::Node& where, std::string key, std::string message);
+  std::vector<CaseError> TakeWarnings() { return std::move(warnings_); }
+
  private:
+  CaseError Locate(int line, std::string key, std::string message) const;
   std::string file_;
   std::vector<std::pair<std::string, std::string>> attributions_;  // (path, source)
   std::vector<CaseError> errors_;
+  std::vector<CaseError> warnings_;
 };
 
 // 1-based line of a node, 0 when it is undefined or has no mark.

@@ -624,6 +624,44 @@ YAML::Node NodeAtKey(const YAML::Node& root, const std::string& key) {
   return node;
 }
 
+// Valid, but beyond what the models are for: a supersonic advancing tip (the Beddoes airfoil and
+// Göthert's rule are subsonic) or an atmosphere far from any on Earth (a unit slip, e.g. ft/s).
+void WarnOutsideTheModels(const YAML::Node& root, Context& ctx) {
+  const Case& c = *ctx.result;
+  const double a = c.atmosphere.speed_of_sound_m_s;
+  const Eigen::Vector3d v(c.flight.velocity_m_s[0].base, c.flight.velocity_m_s[1].base,
+                          c.flight.velocity_m_s[2].base);
+  for (const solver::RotorCase& r : c.rotors) {
+    const double tip_mach = (r.omega_rad_s * r.radius_m + v.norm()) / a;
+    if (tip_mach > 1.0) {
+      const std::string key = "rotors." + r.name + ".omega_rad_s";
+      ctx.diagnostics->Warning(NodeAtKey(root, key), key,
+                               "advancing tip Mach number " + FormatShortestDouble(tip_mach) +
+                                   " (ΩR + V over a = " + FormatShortestDouble(a) +
+                                   " m/s): the airfoil model is subsonic");
+    }
+  }
+  struct Bound {
+    const char* key;
+    double value, low, high;
+    const char* unit;
+  };
+  const auto& at = c.atmosphere;
+  for (const Bound& b :
+       {Bound{"atmosphere.density_kg_m3", at.density_kg_m3, 0.05, 2.0, "kg/m³"},
+        Bound{"atmosphere.speed_of_sound_m_s", at.speed_of_sound_m_s, 250.0, 400.0, "m/s"},
+        Bound{"atmosphere.kinematic_viscosity_m2_s", at.kinematic_viscosity_m2_s, 5e-6, 2e-4,
+              "m²/s"}}) {
+    if (b.value < b.low || b.value > b.high) {
+      ctx.diagnostics->Warning(NodeAtKey(root, b.key), b.key,
+                               FormatShortestDouble(b.value) + " " + b.unit +
+                                   " lies outside the Earth's atmosphere (" +
+                                   FormatShortestDouble(b.low) + " to " +
+                                   FormatShortestDouble(b.high) + " " + b.unit + ")");
+    }
+  }
+}
+
 // The checks of a whole case that Simulation::Create (case_validation.h) and the frame recorder
 // run, located in the file: `check` refuses what `run` would.
 void ValidateWholeCase(const YAML::Node& root, Context& ctx) {
@@ -634,6 +672,7 @@ void ValidateWholeCase(const YAML::Node& root, Context& ctx) {
   for (const solver::CaseIssue& issue : issues) {
     ctx.diagnostics->Error(NodeAtKey(root, issue.key), issue.key, issue.message);
   }
+  if (issues.empty()) WarnOutsideTheModels(root, ctx);
 }
 
 }  // namespace
@@ -697,6 +736,7 @@ LoadedCase LoadCaseText(std::string_view yaml_text, const std::string& source,
   ReadCase(root, ctx);
   if (!diagnostics.has_errors()) ValidateWholeCase(root, ctx);
   loaded.errors = diagnostics.TakeErrors();
+  loaded.warnings = diagnostics.TakeWarnings();
   // File order for the file's errors (they are found section by section), then the --set ones.
   std::stable_sort(loaded.errors.begin(), loaded.errors.end(),
                    [&source](const CaseError& a, const CaseError& b) {

@@ -19,6 +19,8 @@ struct LoadedCase {
   solver::Case resolved;          // complete only when there are no errors
   std::vector<FrameCase> frames;  // output.frames: figures rendered during the run
   std::vector<CaseError> errors;
+  // Valid but outside what the models are meant for (docs/case-files.md "Errors").
+  std::vector<CaseError> warnings;
   bool ok() const { return errors.empty(); }
 };
 

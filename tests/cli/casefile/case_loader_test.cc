@@ -636,5 +636,20 @@ TEST(CaseLoader, ASecondYamlDocumentIsAnError) {
   EXPECT_EQ(loaded.errors[0].line, 13);
 }
 
+// Valid but outside the models: a supersonic advancing tip (here the speed of sound of a unit
+// slip) and an atmosphere no rotor flies in are warnings on their lines; the case still loads.
+TEST(CaseLoader, SupersonicTipAndUnearthlyAtmosphereAreWarnings) {
+  const LoadedCase loaded =
+      Load(kValid + "atmosphere: {speed_of_sound_m_s: 0.001, density_kg_m3: 1.225}\n");
+  ASSERT_TRUE(loaded.ok()) << AllErrors(loaded);
+  ASSERT_EQ(loaded.warnings.size(), 2u);
+  EXPECT_EQ(loaded.warnings[0].key, "rotors.main.omega_rad_s");
+  EXPECT_EQ(loaded.warnings[0].line, 7);
+  EXPECT_TRUE(Contains(loaded.warnings[0].message, "advancing tip Mach number 220"))
+      << loaded.warnings[0].message;
+  EXPECT_EQ(loaded.warnings[1].key, "atmosphere.speed_of_sound_m_s");
+  EXPECT_TRUE(Load(kValid).warnings.empty());
+}
+
 }  // namespace
 }  // namespace rotorwake::cli
