@@ -4,14 +4,13 @@
 // directory given as the case file. And an exception that still escapes a command becomes one
 // line and exit 1 (RunGuarded), never an abort.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdlib>
 #include <fstream>
 #include <stdexcept>
 #include <string>
 
 #include "app.h"
+#include "rotorwake_process.h"
 #include "scratch_dir.h"
 #include "shell_quote.h"
 
@@ -22,13 +21,8 @@ using rotorwake::testing::ShellQuote;
 
 class BadInput : public testing::ScratchDirTest {
  protected:
-  // Exit code and stderr of `rotorwake <arguments>`.
   std::pair<int, std::string> Rotorwake(const std::string& arguments) {
-    const auto err = dir() / "err.txt";
-    const std::string command = ShellQuote(ROTORWAKE_BINARY) + " " + arguments + " >/dev/null 2>" +
-                                ShellQuote(err.string());
-    const int status = std::system(command.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ReadText(err)};
+    return rotorwake::testing::RunRotorwake(arguments, dir());
   }
   std::string CaseFile(const std::string& yaml) {
     const auto path = dir() / "case.yaml";

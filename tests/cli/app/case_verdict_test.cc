@@ -4,9 +4,7 @@
 // in-process: the loader, then Simulation::Create, which is where a run would refuse it); each
 // bad case below fails both executables with exit 2, naming the same dotted key.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <ostream>
@@ -17,6 +15,7 @@
 #include "case_loader.h"
 #include "check_command.h"
 #include "rotorwake/solver/simulation.h"
+#include "rotorwake_process.h"
 #include "scratch_dir.h"
 #include "shell_quote.h"
 
@@ -64,13 +63,8 @@ void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
 class CaseVerdictBad : public testing::ScratchDirTest,
                        public ::testing::WithParamInterface<BadCase> {
  protected:
-  // Exit code and stderr of `rotorwake <arguments>`.
   std::pair<int, std::string> Rotorwake(const std::string& arguments) {
-    const fs::path err = dir() / "err.txt";
-    const std::string command = ShellQuote(ROTORWAKE_BINARY) + " " + arguments + " >/dev/null 2>" +
-                                ShellQuote(err.string());
-    const int status = std::system(command.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ReadText(err)};
+    return rotorwake::testing::RunRotorwake(arguments, dir());
   }
 };
 
