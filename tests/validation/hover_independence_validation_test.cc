@@ -82,8 +82,10 @@ void ExpectNearWakeIndependence(double near_wake_deg) {
 
 TEST(HoverIndependence, NearWake30To60Degrees) { ExpectNearWakeIndependence(60.0); }
 
-// Open gap (docs/validation.md "Open gaps"): with a 15° near wake the lumped trailers start
-// within a panel's chord or so of the blade and the thrust falls by 3.2 % (κ 1.275 against 1.22).
+// Open gap (docs/validation.md "Open gaps"): with a 15° near wake the thrust falls by 3.2 %
+// (κ 1.275 against 1.22). Cause measured: the first φ_TE = atan(0.75 c/R) = 7° of the tip vortex
+// lies beside the tip arcs that already carry it (docs/rotor-coupling.md); seen from the arcs'
+// ends the change is −0.5 %, but κ of the 5° point then falls below 0.97 κ_BEMT.
 TEST(HoverIndependence, DISABLED_NearWake15To30Degrees) { ExpectNearWakeIndependence(15.0); }
 
 // The far wake's inboard sheet in the default 3 trailers (4 with the tip vortex) against 7: the
