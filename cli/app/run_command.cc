@@ -18,6 +18,7 @@
 #include "rotorwake/solver/distributed.h"
 #include "rotorwake/solver/simulation.h"
 #include "rotorwake/solver/trim.h"
+#include "run_case.h"
 #include "run_directory.h"
 #include "run_writers.h"
 
@@ -85,6 +86,11 @@ int RunRun(const RunOptions& options) {
     spdlog::error("{}: {}", options.case_path, error);
     return kExitBadInput;
   }
+  RunCaseFiles case_files;  // DIR/case.yaml and its tables, read before DIR is replaced
+  if (IoStatus s = PrepareRunCase(c, loaded.frames, &case_files); !s.ok()) {
+    spdlog::error("{}: {}", options.case_path, s.message());
+    return kExitBadInput;
+  }
   const InterruptScope interrupts;  // SIGINT/SIGTERM end the current step, then the run
   sim->set_stop_request([] { return InterruptSignal() != 0; });
   // Under mpirun every rank marches the same wake (docs/PERFORMANCE.md "MPI"); only rank 0 writes
@@ -107,6 +113,10 @@ int RunRun(const RunOptions& options) {
   start.ranks = solver::Ranks();
   if (IoStatus s = writes ? WriteManifestStart(dir.manifest_json(), start) : IoStatus::Ok();
       !s.ok()) {
+    spdlog::error("{}", s.message());
+    return kExitRunFailed;
+  }
+  if (IoStatus s = writes ? WriteRunCase(dir, case_files) : IoStatus::Ok(); !s.ok()) {
     spdlog::error("{}", s.message());
     return kExitRunFailed;
   }

@@ -80,7 +80,11 @@ Schedule ReadTable(MapReader& p, const std::filesystem::path& base_dir) {
   p.ReadEnumKey("time_unit", &s.time_unit);
   p.ReadEnumKey("interpolation", &s.interpolation);
   if (!has_file || !has_column) return s;
-  const std::filesystem::path path = (base_dir / s.file).lexically_normal();
+  // Absolute, so that the resolved case (`check`'s output, manifest.json) loads from anywhere.
+  std::error_code error;
+  std::filesystem::path path = std::filesystem::absolute(base_dir / s.file, error);
+  if (error) path = base_dir / s.file;
+  path = path.lexically_normal();
   s.file = path.string();
   CsvTable csv;
   IoStatus status = CsvTable::Read(path, &csv);

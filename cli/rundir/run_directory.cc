@@ -29,7 +29,7 @@ IoStatus RemovePreviousRun(const RunDirectory& directory) {
       directory.spanwise_csv(),  directory.identify_json(),   directory.identify_fit_csv(),
       directory.wake_pvd(),      directory.wake_dir(),        directory.bvi_dir(),
       directory.figures_dir(),   directory.directivity_dir(), directory.probes_dir(),
-      directory.checkpoint()};
+      directory.checkpoint(),    directory.case_yaml(),       directory.tables_dir()};
   const std::size_t listed = outputs.size();
   for (std::size_t i = 0; i < listed; ++i) {
     if (outputs[i].extension() == ".csv") outputs.push_back(CsvSidecarPath(outputs[i]));
@@ -123,6 +123,13 @@ IoStatus RunDirectory::Create(const std::filesystem::path& root, const RunDirect
                                     "output directory, or replace it with `--force`"));
     }
     if (IoStatus status = RemovePreviousRun(result); !status.ok()) return status;
+  } else if (exists && std::filesystem::exists(result.case_yaml(), error)) {
+    // Not a run's (a run writes manifest.json first): the user's own file, which the run's
+    // resolved case would replace.
+    return IoStatus::Error(StrCat(Quoted(root),
+                                  " holds a case.yaml that no run wrote; a run writes "
+                                  "its resolved case there: choose another output "
+                                  "directory, or move the file"));
   }
   std::vector<std::filesystem::path> folders = {root, result.wake_dir(), result.figures_dir()};
   if (options.bvi) {

@@ -42,6 +42,8 @@ class RunDirectory {
 
   const std::filesystem::path& root() const { return root_; }
   std::filesystem::path manifest_json() const { return root_ / run_schema::kManifestJson; }
+  std::filesystem::path case_yaml() const { return root_ / run_schema::kCaseYaml; }
+  std::filesystem::path tables_dir() const { return root_ / run_schema::kTablesDir; }
   std::filesystem::path history_csv() const { return root_ / run_schema::kHistoryCsv; }
   std::filesystem::path blades_csv() const { return root_ / run_schema::kBladesCsv; }
   std::filesystem::path spanwise_csv() const { return root_ / run_schema::kSpanwiseCsv; }

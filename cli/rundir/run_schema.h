@@ -10,6 +10,9 @@ namespace rotorwake::cli::run_schema {
 
 // Files and folders, relative to the run directory.
 inline constexpr std::string_view kManifestJson = "manifest.json";
+// The resolved case (`rotorwake run DIR/case.yaml` reruns it) and the tables it reads.
+inline constexpr std::string_view kCaseYaml = "case.yaml";
+inline constexpr std::string_view kTablesDir = "tables";
 inline constexpr std::string_view kHistoryCsv = "history.csv";
 inline constexpr std::string_view kBladesCsv = "blades.csv";
 inline constexpr std::string_view kSpanwiseCsv = "spanwise.csv";

@@ -55,7 +55,10 @@ TEST_F(RunDirectoryTest, PreviousRunIsRefusedOrReplaced) {
   std::filesystem::create_directories(run.probes_dir());
   Touch(run.probe_csv("rake"));
   Touch(run.identify_fit_csv());
-  Touch(root / "case.yaml");  // the user's own file
+  Touch(run.case_yaml());
+  std::filesystem::create_directories(run.tables_dir());
+  Touch(run.tables_dir() / "theta.csv");
+  Touch(root / "notes.txt");  // the user's own file
   Touch(run.checkpoint());
   Touch(root / ".blades.csv.tmp.4242");  // a killed writer's temporary file
   run = RunDirectory(root);              // the first run has ended: its lock is released
@@ -76,6 +79,24 @@ TEST_F(RunDirectoryTest, PreviousRunIsRefusedOrReplaced) {
   EXPECT_FALSE(std::filesystem::exists(run.checkpoint()));
   EXPECT_FALSE(std::filesystem::exists(root / ".blades.csv.tmp.4242"));
   EXPECT_TRUE(std::filesystem::is_directory(run.wake_dir()));
+  EXPECT_FALSE(std::filesystem::exists(run.case_yaml())) << "the previous run's case";
+  EXPECT_FALSE(std::filesystem::exists(run.tables_dir()));
+  EXPECT_TRUE(std::filesystem::exists(root / "notes.txt"));
+}
+
+// DIR/case.yaml is the run's resolved case: a directory that holds one without a run (no
+// manifest.json) holds the user's own, which is refused rather than replaced.
+TEST_F(RunDirectoryTest, UsersOwnCaseYamlIsNotReplaced) {
+  const auto root = dir() / "r";
+  std::filesystem::create_directories(root);
+  Touch(root / "case.yaml");
+  RunDirectory run(root);
+  const IoStatus refused = RunDirectory::Create(root, RunDirectoryOptions(), &run);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.message().find("case.yaml that no run wrote"), std::string::npos);
+  RunDirectoryOptions force;
+  force.replace_previous_run = true;
+  EXPECT_FALSE(RunDirectory::Create(root, force, &run).ok());
   EXPECT_TRUE(std::filesystem::exists(root / "case.yaml"));
 }
 
