@@ -124,6 +124,7 @@ IoStatus BviRecorder::WriteSnapshot(const RunDirectory& dir, const solver::Simul
                                                 {"core_radius_m", "m"},
                                                 {"side", ""},
                                                 {"parallel", "-"},
+                                                {"step", "-"},
                                                 {"time_s", "s"}};
   if (IoStatus s = points.Open(dir.bvi_csv(sim.step()), point_columns, options); !s.ok()) return s;
   constexpr double kRadToDeg = 180.0 / std::numbers::pi;
@@ -152,6 +153,7 @@ IoStatus BviRecorder::WriteSnapshot(const RunDirectory& dir, const solver::Simul
                               p.core_radius_m,
                               std::string_view(advancing ? "advancing" : "retreating"),
                               p.parallel ? 1.0 : 0.0,
+                              static_cast<double>(sim.step()),
                               time_s};
       if (IoStatus s = points.WriteRow(row); !s.ok()) return s;
     }

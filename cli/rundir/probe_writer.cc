@@ -8,12 +8,13 @@
 namespace rotorwake::cli {
 namespace {
 
-std::vector<CsvColumn> Columns(std::string_view first, const char* first_unit) {
+// The leading columns (step and time, or revolution), the flat index and grid indices, position
+// and velocity in the probe frame.
+std::vector<CsvColumn> Columns(std::vector<CsvColumn> columns) {
   namespace schema = run_schema;
-  std::vector<CsvColumn> columns = {{std::string(first), first_unit},
-                                    {std::string(schema::kProbePoint), "-"},
-                                    {std::string(schema::kProbeI), "-"},
-                                    {std::string(schema::kProbeJ), "-"}};
+  for (std::string_view name : {schema::kProbePoint, schema::kProbeI, schema::kProbeJ}) {
+    columns.push_back({std::string(name), "-"});
+  }
   for (const auto& group : {schema::kProbePosition, schema::kProbeVelocity}) {
     for (const schema::Column& c : group)
       columns.push_back({std::string(c.name), std::string(c.unit)});
@@ -21,22 +22,17 @@ std::vector<CsvColumn> Columns(std::string_view first, const char* first_unit) {
   return columns;
 }
 
-// One row per point: `first` (time or revolution), the flat index and grid indices, position and
-// velocity in the probe frame.
-IoStatus WriteRows(CsvWriter* w, double first, int width, const std::vector<Eigen::Vector3d>& x,
-                   const std::vector<Eigen::Vector3d>& v) {
+// One row per point, in the order of Columns.
+IoStatus WriteRows(CsvWriter* w, const std::vector<double>& leading, int width,
+                   const std::vector<Eigen::Vector3d>& x, const std::vector<Eigen::Vector3d>& v) {
   for (std::size_t k = 0; k < x.size(); ++k) {
     const int point = static_cast<int>(k);
-    const double row[] = {first,
-                          static_cast<double>(point),
-                          static_cast<double>(point % width),
-                          static_cast<double>(point / width),
-                          x[k].x(),
-                          x[k].y(),
-                          x[k].z(),
-                          v[k].x(),
-                          v[k].y(),
-                          v[k].z()};
+    std::vector<double> row = leading;
+    for (double value : {static_cast<double>(point), static_cast<double>(point % width),
+                         static_cast<double>(point / width), x[k].x(), x[k].y(), x[k].z(), v[k].x(),
+                         v[k].y(), v[k].z()}) {
+      row.push_back(value);
+    }
     if (IoStatus s = w->WriteRow(row); !s.ok()) return s;
   }
   return IoStatus::Ok();
@@ -88,8 +84,10 @@ IoStatus ProbeWriter::Open(const std::filesystem::path& run_root, const solver::
     options.metadata["frame"] = def.frame == solver::ProbeFrame::kHub ? "hub" : "inertial";
     if (def.frame == solver::ProbeFrame::kHub) options.metadata["rotor"] = def.rotor;
     files_.push_back(std::make_unique<CsvWriter>());
-    if (IoStatus s = opener->Open(files_.back().get(), ProbeCsv(run_root, def.name),
-                                  Columns(run_schema::kTime, "s"), options);
+    if (IoStatus s = opener->Open(
+            files_.back().get(), ProbeCsv(run_root, def.name),
+            Columns({{std::string(run_schema::kStep), "-"}, {std::string(run_schema::kTime), "s"}}),
+            options);
         !s.ok()) {
       return s;
     }
@@ -97,7 +95,7 @@ IoStatus ProbeWriter::Open(const std::filesystem::path& run_root, const solver::
     if (def.average != solver::ProbeAverage::kRevolution) continue;
     means_.back() = std::make_unique<CsvWriter>();
     if (IoStatus s = opener->Open(means_.back().get(), ProbeMeanCsv(run_root, def.name),
-                                  Columns(run_schema::kRev, "-"), options);
+                                  Columns({{std::string(run_schema::kRev), "-"}}), options);
         !s.ok()) {
       return s;
     }
@@ -113,16 +111,16 @@ IoStatus ProbeWriter::WriteStep(const solver::Simulation& sim, double time_s, bo
     const bool plane = probes_->definition(p).type == solver::ProbeType::kPlane;
     // An averaging plane is sampled on every step, but written at snapshots only.
     if (probes_->sampled(p) && (!plane || snapshot)) {
-      if (IoStatus s = WriteRows(files_[p].get(), time_s, width, probes_->points_m(p),
-                                 probes_->velocity_m_s(p));
+      if (IoStatus s = WriteRows(files_[p].get(), {static_cast<double>(sim.step()), time_s}, width,
+                                 probes_->points_m(p), probes_->velocity_m_s(p));
           !s.ok()) {
         return s;
       }
     }
     if (probes_->mean_completed(p)) {
       const solver::RevolutionMean& m = *probes_->mean(p);
-      if (IoStatus s =
-              WriteRows(means_[p].get(), m.revolution(), width, probes_->points_m(p), m.mean());
+      if (IoStatus s = WriteRows(means_[p].get(), {static_cast<double>(m.revolution())}, width,
+                                 probes_->points_m(p), m.mean());
           !s.ok()) {
         return s;
       }

@@ -36,11 +36,13 @@ struct Column {
   std::string_view unit;  // as in the `# units:` line: "-" dimensionless, "" text
 };
 
-// Every per-step file starts with time since the march started.
+// Every per-step file starts with the step index (that of wake/<rotor>_<step>.vtp and
+// bvi/<step>.csv: it counts the trim's steps too) and the time since the march started.
+inline constexpr std::string_view kStep = "step";
 inline constexpr std::string_view kTime = "time_s";
-// history.csv: time, revolutions, then per rotor "<rotor>.<quantity>", then the body state.
+// history.csv: step, time, revolutions, then per rotor "<rotor>.<quantity>", then the body state.
 inline constexpr std::string_view kRev = "rev";
-inline constexpr std::array<Column, 16> kRotorHistory = {{{"CT", "-"},
+inline constexpr std::array<Column, 22> kRotorHistory = {{{"CT", "-"},
                                                           {"CQ", "-"},
                                                           {"CP", "-"},
                                                           {"CPi", "-"},
@@ -55,7 +57,13 @@ inline constexpr std::array<Column, 16> kRotorHistory = {{{"CT", "-"},
                                                           {"theta1s_deg", "deg"},
                                                           {"beta0_deg", "deg"},
                                                           {"beta1c_deg", "deg"},
-                                                          {"beta1s_deg", "deg"}}};
+                                                          {"beta1s_deg", "deg"},
+                                                          {"Fx_N", "N"},
+                                                          {"Fy_N", "N"},
+                                                          {"Fz_N", "N"},
+                                                          {"Mx_Nm", "Nm"},
+                                                          {"My_Nm", "Nm"},
+                                                          {"Mz_Nm", "Nm"}}};
 // Groups of history quantities that figures and fits look up.
 inline constexpr std::string_view kThrustCoefficient = "CT";
 inline constexpr std::string_view kMeanInflow = "lambda0";
@@ -78,20 +86,29 @@ inline constexpr std::array<Column, 7> kBodyHistory = {{{"phi_deg", "deg"},
                                                         {"r_deg_s", "deg_s"},
                                                         {"V_m_s", "m_s"},
                                                         {"h_m", "m"}}};
-// blades.csv: time, then per blade "<rotor>.b<k>.<quantity>" (k from 1).
-inline constexpr std::array<Column, 2> kBladeHistory = {{{"beta_deg", "deg"}, {"psi_deg", "deg"}}};
+// blades.csv: step, time, then per blade "<rotor>.b<k>.<quantity>" (k from 1).
+inline constexpr std::array<Column, 5> kBladeHistory = {{{"beta_deg", "deg"},
+                                                         {"psi_deg", "deg"},
+                                                         {"root_shear_N", "N"},
+                                                         {"root_flap_moment_Nm", "Nm"},
+                                                         {"root_lag_moment_Nm", "Nm"}}};
 inline constexpr std::string_view kBladeFlap = "beta_deg";
 // spanwise.csv, long format: one row per blade section per output step.
-inline constexpr std::array<Column, 10> kSpanwise = {{{"time_s", "s"},
+inline constexpr std::array<Column, 15> kSpanwise = {{{"step", "-"},
+                                                      {"time_s", "s"},
                                                       {"rotor", ""},
                                                       {"blade", "-"},
                                                       {"psi_deg", "deg"},
                                                       {"r_R", "-"},
+                                                      {"dr_m", "m"},
                                                       {"alpha_deg", "deg"},
                                                       {"Cl", "-"},
                                                       {"ClM2", "-"},
                                                       {"gamma_m2_s", "m2_s"},
-                                                      {"inflow_m_s", "m_s"}}};
+                                                      {"inflow_m_s", "m_s"},
+                                                      {"Cd", "-"},
+                                                      {"Fn_N_m", "N_m"},
+                                                      {"Fc_N_m", "N_m"}}};
 inline constexpr std::string_view kRotorName = "rotor";
 inline constexpr std::string_view kAzimuth = "psi_deg";
 inline constexpr std::string_view kRadialStation = "r_R";
@@ -100,8 +117,8 @@ inline constexpr std::string_view kLiftMach2 = "ClM2";
 inline constexpr std::string_view kFitData = ".data";
 inline constexpr std::string_view kFitModel = ".model";
 
-// probes/<name>.csv (first column time_s) and probes/<name>_mean.csv (first column rev): the flat
-// point index, grid indices, position and velocity in the probe frame.
+// probes/<name>.csv (first columns step, time_s) and probes/<name>_mean.csv (first column rev): the
+// flat point index, grid indices, position and velocity in the probe frame.
 inline constexpr std::string_view kProbePoint = "point";
 inline constexpr std::string_view kProbeI = "i";
 inline constexpr std::string_view kProbeJ = "j";

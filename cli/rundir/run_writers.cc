@@ -27,7 +27,9 @@ double WrapDeg(double rad) {
 CsvColumn ColumnOf(const schema::Column& c) { return {std::string(c.name), std::string(c.unit)}; }
 
 std::vector<CsvColumn> HistoryColumns(const solver::Case& c) {
-  std::vector<CsvColumn> h = {{std::string(schema::kTime), "s"}, {std::string(schema::kRev), "-"}};
+  std::vector<CsvColumn> h = {{std::string(schema::kStep), "-"},
+                              {std::string(schema::kTime), "s"},
+                              {std::string(schema::kRev), "-"}};
   for (const auto& r : c.rotors) {
     for (const schema::Column& q : schema::kRotorHistory) {
       h.push_back({schema::RotorColumn(r.name, q.name), std::string(q.unit)});
@@ -39,7 +41,7 @@ std::vector<CsvColumn> HistoryColumns(const solver::Case& c) {
 }
 
 std::vector<CsvColumn> BladeColumns(const solver::Case& c) {
-  std::vector<CsvColumn> b = {{std::string(schema::kTime), "s"}};
+  std::vector<CsvColumn> b = {{std::string(schema::kStep), "-"}, {std::string(schema::kTime), "s"}};
   for (const auto& r : c.rotors) {
     for (int k = 1; k <= r.blades; ++k) {
       for (const schema::Column& q : schema::kBladeHistory) {
@@ -141,7 +143,8 @@ IoStatus RunWriters::WriteHistoryRow(const RunDirectory& dir, const solver::Simu
                                      double time_s, bool snapshot) {
   const solver::Case& c = sim.case_definition();
   const double omega = c.rotors.front().omega_rad_s;
-  std::vector<double> row = {time_s, time_s * omega / (2.0 * std::numbers::pi)};
+  std::vector<double> row = {static_cast<double>(sim.step()), time_s,
+                             time_s * omega / (2.0 * std::numbers::pi)};
   for (const solver::RotorOutput& o : sim.rotors()) {
     const solver::RotorLoads& l = o.loads;
     for (double v :
@@ -149,11 +152,14 @@ IoStatus RunWriters::WriteHistoryRow(const RunDirectory& dir, const solver::Simu
       row.push_back(v);
     }
     const double nan = std::nan("");
+    const solver::RotorForces& hub = l.forces;
     for (double v :
          {o.controls.collective_rad * kRadToDeg, o.controls.cyclic_cos_rad * kRadToDeg,
           o.controls.cyclic_sin_rad * kRadToDeg, o.flap.valid ? o.flap.beta0_rad * kRadToDeg : nan,
           o.flap.valid ? o.flap.beta1c_rad * kRadToDeg : nan,
-          o.flap.valid ? o.flap.beta1s_rad * kRadToDeg : nan}) {
+          o.flap.valid ? o.flap.beta1s_rad * kRadToDeg : nan, hub.hub_force_n.x(),
+          hub.hub_force_n.y(), hub.hub_force_n.z(), hub.hub_moment_n_m.x(), hub.hub_moment_n_m.y(),
+          hub.hub_moment_n_m.z()}) {
       row.push_back(v);
     }
   }
@@ -171,11 +177,13 @@ IoStatus RunWriters::WriteHistoryRow(const RunDirectory& dir, const solver::Simu
 }
 
 IoStatus RunWriters::WriteBladesRow(const solver::Simulation& sim, double time_s) {
-  std::vector<double> row = {time_s};
+  std::vector<double> row = {static_cast<double>(sim.step()), time_s};
   for (const solver::RotorOutput& o : sim.rotors()) {
     for (const solver::BladeOutput& b : o.blades) {
-      row.push_back(b.flap_rad * kRadToDeg);
-      row.push_back(WrapDeg(b.azimuth_rad));
+      for (double v : {b.flap_rad * kRadToDeg, WrapDeg(b.azimuth_rad), b.root_shear_n,
+                       b.root_flap_moment_n_m, b.root_lag_moment_n_m}) {
+        row.push_back(v);
+      }
     }
   }
   return blades_.WriteRow(row);
@@ -188,16 +196,21 @@ IoStatus RunWriters::WriteSpanwiseRows(const solver::Simulation& sim, double tim
     for (std::size_t k = 0; k < o.blades.size(); ++k) {
       const solver::BladeOutput& b = o.blades[k];
       for (const solver::SectionOutput& s : b.sections) {
-        const CsvField f[] = {time_s,
+        const CsvField f[] = {static_cast<double>(sim.step()),
+                              time_s,
                               std::string_view(c.rotors[r].name),
                               static_cast<double>(k + 1),
                               WrapDeg(b.azimuth_rad),
                               s.r_over_radius,
+                              s.width_m,
                               s.alpha_rad * kRadToDeg,
                               s.cl,
                               s.cl_mach2,
                               s.gamma_m2_s,
-                              s.inflow_m_s};
+                              s.inflow_m_s,
+                              s.cd,
+                              s.normal_force_n_m,
+                              s.chordwise_force_n_m};
         if (IoStatus st = spanwise_.WriteRow(f); !st.ok()) return st;
       }
     }

@@ -32,6 +32,17 @@ def main(directory):
         assert f["points"].shape[1] == 3
         assert f["age_deg"][0] == 0 and np.all(np.diff(f["age_deg"]) > 0)
     assert abs(filaments[0]["time_s"] - run.history["time_s"].iloc[-1]) < 1e-9
+    # The integer step column joins the per-step files with the snapshots: one history row per
+    # step, consecutive, and every snapshot step among them with the snapshot's time.
+    history = run.history
+    assert history["step"].dtype.kind == "i", history["step"].dtype
+    assert np.all(np.diff(history["step"]) == 1)
+    assert set(run.wake_steps) <= set(history["step"]), run.wake_steps
+    last = history.set_index("step").loc[run.wake_steps[-1]]
+    assert abs(last["time_s"] - filaments[0]["time_s"]) < 1e-9
+    assert set(run.spanwise["step"]) <= set(history["step"])
+    assert run.blades["step"].equals(history["step"])
+    assert run.probes["below"]["step"].dtype.kind == "i"
     print(f"reader ok: {steps} steps, {len(run.probes)} probes, {len(run.wake_steps)} snapshots")
     return 0
 

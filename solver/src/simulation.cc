@@ -364,7 +364,7 @@ void Simulation::BladeLoads(int r, int k, double t_s, const BladeMotion& m,
   const double sense = RotationSign(rs.def.rotation);
   const std::vector<Eigen::Vector3d> v_self = wb.TrailerVelocityAtBound(gamma);
   const double pitch_rate_rad_s = PitchRateRadS(r, k, t_s - maneuver_start_s_, m);
-  double flap_moment = 0.0;
+  double flap_moment = 0.0, shear = 0.0, lag_moment = 0.0;
   BladeOutput& bo = outputs_[r].blades[k];
   bo.azimuth_rad = m.psi_rad;
   bo.sections.resize(wb.panels());
@@ -394,14 +394,19 @@ void Simulation::BladeLoads(int r, int k, double t_s, const BladeMotion& m,
     const Eigen::Vector3d f_lift(0.0, -lift * std::sin(phi), lift * std::cos(phi));
     const Eigen::Vector3d f_drag(0.0, -drag * std::cos(phi), -drag * std::sin(phi));
     const Eigen::Vector3d& at_b = wb.lattice().bound_mid_m[i];
-    // Aerodynamic flap moment about the hinge (seed eq. 2.57's M_A).
-    flap_moment += (f_lift.z() + f_drag.z()) * (at_b.x() - rs.mount.hinge_offset_m) * dr;
+    // Aerodynamic root loads about the hinge; the flap moment is seed eq. 2.57's M_A.
+    const double arm = at_b.x() - rs.mount.hinge_offset_m;
+    shear += (f_lift.z() + f_drag.z()) * dr;
+    flap_moment += (f_lift.z() + f_drag.z()) * arm * dr;
+    lag_moment += -(f_lift.y() + f_drag.y()) * arm * dr;
     // Hub-frame forces and their moments about the hub. The shaft supplies the negative
     // aerodynamic moment about the rotation axis (sense-corrected for clockwise rotors).
     const Eigen::Vector3d p_h = wake_to_hub * (m.now * at_b - hub_to_wake.translation());
     const Eigen::Vector3d fl_h = hub_from_blade * f_lift * dr;
     const Eigen::Vector3d fd_h = hub_from_blade * f_drag * dr;
     forces->thrust_n += (fl_h + fd_h).z();
+    forces->hub_force_n += fl_h + fd_h;
+    forces->hub_moment_n_m += p_h.cross(fl_h + fd_h);
     forces->induced_torque_n_m += -sense * p_h.cross(fl_h).z();
     forces->profile_torque_n_m += -sense * p_h.cross(fd_h).z();
     const Eigen::Vector3d m_b = body_from_hub * p_h.cross(fl_h + fd_h);
@@ -411,12 +416,15 @@ void Simulation::BladeLoads(int r, int k, double t_s, const BladeMotion& m,
     const Eigen::Vector3d v_ind_h = wake_to_hub * (induced_w[i] + m.now.linear() * v_self[i]);
     SectionOutput& so = bo.sections[i];
     so.r_over_radius = at_b.x() / radius;
+    so.width_m = dr;
     so.alpha_rad = sl.alpha_effective_rad;
     so.cl = sl.cl;
     so.cl_mach2 = sl.cl * in.mach * in.mach;
     so.gamma_m2_s = gamma[i];
     so.inflow_m_s = -v_ind_h.z();
     so.normal_force_n_m = f_lift.z() + f_drag.z();
+    so.chordwise_force_n_m = -(f_lift.y() + f_drag.y());
+    so.cd = sl.cd;
     rs.inflow_window.Add(m.psi_rad, so.r_over_radius, so.inflow_m_s / (omega * radius));
   }
   // M̄_A + M'_I: the aerodynamic moment and the inertial moments of the hub's roll and pitch
@@ -424,6 +432,9 @@ void Simulation::BladeLoads(int r, int k, double t_s, const BladeMotion& m,
   const FlightState flight = FlightAt(t_s);
   const HubAngularMotion hub_motion =
       HubAngularMotionFromBody(rs.mount, flight.body_rates_rad_s, flight.body_accel_rad_s2);
+  bo.root_shear_n = shear;
+  bo.root_flap_moment_n_m = flap_moment;
+  bo.root_lag_moment_n_m = lag_moment;
   bs.flap_moment_normalised = flap_moment / (rs.flap_inertia_kg_m2 * omega * omega) +
                               ManeuverFlapMoment(m.psi_rad, omega, hub_motion);
 }

@@ -11,11 +11,11 @@ namespace rotorwake::solver {
 
 // "rotorwake-state" and a layout version: bump it when a visitor changes.
 constexpr std::string_view kStateMagic = "rotorwake-state";
-constexpr int kStateLayout = 1;
+constexpr int kStateLayout = 2;
 
 void Visit(StateArchive& a, RotorForces& f) {
   VisitAll(a, f.thrust_n, f.torque_n_m, f.induced_torque_n_m, f.profile_torque_n_m,
-           f.roll_moment_n_m, f.pitch_moment_n_m);
+           f.roll_moment_n_m, f.pitch_moment_n_m, f.hub_force_n, f.hub_moment_n_m);
 }
 
 void Visit(StateArchive& a, RotorLoads& l) {
@@ -32,12 +32,13 @@ void Visit(StateArchive& a, FlapHarmonics& h) {
 }
 
 void Visit(StateArchive& a, SectionOutput& s) {
-  VisitAll(a, s.r_over_radius, s.alpha_rad, s.cl, s.cl_mach2, s.gamma_m2_s, s.inflow_m_s,
-           s.normal_force_n_m);
+  VisitAll(a, s.r_over_radius, s.width_m, s.alpha_rad, s.cl, s.cl_mach2, s.gamma_m2_s, s.inflow_m_s,
+           s.normal_force_n_m, s.chordwise_force_n_m, s.cd);
 }
 
 void Visit(StateArchive& a, BladeOutput& b) {
-  VisitAll(a, b.azimuth_rad, b.flap_rad, b.flap_rate_rad_s, b.sections);
+  VisitAll(a, b.azimuth_rad, b.flap_rad, b.flap_rate_rad_s, b.root_shear_n,
+           b.root_flap_moment_n_m, b.root_lag_moment_n_m, b.sections);
 }
 
 void Visit(StateArchive& a, RotorOutput& o) { VisitAll(a, o.loads, o.controls, o.flap, o.blades); }

@@ -111,6 +111,42 @@ TEST(Simulation, PowerSplitsIntoInducedAndProfile) {
 }
 
 // What cannot be simulated is refused with the key named, never run wrongly.
+// Hub and blade-root loads (simulation.h) of a hovering 3-blade rotor without cyclic, after two
+// revolutions. They are sums of the same section forces as the thrust and torque, so the
+// identities hold to round-off (1e-9 relative): the hub force along the shaft is the thrust and
+// −Mz the torque; each blade's shear and lag moment are the integrals of the sections' normal
+// and chordwise force per span (the trapezoid-free panel sums the loads use). What physics
+// says: by symmetry the in-plane hub force and the hub moments nearly vanish (below 2 % of T and
+// of T·R: the free wake is not exactly symmetric), the blades' shears add up to the thrust
+// (flapped by β0 ≈ 2–4°: cos β within 0.3 %, 1 % allowed) and, with no hinge offset, their lag
+// moments to the torque within the same 1 %.
+TEST(Simulation, HubAndBladeRootLoadsAddUpToTheRotorLoads) {
+  const Case c = SmallRotor();
+  const Simulation sim = March(c, 2 * 24);
+  const RotorOutput& o = sim.rotors()[0];
+  const RotorForces& f = o.loads.forces;
+  const double thrust = f.thrust_n, radius = c.rotors[0].radius_m;
+  ASSERT_GT(thrust, 0.0);
+  EXPECT_NEAR(f.hub_force_n.z(), thrust, 1e-9 * thrust);
+  EXPECT_NEAR(-f.hub_moment_n_m.z(), f.torque_n_m, 1e-9 * std::abs(f.torque_n_m));
+  EXPECT_LT(std::hypot(f.hub_force_n.x(), f.hub_force_n.y()), 0.02 * thrust);
+  EXPECT_LT(std::hypot(f.hub_moment_n_m.x(), f.hub_moment_n_m.y()), 0.02 * thrust * radius);
+  double shears = 0.0, lag_moments = 0.0;
+  for (const BladeOutput& b : o.blades) {
+    double normal = 0.0, chordwise = 0.0;
+    for (const SectionOutput& s : b.sections) {
+      normal += s.normal_force_n_m * s.width_m;
+      chordwise += s.chordwise_force_n_m * s.width_m * s.r_over_radius;
+    }
+    EXPECT_NEAR(b.root_shear_n, normal, 1e-9 * std::abs(normal));
+    EXPECT_NEAR(b.root_lag_moment_n_m, chordwise * radius, 1e-9 * std::abs(chordwise * radius));
+    shears += b.root_shear_n;
+    lag_moments += b.root_lag_moment_n_m;
+  }
+  EXPECT_NEAR(shears, thrust, 0.01 * thrust);
+  EXPECT_NEAR(lag_moments, f.torque_n_m, 0.01 * f.torque_n_m);
+}
+
 TEST(Simulation, RefusesWhatCannotBeSimulated) {
   std::string error;
   Case roll = SmallRotor();

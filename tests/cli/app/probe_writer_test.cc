@@ -75,8 +75,8 @@ class ProbeWriterTest : public testing::ScratchDirTest {
   fs::path Run() const { return dir() / "run"; }
 };
 
-const std::vector<std::string> kColumns = {"time_s", "point", "i",     "j",     "x_m",
-                                           "y_m",    "z_m",   "u_m_s", "v_m_s", "w_m_s"};
+const std::vector<std::string> kColumns = {"step", "time_s", "point", "i",     "j",    "x_m",
+                                           "y_m",  "z_m",    "u_m_s", "v_m_s", "w_m_s"};
 
 TEST_F(ProbeWriterTest, ColumnsUnitsAndRowCounts) {
   const CsvTable point = Read(ProbeWriter::ProbeCsv(Run(), "axis"));
@@ -130,8 +130,8 @@ TEST_F(ProbeWriterTest, PointBelowTheRotorSeesDownwash) {
 // of the instantaneous rows of steps (k−1)·18 + 1 … k·18 (the initial state is no march step).
 TEST_F(ProbeWriterTest, RevolutionMeanAveragesTheStepsOfEachRevolution) {
   const CsvTable mean = Read(ProbeWriter::ProbeMeanCsv(Run(), "rake"));
-  std::vector<std::string> columns = kColumns;
-  columns[0] = "rev";
+  std::vector<std::string> columns(kColumns.begin() + 1, kColumns.end());  // no step …
+  columns[0] = "rev";                                                         // … and no time
   EXPECT_EQ(mean.column_names(), columns);
   ASSERT_EQ(mean.num_rows(), static_cast<std::size_t>(2 * kLinePoints));
   const CsvTable line = Read(ProbeWriter::ProbeCsv(Run(), "rake"));

@@ -207,14 +207,16 @@ TEST_F(RunCommandTest, HistoryHasTheContractColumnsAndOneRowPerStep) {
   const std::string text = ReadText(Out() / "history.csv");
   // output-files.md: the header is the first line (pandas and ParaView read it with their
   // defaults); the units are in history.units.json.
-  EXPECT_TRUE(text.starts_with("time_s,rev,main.CT,")) << text.substr(0, 200);
+  EXPECT_TRUE(text.starts_with("step,time_s,rev,main.CT,")) << text.substr(0, 200);
   nlohmann::json sidecar;
   ASSERT_TRUE(ReadCsvSidecar(Out() / "history.csv", &sidecar).ok());
-  EXPECT_EQ(sidecar["columns"][0], nlohmann::json({{"name", "time_s"}, {"unit", "s"}}));
+  EXPECT_EQ(sidecar["columns"][0], nlohmann::json({{"name", "step"}, {"unit", "-"}}));
+  EXPECT_EQ(sidecar["columns"][1], nlohmann::json({{"name", "time_s"}, {"unit", "s"}}));
   EXPECT_EQ(sidecar["case"], "tiny_hover");
   const CsvTable h = ReadCsv(Out() / "history.csv");
   // docs/design.md §6: exactly these columns, in this order, for the rotor named `main`.
-  const std::vector<std::string> expected = {"time_s",
+  const std::vector<std::string> expected = {"step",
+                                             "time_s",
                                              "rev",
                                              "main.CT",
                                              "main.CQ",
@@ -232,6 +234,12 @@ TEST_F(RunCommandTest, HistoryHasTheContractColumnsAndOneRowPerStep) {
                                              "main.beta0_deg",
                                              "main.beta1c_deg",
                                              "main.beta1s_deg",
+                                             "main.Fx_N",
+                                             "main.Fy_N",
+                                             "main.Fz_N",
+                                             "main.Mx_Nm",
+                                             "main.My_Nm",
+                                             "main.Mz_Nm",
                                              "phi_deg",
                                              "theta_deg",
                                              "p_deg_s",
@@ -251,16 +259,18 @@ TEST_F(RunCommandTest, HistoryHasTheContractColumnsAndOneRowPerStep) {
   ASSERT_EQ(h.num_rows(), static_cast<std::size_t>(kSteps + 1));
   const std::vector<double> t = Column(h, "time_s"), rev = Column(h, "rev");
   const std::vector<double> ct = Column(h, "main.CT"), theta0 = Column(h, "main.theta0_deg");
-  const std::vector<double> h_m = Column(h, "h_m");
+  const std::vector<double> h_m = Column(h, "h_m"), step = Column(h, "step");
   ASSERT_EQ(t.size(), h.num_rows());
+  ASSERT_EQ(step.size(), h.num_rows());
   for (std::size_t n = 0; n < t.size(); ++n) {
     // output-files.md: time_s since the march start, increasing by Δt = Δψ/Ω each step.
     EXPECT_NEAR(t[n], n * kDtS, 1e-12 * kSteps * kDtS) << n;
     if (n > 0) {
       EXPECT_GT(t[n], t[n - 1]) << n;
     }
-    // output-files.md: rev = time_s · Ω / 2π.
+    // output-files.md: rev = time_s · Ω / 2π; the step index counts from the untrimmed start.
     EXPECT_NEAR(rev[n], t[n] * kOmegaRadS / (2.0 * std::numbers::pi), 1e-12) << n;
+    EXPECT_EQ(step[n], static_cast<double>(n)) << n;
     // Blade-element theory: positive collective (10°, θ_0.75 = 5.6°) gives positive thrust.
     EXPECT_TRUE(std::isfinite(ct[n]) && ct[n] > 0.0) << n << ": " << ct[n];
     EXPECT_EQ(theta0[n], 10.0) << n;  // trim none: the case's collective, unchanged
@@ -272,11 +282,14 @@ TEST_F(RunCommandTest, HistoryHasTheContractColumnsAndOneRowPerStep) {
 TEST_F(RunCommandTest, BladesCsvHasFlapAndWrappedAzimuthPerBlade) {
   RunTiny(Out());
   const CsvTable b = ReadCsv(Out() / "blades.csv");
-  // docs/design.md §6: time_s, then per blade k = 1…N_b <rotor>.b<k>.beta_deg,
+  // docs/design.md §6: step, time_s, then per blade k = 1…N_b <rotor>.b<k>.beta_deg,
   // <rotor>.b<k>.psi_deg.
   EXPECT_EQ(b.column_names(),
-            (std::vector<std::string>{"time_s", "main.b1.beta_deg", "main.b1.psi_deg",
-                                      "main.b2.beta_deg", "main.b2.psi_deg"}));
+            (std::vector<std::string>{"step", "time_s", "main.b1.beta_deg", "main.b1.psi_deg",
+                                      "main.b1.root_shear_N", "main.b1.root_flap_moment_Nm",
+                                      "main.b1.root_lag_moment_Nm", "main.b2.beta_deg",
+                                      "main.b2.psi_deg", "main.b2.root_shear_N",
+                                      "main.b2.root_flap_moment_Nm", "main.b2.root_lag_moment_Nm"}));
   ASSERT_EQ(b.num_rows(), static_cast<std::size_t>(kSteps + 1));  // one row per step
   const std::vector<double> psi1 = Column(b, "main.b1.psi_deg"),
                             psi2 = Column(b, "main.b2.psi_deg");
@@ -330,8 +343,9 @@ TEST_F(RunCommandTest, SpanwiseCsvIsLongFormatWithPanelsTimesBladesRowsPerSnapsh
   const CsvTable s = ReadCsv(Out() / "spanwise.csv");
   // docs/design.md §6: the long-format columns.
   EXPECT_EQ(s.column_names(),
-            (std::vector<std::string>{"time_s", "rotor", "blade", "psi_deg", "r_R", "alpha_deg",
-                                      "Cl", "ClM2", "gamma_m2_s", "inflow_m_s"}));
+            (std::vector<std::string>{"step", "time_s", "rotor", "blade", "psi_deg", "r_R", "dr_m",
+                                      "alpha_deg", "Cl", "ClM2", "gamma_m2_s", "inflow_m_s", "Cd",
+                                      "Fn_N_m", "Fc_N_m"}));
   // output-files.md: one row per blade station per output step; snapshots at steps 0, 9, 18.
   constexpr int kSnapshots = kSteps / kSnapshotEvery + 1;
   ASSERT_EQ(s.num_rows(), static_cast<std::size_t>(kSnapshots * kBlades * kPanels));
@@ -358,6 +372,33 @@ TEST_F(RunCommandTest, SpanwiseCsvIsLongFormatWithPanelsTimesBladesRowsPerSnapsh
     EXPECT_NEAR(time, k++ * kSnapshotEvery * kDtS, 1e-12);  // every output.every_deg = 180°
     EXPECT_EQ(rows, kBlades * kPanels);
   }
+}
+
+// output-files.md: the section forces per span integrate (Σ F dr over dr_m) to the blade root
+// shear of blades.csv at the same step, and the hub force along the shaft is the thrust
+// C_T ρπΩ²R⁴ (ρ = 1.225 kg/m³, the default atmosphere). Values are written in shortest
+// round-trip form, so the sums agree to round-off (1e-9 relative).
+TEST_F(RunCommandTest, SectionForcesAddUpToTheRootAndHubLoads) {
+  RunTiny(Out());
+  const CsvTable s = ReadCsv(Out() / "spanwise.csv"), b = ReadCsv(Out() / "blades.csv");
+  const CsvTable h = ReadCsv(Out() / "history.csv");
+  const std::vector<double> step = Column(s, "step"), blade = Column(s, "blade");
+  const std::vector<double> fn = Column(s, "Fn_N_m"), dr = Column(s, "dr_m");
+  const std::vector<double> blade_step = Column(b, "step"), shear = Column(b, "main.b1.root_shear_N");
+  ASSERT_FALSE(step.empty());
+  double sum = 0.0;
+  for (std::size_t i = 0; i < step.size(); ++i) {
+    if (step[i] == step.back() && blade[i] == 1.0) sum += fn[i] * dr[i];
+  }
+  ASSERT_EQ(blade_step.back(), step.back());
+  EXPECT_NEAR(sum, shear.back(), 1e-9 * std::abs(shear.back()));
+  const double force_scale = 1.225 * std::numbers::pi * kOmegaRadS * kOmegaRadS;  // R = 1 m
+  const std::vector<double> fz = Column(h, "main.Fz_N"), ct = Column(h, "main.CT");
+  for (std::size_t n = 0; n < fz.size(); ++n) {
+    EXPECT_NEAR(fz[n], ct[n] * force_scale, 1e-9 * std::abs(fz[n])) << n;
+  }
+  EXPECT_EQ(h.Unit("main.Mz_Nm"), "Nm");
+  EXPECT_EQ(s.Unit("Fn_N_m"), "N_m");
 }
 
 TEST_F(RunCommandTest, WakePvdListsExistingVtpFilesWithOnePolylinePerBlade) {

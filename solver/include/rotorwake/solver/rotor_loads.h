@@ -2,6 +2,7 @@
 // Rotor loads as coefficients in the seed's normalisation (docs/references.md "Momentum theory and normalisations"), and the
 // first-harmonic fits that condense per-blade data into rotor quantities: the inflow λ0, λ1c, λ1s
 // and the flap coning and tilt β0, β1c, β1s.
+#include <Eigen/Core>
 #include <cstddef>
 #include <deque>
 #include <vector>
@@ -20,6 +21,11 @@ struct RotorForces {
   double profile_torque_n_m = 0.0;  // from section drag (D cos φ)
   double roll_moment_n_m = 0.0;
   double pitch_moment_n_m = 0.0;
+  // The aerodynamic force on the blades and its moment about the hub, in the hub frame (x aft,
+  // y starboard for a counter-clockwise rotor, z up the shaft): force.z() is the thrust, the
+  // shaft torque is −sense · moment.z().
+  Eigen::Vector3d hub_force_n = Eigen::Vector3d::Zero();
+  Eigen::Vector3d hub_moment_n_m = Eigen::Vector3d::Zero();
 };
 
 struct RotorLoads {

@@ -36,18 +36,27 @@ class StateArchive;
 // Sectional state of one blade panel at the current step (spanwise.csv).
 struct SectionOutput {
   double r_over_radius = 0.0;
+  double width_m = 0.0;    // panel width: Σ F dr over the sections is the blade's force
   double alpha_rad = 0.0;  // effective (unsteady) angle of attack
   double cl = 0.0;
-  double cl_mach2 = 0.0;   // C_l M²
-  double gamma_m2_s = 0.0; // bound circulation (Weissinger-L)
-  double inflow_m_s = 0.0; // induced velocity down through the disk (along −z_hub)
-  double normal_force_n_m = 0.0;  // per unit span, along z of the flapped blade
+  double cl_mach2 = 0.0;             // C_l M²
+  double gamma_m2_s = 0.0;           // bound circulation (Weissinger-L)
+  double inflow_m_s = 0.0;           // induced velocity down through the disk (along −z_hub)
+  double normal_force_n_m = 0.0;     // per unit span, along z of the flapped blade
+  double chordwise_force_n_m = 0.0;  // per unit span, toward the trailing edge (−y_b)
+  double cd = 0.0;                   // section drag coefficient (about the resultant)
 };
 
 struct BladeOutput {
   double azimuth_rad = 0.0;  // ψ_k, unwrapped
   double flap_rad = 0.0;     // β_k
   double flap_rate_rad_s = 0.0;
+  // Blade root loads from the aerodynamic section forces (inertia excluded), at the flap hinge:
+  // the shear along z of the flapped blade, the flap moment (lifting the blade) and the lag
+  // moment (holding it back against the rotation).
+  double root_shear_n = 0.0;
+  double root_flap_moment_n_m = 0.0;
+  double root_lag_moment_n_m = 0.0;
   std::vector<SectionOutput> sections;
 };
 
@@ -139,7 +148,7 @@ class Simulation {
     BladeFlapState flap;
     Eigen::VectorXd flap_rhs_now;  // f_n of the flap ODE (PC2B), from the last accepted step
     std::vector<IndicialSectionState> sections;
-    Eigen::VectorXd gamma;  // bound circulation per panel at the current step
+    Eigen::VectorXd gamma;                // bound circulation per panel at the current step
     double flap_moment_normalised = 0.0;  // M̄_A = M_A / (I_b Ω²) at the current step
   };
   struct RotorState {
@@ -229,7 +238,9 @@ class Simulation {
   PerBlade FlapRates() const;
 
   // The maneuver clock τ = t − start (0 before the maneuver).
-  double ManeuverTime(double t_s) const { return maneuver_started_ ? t_s - maneuver_start_s_ : 0.0; }
+  double ManeuverTime(double t_s) const {
+    return maneuver_started_ ? t_s - maneuver_start_s_ : 0.0;
+  }
   FlightState FlightAt(double t_s) const;
   BodyPose PoseAt(double t_s) const;
   BodyMotionState MotionAt(double t_s) const;
