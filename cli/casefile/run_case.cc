@@ -40,13 +40,6 @@ std::string TableName(const std::filesystem::path& source, const std::set<std::s
   return std::string(run_schema::kTablesDir) + "/" + name;
 }
 
-IoStatus WriteAtomically(const std::filesystem::path& path, const std::string& bytes) {
-  AtomicFile file;
-  if (IoStatus s = file.Open(path); !s.ok()) return s;
-  file.stream() << bytes;
-  return file.Commit();
-}
-
 }  // namespace
 
 IoStatus PrepareRunCase(const solver::Case& resolved, const std::vector<FrameCase>& frames,
@@ -83,9 +76,9 @@ IoStatus WriteRunCase(const RunDirectory& dir, const RunCaseFiles& files) {
     }
   }
   for (const auto& [relative, bytes] : files.tables) {
-    if (IoStatus s = WriteAtomically(dir.root() / relative, bytes); !s.ok()) return s;
+    if (IoStatus s = WriteFileAtomically(dir.root() / relative, bytes); !s.ok()) return s;
   }
-  return WriteAtomically(dir.case_yaml(), files.yaml);
+  return WriteFileAtomically(dir.case_yaml(), files.yaml);
 }
 
 }  // namespace rotorwake::cli

@@ -25,9 +25,10 @@ std::vector<CsvColumn> Columns(std::vector<CsvColumn> columns) {
 // One row per point, in the order of Columns.
 IoStatus WriteRows(CsvWriter* w, const std::vector<double>& leading, int width,
                    const std::vector<Eigen::Vector3d>& x, const std::vector<Eigen::Vector3d>& v) {
+  std::vector<double> row;  // one buffer for every row: planes have up to 10⁶ points
   for (std::size_t k = 0; k < x.size(); ++k) {
     const int point = static_cast<int>(k);
-    std::vector<double> row = leading;
+    row.assign(leading.begin(), leading.end());
     for (double value : {static_cast<double>(point), static_cast<double>(point % width),
                          static_cast<double>(point / width), x[k].x(), x[k].y(), x[k].z(), v[k].x(),
                          v[k].y(), v[k].z()}) {

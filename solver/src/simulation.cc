@@ -395,10 +395,12 @@ void Simulation::BladeLoads(int r, int k, double t_s, const BladeMotion& m,
     const Eigen::Vector3d f_drag(0.0, -drag * std::cos(phi), -drag * std::sin(phi));
     const Eigen::Vector3d& at_b = wb.lattice().bound_mid_m[i];
     // Aerodynamic root loads about the hinge; the flap moment is seed eq. 2.57's M_A.
+    // Normal (along z) and chordwise (toward the trailing edge) force per span.
+    const double f_normal = f_lift.z() + f_drag.z(), f_chord = -(f_lift.y() + f_drag.y());
     const double arm = at_b.x() - rs.mount.hinge_offset_m;
-    shear += (f_lift.z() + f_drag.z()) * dr;
-    flap_moment += (f_lift.z() + f_drag.z()) * arm * dr;
-    lag_moment += -(f_lift.y() + f_drag.y()) * arm * dr;
+    shear += f_normal * dr;
+    flap_moment += f_normal * arm * dr;
+    lag_moment += f_chord * arm * dr;
     // Hub-frame forces and their moments about the hub. The shaft supplies the negative
     // aerodynamic moment about the rotation axis (sense-corrected for clockwise rotors).
     const Eigen::Vector3d p_h = wake_to_hub * (m.now * at_b - hub_to_wake.translation());
@@ -422,8 +424,8 @@ void Simulation::BladeLoads(int r, int k, double t_s, const BladeMotion& m,
     so.cl_mach2 = sl.cl * in.mach * in.mach;
     so.gamma_m2_s = gamma[i];
     so.inflow_m_s = -v_ind_h.z();
-    so.normal_force_n_m = f_lift.z() + f_drag.z();
-    so.chordwise_force_n_m = -(f_lift.y() + f_drag.y());
+    so.normal_force_n_m = f_normal;
+    so.chordwise_force_n_m = f_chord;
     so.cd = sl.cd;
     rs.inflow_window.Add(m.psi_rad, so.r_over_radius, so.inflow_m_s / (omega * radius));
   }
