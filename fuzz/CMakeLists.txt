@@ -9,7 +9,7 @@ target_compile_definitions(rotorwake_fuzz_targets
 
 # The harnesses: fuzz_<name> from <name>_fuzzer.cc, seeds in corpus/<name>/, crashers kept in
 # regressions/<name>/. Built only where libFuzzer is: a sanitizer build with clang.
-set(ROTORWAKE_FUZZERS case_loader table vtp manifest CACHE INTERNAL "")
+set(ROTORWAKE_FUZZERS case_loader table c81 vtp manifest CACHE INTERNAL "")
 if(ROTORWAKE_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   # Coverage feedback from the readers themselves, not only from the harness's own file.
   foreach(library rotorwake_rundir rotorwake_casefile rotorwake_fuzz_targets)

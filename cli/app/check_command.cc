@@ -1,13 +1,48 @@
 #include "check_command.h"
 
+#include <cstdio>
 #include <iostream>
 #include <memory>
+#include <numbers>
+#include <string>
 
 #include "app.h"
 #include "case_loader.h"
 #include "case_printer.h"
+#include "rotorwake/solver/airfoil.h"
 
 namespace rotorwake::cli {
+
+namespace {
+
+// The Beddoes parameters fitted to each C81 table (airfoil_fit.h), one line per Mach number: the
+// table in the model's terms, for a user to compare with the section's published data.
+void PrintAirfoilFits(const solver::Case& c, std::ostream& err) {
+  for (const solver::RotorCase& r : c.rotors) {
+    for (std::size_t i = 0; i < r.airfoil.size(); ++i) {
+      const solver::AirfoilSection& s = r.airfoil[i];
+      if (!s.table) continue;
+      solver::BeddoesAirfoilOptions options;
+      options.table = s.table;
+      err << "rotors." << r.name << ".airfoil"
+          << (r.airfoil.size() > 1 ? "[" + std::to_string(i) + "]" : "") << ": " << s.name << " ("
+          << s.c81_file << "), fitted Beddoes parameters:\n";
+      const solver::BeddoesAirfoil airfoil(options);
+      for (const solver::BeddoesFit& f : airfoil.table_fits()) {
+        char line[160];
+        std::snprintf(
+            line, sizeof line,
+            "  M %.3f: alpha0 %.2f deg, Cn_alpha %.3f /rad, alpha1 %.2f deg, S1 %.2f deg, "
+            "S2 %.2f deg, Cd0 %.4f\n",
+            f.mach, f.alpha0_rad * 180.0 / std::numbers::pi, f.cn_alpha_per_rad, f.alpha1_deg,
+            f.s1_deg, f.s2_deg, f.cd0);
+        err << line;
+      }
+    }
+  }
+}
+
+}  // namespace
 
 int RunCheck(const CheckOptions& options, std::ostream& out, std::ostream& err) {
   const LoadedCase loaded = LoadCaseFile(options.case_path, options.set_arguments);
@@ -18,6 +53,7 @@ int RunCheck(const CheckOptions& options, std::ostream& out, std::ostream& err) 
     return kExitBadInput;
   }
   for (const CaseError& w : loaded.warnings) err << "warning: " << FormatCaseError(w) << '\n';
+  PrintAirfoilFits(loaded.resolved, err);
   out << CaseToYaml(loaded.resolved, loaded.frames);
   return kExitOk;
 }

@@ -17,6 +17,7 @@
 #include <tuple>
 #include <utility>
 
+#include "c81_table.h"
 #include "case_overrides.h"
 #include "number_format.h"
 #include "read_file.h"
@@ -171,6 +172,68 @@ void ReadAtmosphere(MapReader& top, Context& ctx) {
   m.Finish();
 }
 
+// One section of `airfoil:`: {c81: FILE} or {name: naca0012}, with from_r in a list.
+void ReadAirfoilSection(MapReader& m, Context& ctx, bool in_list, solver::AirfoilSection* s) {
+  if (in_list && m.Require("from_r")) m.Read("from_r", &s->from_r, NumberRange::FromBelow(0.0, 1.0));
+  if (m.Has("c81") && m.Has("name")) {
+    m.Error("name", "give c81 (a table file) or name (a built-in airfoil), not both");
+  } else if (m.Has("c81")) {
+    std::string file;
+    if (m.Read("c81", &file)) {
+      // Absolute, so that the resolved case loads from anywhere (as table schedules).
+      std::error_code error;
+      fs::path path = fs::absolute(ctx.base_dir / file, error);
+      if (error) path = ctx.base_dir / file;
+      s->c81_file = path.lexically_normal().string();
+      solver::AirfoilTable table;
+      IoStatus status = ReadC81File(s->c81_file, &table);
+      if (!status.ok()) {
+        m.Error("c81", status.message());
+      } else {
+        s->name = table.name;
+        s->table = std::make_shared<const solver::AirfoilTable>(std::move(table));
+      }
+    }
+  } else if (m.Read("name", &s->name) && !IsIdentifier(s->name)) {
+    m.Error("name", "expected an airfoil name such as naca0012, got " + Quote(s->name));
+  }
+  m.Finish();
+}
+
+// airfoil: naca0012 | {c81: FILE} | [{from_r: 0, …}, {from_r: 0.8, …}] (docs/case-files.md).
+void ReadAirfoil(MapReader& rotor, Context& ctx, solver::RotorCase* r) {
+  const YAML::Node node = rotor.Find("airfoil");
+  if (!node.IsDefined() || node.IsNull()) return;
+  const std::string path = rotor.KeyPath("airfoil");
+  if (node.IsScalar()) {
+    std::string name;
+    if (rotor.Read("airfoil", &name) && !IsIdentifier(name)) {
+      rotor.Error("airfoil", "expected a built-in airfoil name such as naca0012, a mapping "
+                             "{c81: FILE} or a list of sections, got " + Quote(name));
+    }
+    r->airfoil = {solver::BuiltInAirfoil(name)};
+  } else if (node.IsMap()) {
+    MapReader m(node, path, ctx.diagnostics);
+    r->airfoil = {solver::AirfoilSection{}};
+    ReadAirfoilSection(m, ctx, false, &r->airfoil[0]);
+  } else if (node.IsSequence() && node.size() > 0) {
+    r->airfoil.assign(node.size(), solver::AirfoilSection{});
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      MapReader m(node[i], path + "[" + std::to_string(i) + "]", ctx.diagnostics);
+      if (!m.is_map()) {
+        ctx.diagnostics->Error(node[i], m.path(), "expected a section {from_r: …, c81: FILE} or "
+                                                  "{from_r: …, name: naca0012}, got " +
+                                                      DescribeNode(node[i]));
+        continue;
+      }
+      ReadAirfoilSection(m, ctx, true, &r->airfoil[i]);
+    }
+  } else {
+    rotor.Error("airfoil", "expected an airfoil name, {c81: FILE} or a list of sections, got " +
+                               DescribeNode(node));
+  }
+}
+
 void ReadRotor(const YAML::Node& item, const std::string& path, Context& ctx,
                std::vector<std::string>* names) {
   MapReader m(item, path, ctx.diagnostics);
@@ -207,9 +270,7 @@ void ReadRotor(const YAML::Node& item, const std::string& path, Context& ctx,
   }
   m.Read("lock_number", &r.lock_number, NumberRange::AboveUpTo(0.0, 100.0));
   m.Read("flap_frequency", &r.flap_frequency, NumberRange::Closed(1.0, 3.0));
-  if (m.Read("airfoil", &r.airfoil) && !IsIdentifier(r.airfoil)) {
-    m.Error("airfoil", "expected an airfoil name such as naca0012, got " + Quote(r.airfoil));
-  }
+  ReadAirfoil(m, ctx, &r);
   m.Read("hub_m", &r.hub_m);
   m.Read("shaft_tilt_deg", &r.shaft_tilt_deg, NumberRange::Closed(-90.0, 90.0));
   m.Finish();

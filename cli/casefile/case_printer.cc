@@ -86,6 +86,32 @@ Json ChannelsJson(const std::array<solver::ScheduledValue, 3>& channels) {
   return json;
 }
 
+// A single built-in airfoil as its name, as case files write it; else its sections (tables by
+// their file, from_r in a list).
+template <class Json>
+Json AirfoilJson(const std::vector<solver::AirfoilSection>& sections) {
+  auto section = [](const solver::AirfoilSection& s) {
+    Json json = Json::object();
+    if (s.c81_file.empty()) {
+      json["name"] = s.name;
+    } else {
+      json["c81"] = s.c81_file;
+    }
+    return json;
+  };
+  if (sections.size() == 1) {
+    if (sections[0].c81_file.empty()) return Json(sections[0].name);
+    return section(sections[0]);
+  }
+  Json list = Json::array();
+  for (const solver::AirfoilSection& s : sections) {
+    Json item = section(s);
+    item["from_r"] = s.from_r;
+    list.push_back(item);
+  }
+  return list;
+}
+
 template <class Json>
 Json RotorJson(const solver::RotorCase& r) {
   return {{"name", r.name},
@@ -100,7 +126,7 @@ Json RotorJson(const solver::RotorCase& r) {
           {"hinge_offset", r.hinge_offset},
           {"lock_number", r.lock_number},
           {"flap_frequency", r.flap_frequency},
-          {"airfoil", r.airfoil},
+          {"airfoil", AirfoilJson<Json>(r.airfoil)},
           {"hub_m", Vector<Json>(r.hub_m)},
           {"shaft_tilt_deg", r.shaft_tilt_deg}};
 }

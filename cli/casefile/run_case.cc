@@ -6,6 +6,7 @@
 #include <set>
 
 #include "atomic_file.h"
+#include "c81_table.h"
 #include "case_printer.h"
 #include "csv_reader.h"
 #include "read_file.h"
@@ -48,19 +49,31 @@ IoStatus PrepareRunCase(const solver::Case& resolved, const std::vector<FrameCas
   std::map<std::string, std::string> renamed;  // source path → path below DIR
   std::set<std::string> names;
   IoStatus status = IoStatus::Ok();
-  ForEachSchedule(&copy, [&](solver::Schedule& schedule) {
-    auto* table = std::get_if<solver::TableSchedule>(&schedule);
-    if (!table || !status.ok()) return;
-    if (!renamed.count(table->file)) {
-      const std::string target = TableName(table->file, names);
+  // Copies a file the case reads to DIR/tables/ once and points *file there.
+  auto copy_in = [&](std::string* file, std::size_t max_bytes, std::string_view what) {
+    if (!status.ok()) return;
+    if (!renamed.count(*file)) {
+      const std::string target = TableName(*file, names);
       names.insert(std::filesystem::path(target).filename().string());
       std::string bytes;
-      status = ReadFileCapped(table->file, CsvTable::kMaxBytes, "table file", &bytes);
+      status = ReadFileCapped(*file, max_bytes, what, &bytes);
       out->tables.emplace_back(target, std::move(bytes));
-      renamed[table->file] = target;
+      renamed[*file] = target;
     }
-    table->file = renamed[table->file];
+    *file = renamed[*file];
+  };
+  ForEachSchedule(&copy, [&](solver::Schedule& schedule) {
+    if (auto* table = std::get_if<solver::TableSchedule>(&schedule)) {
+      copy_in(&table->file, CsvTable::kMaxBytes, "table file");
+    }
   });
+  for (solver::RotorCase& rotor : copy.rotors) {
+    for (solver::AirfoilSection& section : rotor.airfoil) {
+      if (!section.c81_file.empty()) {
+        copy_in(&section.c81_file, kMaxC81Bytes, "C81 airfoil table");
+      }
+    }
+  }
   if (!status.ok()) return status;
   out->yaml = CaseToYaml(copy, frames);
   return IoStatus::Ok();

@@ -94,7 +94,7 @@ inline constexpr std::array<Column, 5> kBladeHistory = {{{"beta_deg", "deg"},
                                                          {"root_lag_moment_Nm", "Nm"}}};
 inline constexpr std::string_view kBladeFlap = "beta_deg";
 // spanwise.csv, long format: one row per blade section per output step.
-inline constexpr std::array<Column, 15> kSpanwise = {{{"step", "-"},
+inline constexpr std::array<Column, 16> kSpanwise = {{{"step", "-"},
                                                       {"time_s", "s"},
                                                       {"rotor", ""},
                                                       {"blade", "-"},
@@ -108,7 +108,8 @@ inline constexpr std::array<Column, 15> kSpanwise = {{{"step", "-"},
                                                       {"inflow_m_s", "m_s"},
                                                       {"Cd", "-"},
                                                       {"Fn_N_m", "N_m"},
-                                                      {"Fc_N_m", "N_m"}}};
+                                                      {"Fc_N_m", "N_m"},
+                                                      {"Cm", "-"}}};
 inline constexpr std::string_view kRotorName = "rotor";
 inline constexpr std::string_view kAzimuth = "psi_deg";
 inline constexpr std::string_view kRadialStation = "r_R";

@@ -210,7 +210,8 @@ IoStatus RunWriters::WriteSpanwiseRows(const solver::Simulation& sim, double tim
                               s.inflow_m_s,
                               s.cd,
                               s.normal_force_n_m,
-                              s.chordwise_force_n_m};
+                              s.chordwise_force_n_m,
+                              s.cm};
         if (IoStatus st = spanwise_.WriteRow(f); !st.ok()) return st;
       }
     }

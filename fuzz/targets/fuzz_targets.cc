@@ -4,15 +4,18 @@
 #include <chrono>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "c81_table.h"
 #include "case_loader.h"
 #include "case_printer.h"
 #include "csv_reader.h"
 #include "manifest.h"
+#include "rotorwake/solver/airfoil.h"
 #include "rotorwake/solver/schedule.h"
 #include "run_reader.h"
 #include "schedule_reader.h"
@@ -64,6 +67,25 @@ Verdict FuzzCaseLoader(std::span<const std::uint8_t> data) {
   }
   (void)cli::CaseToJson(loaded.resolved, loaded.frames).dump();
   (void)cli::CaseToYaml(loaded.resolved, loaded.frames);
+  return {};
+}
+
+Verdict FuzzC81(std::span<const std::uint8_t> data) {
+  solver::AirfoilTable table;
+  if (cli::IoStatus s = cli::ParseC81(Text(data), "fuzz.c81", &table); !s.ok()) {
+    return FromStatus(s);
+  }
+  std::string error;
+  if (!solver::CheckAirfoilTable(table, &error)) return {false, error};
+  solver::BeddoesAirfoilOptions options;
+  options.table = std::make_shared<const solver::AirfoilTable>(std::move(table));
+  const solver::BeddoesAirfoil airfoil(options);
+  for (int k = -40; k <= 40; ++k) {
+    for (double mach : {-0.1, 0.0, 0.3, 0.7, 1.2}) {
+      (void)airfoil.Coefficients(k * 0.1, mach);
+      (void)airfoil.ZeroLiftAngle(mach);
+    }
+  }
   return {};
 }
 

@@ -25,6 +25,10 @@ Verdict FuzzCaseLoader(std::span<const std::uint8_t> data);
 // (cli::FillTableSchedule), evaluated across its span with each interpolation.
 Verdict FuzzTable(std::span<const std::uint8_t> data);
 
+// A C81 airfoil table: cli::ParseC81, and a table that parses through solver::CheckAirfoilTable
+// (the Beddoes fits at each Mach number) and the table-mode airfoil across α and M.
+Verdict FuzzC81(std::span<const std::uint8_t> data);
+
 // A wake snapshot (.vtp) through cli::ParseVtp, and the same text as a wake.pvd through
 // cli::ParseSnapshotTimes.
 Verdict FuzzVtp(std::span<const std::uint8_t> data);

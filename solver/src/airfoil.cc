@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 namespace rotorwake::solver {
 
@@ -33,6 +34,26 @@ BeddoesDragParameters Naca0012DragParameters(double m) {
   return d;
 }
 
+AirfoilTable TabulateAirfoil(const BeddoesAirfoil& airfoil, const std::string& name,
+                             const std::vector<double>& mach,
+                             const std::vector<double>& alpha_deg) {
+  AirfoilTable t;
+  t.name = name;
+  for (CoefficientTable* c : {&t.cl, &t.cd, &t.cm}) {
+    c->mach = mach;
+    c->alpha_deg = alpha_deg;
+  }
+  for (double a : alpha_deg) {
+    for (double m : mach) {
+      const AirfoilCoefficients c = airfoil.Coefficients(a / kDegPerRad, m);
+      t.cl.values.push_back(c.cl);
+      t.cd.values.push_back(c.cd);
+      t.cm.values.push_back(0.0);
+    }
+  }
+  return t;
+}
+
 double FoldAngleOfAttack(double alpha_rad, bool* reverse) {
   double a = std::remainder(alpha_rad, 2.0 * kPi);  // (−π, π]
   if (a <= -kPi) a += 2.0 * kPi;
@@ -42,12 +63,67 @@ double FoldAngleOfAttack(double alpha_rad, bool* reverse) {
   return a;
 }
 
+bool CheckAirfoilTable(const AirfoilTable& table, std::string* error) {
+  if (!table.IsValid(error)) return false;
+  for (double m : table.cl.mach) {
+    if (!FitBeddoes(table, m, error)) return false;
+  }
+  return true;
+}
+
+BeddoesAirfoil::BeddoesAirfoil(const BeddoesAirfoilOptions& options) : options_(options) {
+  if (!options_.table) return;
+  for (double m : options_.table->cl.mach) {
+    if (std::optional<BeddoesFit> fit = FitBeddoes(*options_.table, m, nullptr)) {
+      fits_.push_back(*fit);
+    }
+  }
+}
+
+BeddoesFit BeddoesAirfoil::FitAt(double mach) const {
+  if (fits_.empty()) return {mach, options_.zero_lift_angle_rad, NormalForceSlope(mach)};
+  if (mach <= fits_.front().mach) return fits_.front();
+  if (mach >= fits_.back().mach) return fits_.back();
+  std::size_t j = 1;
+  while (fits_[j].mach < mach) ++j;
+  const BeddoesFit &a = fits_[j - 1], &b = fits_[j];
+  const double w = (mach - a.mach) / (b.mach - a.mach);
+  auto mix = [w](double x, double y) { return (1.0 - w) * x + w * y; };
+  return {mach,
+          mix(a.alpha0_rad, b.alpha0_rad),
+          mix(a.cn_alpha_per_rad, b.cn_alpha_per_rad),
+          mix(a.alpha1_deg, b.alpha1_deg),
+          mix(a.s1_deg, b.s1_deg),
+          mix(a.s2_deg, b.s2_deg),
+          mix(a.cd0, b.cd0)};
+}
+
+double BeddoesAirfoil::ZeroLiftAngle(double mach) const {
+  return options_.table ? FitAt(mach).alpha0_rad : options_.zero_lift_angle_rad;
+}
+
+AirfoilCoefficients BeddoesAirfoil::TableCoefficientsAt(double alpha_rad, double mach) const {
+  const TableCoefficients t = options_.table->Lookup(alpha_rad, mach);
+  AirfoilCoefficients c;
+  c.cl = t.cl;
+  c.cd = t.cd;
+  c.cm = t.cm;
+  // Body axes from wind axes: C_n normal to the chord, C_c along it toward the leading edge.
+  c.cn = t.cl * std::cos(alpha_rad) + t.cd * std::sin(alpha_rad);
+  c.cc = t.cl * std::sin(alpha_rad) - t.cd * std::cos(alpha_rad);
+  c.f = TableSeparationPoint(*options_.table, FitAt(mach), alpha_rad, mach);
+  return c;
+}
+
 double BeddoesAirfoil::NormalForceSlope(double mach) const {
   const double m = std::clamp(mach, 0.0, options_.max_mach);
   return 2.0 * kPi / std::sqrt(1.0 - m * m);
 }
 
 double BeddoesAirfoil::SeparationPoint(double alpha_rad, double mach) const {
+  if (options_.table) {
+    return TableSeparationPoint(*options_.table, FitAt(mach), alpha_rad, mach);
+  }
   const double m = std::clamp(mach, 0.0, options_.max_mach);
   const BeddoesStallParameters s = Naca0012StallParameters(m);
   const double a_deg =
@@ -58,6 +134,7 @@ double BeddoesAirfoil::SeparationPoint(double alpha_rad, double mach) const {
 }
 
 AirfoilCoefficients BeddoesAirfoil::Coefficients(double alpha_rad, double mach) const {
+  if (options_.table) return TableCoefficientsAt(alpha_rad, mach);
   const double m = std::clamp(mach, 0.0, options_.max_mach);
   bool reverse = false;
   const double a = FoldAngleOfAttack(alpha_rad, &reverse);

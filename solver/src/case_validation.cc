@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "rotorwake/solver/airfoil.h"
 #include "rotorwake/solver/far_wake.h"
 
 namespace rotorwake::solver {
@@ -17,6 +18,35 @@ bool KnownAirfoil(const std::string& name) {
     if (name == a) return true;
   }
   return false;
+}
+
+// Sections root to tip, each a built-in model or a complete table (airfoil.h).
+void CheckAirfoilSections(const RotorCase& r, const std::string& key,
+                          std::vector<CaseIssue>* issues) {
+  if (r.airfoil.empty()) {
+    issues->push_back({key, "needs at least one section"});
+    return;
+  }
+  for (std::size_t i = 0; i < r.airfoil.size(); ++i) {
+    const AirfoilSection& s = r.airfoil[i];
+    const std::string at = r.airfoil.size() > 1 ? key + "[" + std::to_string(i) + "]" : key;
+    if (i == 0 && s.from_r > r.root_cutout) {
+      issues->push_back({at + ".from_r", "the first section must start at the root (from_r <= "
+                                         "root_cutout)"});
+    }
+    if (i > 0 && !(s.from_r > r.airfoil[i - 1].from_r && s.from_r < 1.0)) {
+      issues->push_back({at + ".from_r", "sections start further out than the one before, below "
+                                         "the tip (r/R < 1)"});
+    }
+    std::string error;
+    if (s.table && !CheckAirfoilTable(*s.table, &error)) {
+      issues->push_back({at, (s.c81_file.empty() ? s.name : s.c81_file) + ": " + error});
+    } else if (!s.table && !KnownAirfoil(s.name)) {
+      issues->push_back({at, "'" + s.name +
+                                 "' has no model; allowed: naca0012 (Beddoes fits, seed eq. "
+                                 "2.16), or a C81 table"});
+    }
+  }
 }
 
 std::string Number(double x) {
@@ -70,11 +100,7 @@ std::vector<CaseIssue> ValidateCase(const Case& c) {
                                                  c.rotors.front().name +
                                                  "); the shared wake uses one time step"});
     }
-    if (!KnownAirfoil(r.airfoil)) {
-      issues.push_back({key + "airfoil", "'" + r.airfoil +
-                                             "' has no model; allowed: naca0012 (Beddoes fits, "
-                                             "seed eq. 2.16)"});
-    }
+    CheckAirfoilSections(r, key + "airfoil", &issues);
   }
   CheckWakeSize(c, &issues);
   return issues;

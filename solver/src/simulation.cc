@@ -378,14 +378,17 @@ void Simulation::BladeLoads(int r, int k, double t_s, const BladeMotion& m,
     // Kutta–Joukowski with the airfoil's lift slope a = 2π/β at the section's Mach number (the
     // slope the Göthert boundary condition solved for): ρ U Γ = ½ ρ U² c a α → α = 2Γ/(a c U),
     // so the attached lift is the lattice's ρUΓ.
-    const double slope = airfoil_.airfoil().NormalForceSlope(u / sound);
-    in.alpha_rad = u > 0.0 ? 2.0 * gamma[i] / (slope * chord * u) : 0.0;
+    // The lattice's Γ is measured from the zero-lift line (weissinger.h): α = α0 + 2Γ/(a c U).
+    const IndicialAirfoil& foil = rs.section_airfoils[i];
+    const double slope = foil.airfoil().NormalForceSlope(u / sound);
+    const double alpha0 = foil.airfoil().ZeroLiftAngle(u / sound);
+    in.alpha_rad = alpha0 + (u > 0.0 ? 2.0 * gamma[i] / (slope * chord * u) : 0.0);
     in.pitch_rate = u > 0.0 ? pitch_rate_rad_s * chord / u : 0.0;
     in.speed_m_s = u;
     in.mach = u / sound;
     in.chord_m = chord;
     in.time_step_s = dt_s_;
-    const UnsteadySectionLoads sl = airfoil_.Step(in, &bs.sections[i]);
+    const UnsteadySectionLoads sl = foil.Step(in, &bs.sections[i]);
     const double q_dyn = 0.5 * rho * u * u * chord;
     const double lift = q_dyn * sl.cl, drag = q_dyn * sl.cd;
     const double phi = std::atan2(u_p, u_t);  // inflow angle of the resultant
@@ -427,6 +430,7 @@ void Simulation::BladeLoads(int r, int k, double t_s, const BladeMotion& m,
     so.normal_force_n_m = f_normal;
     so.chordwise_force_n_m = f_chord;
     so.cd = sl.cd;
+    so.cm = sl.cm;
     rs.inflow_window.Add(m.psi_rad, so.r_over_radius, so.inflow_m_s / (omega * radius));
   }
   // M̄_A + M'_I: the aerodynamic moment and the inertial moments of the hub's roll and pitch

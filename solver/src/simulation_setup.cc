@@ -56,9 +56,20 @@ RotorMount MountOf(const RotorCase& def) {
 // thrust and the collective at 0.75 R that goes with it.
 struct StartingInflow {
   double theta75_rad = 0.0;
-  double lambda_i = 0.0;      // induced inflow ratio
-  double lambda_climb = 0.0;  // air moving down through the disk, per ΩR
+  double zero_lift75_rad = 0.0;  // α0 of the section at 0.75 R: θ75 − α0 makes the lift
+  double lambda_i = 0.0;         // induced inflow ratio
+  double lambda_climb = 0.0;     // air moving down through the disk, per ΩR
 };
+
+// α0 of the airfoil section at 0.75 R, at its hover Mach number.
+double ZeroLiftAt75(const Case& c, const RotorCase& def) {
+  std::size_t s = 0;
+  while (s + 1 < def.airfoil.size() && def.airfoil[s + 1].from_r <= 0.75) ++s;
+  BeddoesAirfoilOptions options;
+  options.table = def.airfoil[s].table;
+  const double mach = 0.75 * def.omega_rad_s * def.radius_m / c.atmosphere.speed_of_sound_m_s;
+  return BeddoesAirfoil(options).ZeroLiftAngle(mach);
+}
 
 StartingInflow StartingInflowOf(const Case& c, std::size_t r, const RotorMount& mount,
                                 const BodyPose& pose, const BodyMotionState& motion) {
@@ -74,6 +85,7 @@ StartingInflow StartingInflowOf(const Case& c, std::size_t r, const RotorMount& 
   const double sigma_a = Solidity(def) * kLiftSlope;
   s.theta75_rad = (Evaluate(c.controls[r].collective_deg, 0.0, 0, 0.0)) * kDegToRad +
                   theta_tw * (0.75 - def.root_cutout);
+  s.zero_lift75_rad = ZeroLiftAt75(c, def);
   double ct = 0.0;
   const bool trimmed = c.trim.mode != TrimMode::kNone && c.trim.thrust_coefficient > 0.0;
   if (trimmed) {
@@ -84,20 +96,21 @@ StartingInflow StartingInflowOf(const Case& c, std::size_t r, const RotorMount& 
     s.lambda_i = internal::MomentumInflow(c.trim.thrust_coefficient, mu, s.lambda_climb);
     if (Evaluate(c.controls[r].collective_deg, 0.0, 0, 0.0) == 0.0) {
       // Uniform-inflow blade element theory (Leishman eq. 3.77 form) for the initial θ0.
-      s.theta75_rad = 6.0 * ct / sigma_a + 1.5 * (s.lambda_i + s.lambda_climb);
+      s.theta75_rad =
+          6.0 * ct / sigma_a + 1.5 * (s.lambda_i + s.lambda_climb) + s.zero_lift75_rad;
     }
   } else {
     for (int it = 0; it < 100; ++it) {  // C_T = σa/2 (θ75/3 − λ/2), λ from momentum
+      const double lift_pitch = s.theta75_rad - s.zero_lift75_rad;
       ct = std::max(0.0,
-                    0.5 * sigma_a * (s.theta75_rad / 3.0 - 0.5 * (s.lambda_i + s.lambda_climb)));
+                    0.5 * sigma_a * (lift_pitch / 3.0 - 0.5 * (s.lambda_i + s.lambda_climb)));
       s.lambda_i = 0.5 * (s.lambda_i + internal::MomentumInflow(ct, mu, s.lambda_climb));
     }
   }
   return s;
 }
 
-std::optional<WeissingerBlade> MakeBlade(const Case& c, const RotorCase& def, double collective_rad,
-                                         std::string* why) {
+std::optional<BladePlanform> MakePlanform(const Case& c, const RotorCase& def, std::string* why) {
   RotorBladePlanformOptions po;
   po.radius_m = def.radius_m;
   po.root_cutout = def.root_cutout;
@@ -107,6 +120,38 @@ std::optional<WeissingerBlade> MakeBlade(const Case& c, const RotorCase& def, do
   po.spanwise_panels = c.numerics.spanwise_panels;
   po.spacing = c.numerics.spacing;
   if (!po.IsValid(why)) return std::nullopt;
+  return MakeRotorBladePlanform(po);
+}
+
+// Each panel's airfoil: the section of RotorCase::airfoil its mid-span lies in.
+std::vector<IndicialAirfoil> MakeSectionAirfoils(const RotorCase& def, const BladePlanform& plan) {
+  std::vector<IndicialAirfoil> out;
+  for (int i = 0; i < plan.panels(); ++i) {
+    const double r = plan.mid_span_m[i] / def.radius_m;
+    std::size_t s = 0;
+    while (s + 1 < def.airfoil.size() && def.airfoil[s + 1].from_r <= r) ++s;
+    IndicialOptions options;
+    options.airfoil.table = def.airfoil[s].table;
+    out.emplace_back(options);
+  }
+  return out;
+}
+
+// The lattice's zero-lift lines: each panel's α0 at its hover Mach number Ω r / a (α0 of real
+// sections changes little with M; the section loads use α0 at the actual M).
+std::vector<double> ZeroLiftAngles(const std::vector<IndicialAirfoil>& foils, const RotorCase& def,
+                                   const BladePlanform& plan, double speed_of_sound_m_s) {
+  std::vector<double> out;
+  for (int i = 0; i < plan.panels(); ++i) {
+    const double mach = def.omega_rad_s * plan.mid_span_m[i] / speed_of_sound_m_s;
+    out.push_back(foils[i].airfoil().ZeroLiftAngle(mach));
+  }
+  return out;
+}
+
+std::optional<WeissingerBlade> MakeBlade(const Case& c, const BladePlanform& plan,
+                                         std::vector<double> zero_lift_rad, double chord_m,
+                                         double collective_rad, std::string* why) {
   WeissingerOptions wo;
   wo.near_wake_shape = NearWakeShape::kRotorArc;
   wo.near_wake_deg = c.numerics.near_wake_deg;
@@ -114,8 +159,9 @@ std::optional<WeissingerBlade> MakeBlade(const Case& c, const RotorCase& def, do
   wo.reference_pitch_rad = collective_rad;
   wo.core_model = c.numerics.core.model;
   // The lattice's own cut-off (numerics.core.lattice_radius_chords, by default none).
-  wo.core_radius_m = c.numerics.core.lattice_radius_chords * def.chord_m;
-  return WeissingerBlade::Create(MakeRotorBladePlanform(po), wo, why);
+  wo.core_radius_m = c.numerics.core.lattice_radius_chords * chord_m;
+  wo.zero_lift_angle_rad = std::move(zero_lift_rad);
+  return WeissingerBlade::Create(plan, wo, why);
 }
 
 // The wake's numerics from the case (wake_marcher.h).
@@ -203,7 +249,14 @@ bool Simulation::InitializeRotors(std::vector<double>* inflow_guess_m_s, std::st
     base.collective_rad = start.theta75_rad - def.twist_deg * kDegToRad * (0.75 - def.root_cutout);
     base.cyclic_cos_rad = Evaluate(c.controls[r].cyclic_c_deg, 0.0, 0, 0.0) * kDegToRad;
     base.cyclic_sin_rad = Evaluate(c.controls[r].cyclic_s_deg, 0.0, 0, 0.0) * kDegToRad;
-    std::optional<WeissingerBlade> blade = MakeBlade(c, def, base.collective_rad, why);
+    const std::optional<BladePlanform> plan = MakePlanform(c, def, why);
+    std::vector<IndicialAirfoil> foils;
+    std::optional<WeissingerBlade> blade;
+    if (plan) {
+      foils = MakeSectionAirfoils(def, *plan);
+      blade = MakeBlade(c, *plan, ZeroLiftAngles(foils, def, *plan, c.atmosphere.speed_of_sound_m_s),
+                        def.chord_m, base.collective_rad, why);
+    }
     FlapParameters fp;
     fp.flap_frequency_per_rev = def.flap_frequency;
     fp.lock_number = def.lock_number;
@@ -215,13 +268,15 @@ bool Simulation::InitializeRotors(std::vector<double>* inflow_guess_m_s, std::st
     // Coning from the Lock number with uniform inflow (Leishman eq. 4.51 form):
     // β0 ≈ γ/(8 ν²) (θ75 − 4/3 λ).
     const double beta0 = def.lock_number / (8.0 * def.flap_frequency * def.flap_frequency) *
-                         (start.theta75_rad - 4.0 / 3.0 * (start.lambda_i + start.lambda_climb));
+                         (start.theta75_rad - start.zero_lift75_rad -
+                          4.0 / 3.0 * (start.lambda_i + start.lambda_climb));
     const std::size_t inflow_window =
         def.blades >= 3 ? 1 : static_cast<std::size_t>(std::max(1, steps_per_rev_ / def.blades));
     RotorState rs{.def = def,
                   .mount = mount,
                   .flap = fp,
                   .blade = *blade,
+                  .section_airfoils = std::move(foils),
                   .far_wake = FarWakeLayout(c.numerics.far_wake, *blade),
                   .flap_inertia_kg_m2 = FlapInertiaKgM2(c.atmosphere.density_kg_m3, kLiftSlope,
                                                         def.chord_m, def.radius_m, def.lock_number),

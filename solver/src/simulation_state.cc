@@ -11,7 +11,7 @@ namespace rotorwake::solver {
 
 // "rotorwake-state" and a layout version: bump it when a visitor changes.
 constexpr std::string_view kStateMagic = "rotorwake-state";
-constexpr int kStateLayout = 2;
+constexpr int kStateLayout = 3;
 
 void Visit(StateArchive& a, RotorForces& f) {
   VisitAll(a, f.thrust_n, f.torque_n_m, f.induced_torque_n_m, f.profile_torque_n_m,
@@ -33,7 +33,7 @@ void Visit(StateArchive& a, FlapHarmonics& h) {
 
 void Visit(StateArchive& a, SectionOutput& s) {
   VisitAll(a, s.r_over_radius, s.width_m, s.alpha_rad, s.cl, s.cl_mach2, s.gamma_m2_s, s.inflow_m_s,
-           s.normal_force_n_m, s.chordwise_force_n_m, s.cd);
+           s.normal_force_n_m, s.chordwise_force_n_m, s.cd, s.cm);
 }
 
 void Visit(StateArchive& a, BladeOutput& b) {

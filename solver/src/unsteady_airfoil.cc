@@ -109,6 +109,7 @@ UnsteadySectionLoads IndicialAirfoil::Step(const SectionInput& in, IndicialSecti
   out.cn = circ.cn + out.cn_noncirculatory;
   out.cc = circ.cc;
   out.f = circ.f;
+  out.cm = circ.cm;
   // Resolve into lift and drag with the flow angle; the impulsive normal force has no suction
   // partner, so all of its α-component is drag.
   out.cl = out.cn * std::cos(in.alpha_rad) + out.cc * std::sin(in.alpha_rad);

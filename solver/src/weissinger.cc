@@ -60,6 +60,9 @@ bool WeissingerOptions::IsValid(std::string* error) const {
   if (!(straight_wake_length_spans > 0.0)) return fail("straight_wake_length_spans must be > 0");
   if (!(core_radius_m >= 0.0)) return fail("core_radius_m must be non-negative");
   if (!std::isfinite(reference_pitch_rad)) return fail("reference_pitch_rad must be finite");
+  for (double a : zero_lift_angle_rad) {
+    if (!(std::abs(a) < 0.5)) return fail("zero_lift_angle_rad must lie within ±0.5 rad");
+  }
   return true;
 }
 
@@ -69,6 +72,11 @@ std::optional<WeissingerBlade> WeissingerBlade::Create(const BladePlanform& plan
   if (!options.IsValid(error)) return std::nullopt;
   if (planform.panels() < 1) {
     if (error) *error = "the planform has no panels";
+    return std::nullopt;
+  }
+  if (!options.zero_lift_angle_rad.empty() &&
+      static_cast<int>(options.zero_lift_angle_rad.size()) != planform.panels()) {
+    if (error) *error = "zero_lift_angle_rad needs one angle per panel";
     return std::nullopt;
   }
   WeissingerBlade blade(planform, options);
@@ -143,7 +151,10 @@ Eigen::MatrixXd WeissingerBlade::NormalInfluence(const Eigen::MatrixXd& ax,
   // tangential components out of the boundary condition (seed §2.3.1, "Effect of Blade Twist").
   Eigen::MatrixXd a(ax.rows(), ax.cols());
   for (Eigen::Index i = 0; i < a.rows(); ++i) {
-    const Eigen::Vector3d normal = ControlPointNormal(static_cast<int>(i), 0.0);
+    // The lattice's own normal, at the reference pitch: the zero-lift angle, like any pitch
+    // offset, turns only the normal the onset flow is resolved on (NormalVelocity).
+    const double pitch = lattice_.control_point_pitch_rad[i];
+    const Eigen::Vector3d normal(0.0, -std::sin(pitch), std::cos(pitch));
     a.row(i) = normal.y() * ay.row(i) + normal.z() * az.row(i) + normal.x() * ax.row(i);
   }
   return a;
@@ -192,7 +203,9 @@ std::vector<Eigen::Vector3d> WeissingerBlade::TrailerVelocityAtBound(
 }
 
 Eigen::Vector3d WeissingerBlade::ControlPointNormal(int i, double pitch_offset_rad) const {
-  const double pitch = lattice_.control_point_pitch_rad[i] + pitch_offset_rad;
+  const double zero_lift =
+      options_.zero_lift_angle_rad.empty() ? 0.0 : options_.zero_lift_angle_rad[i];
+  const double pitch = lattice_.control_point_pitch_rad[i] - zero_lift + pitch_offset_rad;
   return {0.0, -std::sin(pitch), std::cos(pitch)};
 }
 

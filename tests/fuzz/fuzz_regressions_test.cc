@@ -30,6 +30,7 @@ void PrintTo(const Harness& harness, std::ostream* os) { *os << harness.name; }
 
 const Harness kHarnesses[] = {{"case_loader", &FuzzCaseLoader},
                               {"table", &FuzzTable},
+                              {"c81", &FuzzC81},
                               {"vtp", &FuzzVtp},
                               {"manifest", &FuzzManifest}};
 

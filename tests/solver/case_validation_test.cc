@@ -17,10 +17,10 @@ TEST(CaseValidation, AValidCaseHasNoIssues) {
 
 TEST(CaseValidation, EveryIssueNamesItsKeyAndAllAreReported) {
   Case c = testing::SmallRotor();
-  c.rotors[0].airfoil = "sc1095";
+  c.rotors[0].airfoil = {BuiltInAirfoil("sc1095")};
   c.rotors.push_back(c.rotors[0]);
   c.rotors[1].name = "lower";
-  c.rotors[1].airfoil = "naca0012";
+  c.rotors[1].airfoil = {BuiltInAirfoil("naca0012")};
   c.rotors[1].omega_rad_s = 0.5 * c.rotors[0].omega_rad_s;
   const std::vector<CaseIssue> issues = ValidateCase(c);  // and the controls of "lower" missing
   ASSERT_EQ(issues.size(), 3u) << FormatCaseIssues(issues);

@@ -156,7 +156,7 @@ TEST(Simulation, RefusesWhatCannotBeSimulated) {
   EXPECT_FALSE(Simulation::Create(roll, &error));
   EXPECT_NE(error.find("roll.duration_revs"), std::string::npos);
   Case foil = SmallRotor();
-  foil.rotors[0].airfoil = "naca23015";
+  foil.rotors[0].airfoil = {BuiltInAirfoil("naca23015")};
   EXPECT_FALSE(Simulation::Create(foil, &error));
   EXPECT_NE(error.find("airfoil"), std::string::npos);
   Case two = SmallRotor();

@@ -153,6 +153,25 @@ TEST(Weissinger, PitchOffsetTurnsTheBoundaryConditionNormal) {
   EXPECT_NEAR((pitched - inclined).norm(), 0.0, 1e-12 * inclined.norm());
 }
 
+TEST(Weissinger, ZeroLiftAngleActsAsPitchOfTheZeroLiftLine) {
+  // A cambered section (zero lift at α0 < 0) at angle α carries the Γ of the symmetric one at
+  // α − α0: thin-airfoil theory's C_l = a (α − α0), applied in the boundary condition. With the
+  // same lattice the two solves are the same equations: equal to round-off.
+  const BladePlanform p = MakeRectangularWingPlanform(6.0, 1.0, 12, SpanwiseSpacing::kCosine);
+  WeissingerOptions options;
+  options.near_wake_shape = NearWakeShape::kStraightDownstream;
+  options.zero_lift_angle_rad.assign(12, -2.0 * kDeg);
+  std::string error;
+  const std::optional<WeissingerBlade> cambered = WeissingerBlade::Create(p, options, &error);
+  ASSERT_TRUE(cambered) << error;
+  const Eigen::VectorXd gamma = cambered->SolveCirculation(Stream(12, 5.0, 3.0 * kDeg));
+  const Eigen::VectorXd symmetric = MakeWing(p).SolveCirculation(Stream(12, 5.0, 5.0 * kDeg));
+  EXPECT_NEAR((gamma - symmetric).norm(), 0.0, 1e-12 * symmetric.norm());
+  options.zero_lift_angle_rad.assign(11, 0.0);
+  EXPECT_FALSE(WeissingerBlade::Create(p, options, &error));
+  EXPECT_NE(error.find("one angle per panel"), std::string::npos) << error;
+}
+
 TEST(Weissinger, EdgeCirculationFollowsEquation27) {
   const BladePlanform p = MakeRectangularWingPlanform(6.0, 1.0, 8, SpanwiseSpacing::kUniform);
   const WeissingerBlade wing = MakeWing(p);

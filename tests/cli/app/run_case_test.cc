@@ -7,9 +7,13 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
+#include <vector>
 
 #include "app.h"
+#include "c81_table.h"
+#include "rotorwake/solver/airfoil.h"
 #include "rotorwake_process.h"
 #include "scratch_dir.h"
 #include "shell_quote.h"
@@ -63,6 +67,35 @@ TEST_F(RunCaseTest, CaseYamlInTheRunDirectoryReproducesTheRun) {
     EXPECT_EQ(ReadText(second / file), ReadText(moved / file)) << file;
   }
   EXPECT_EQ(ReadText(second / "tables" / "theta.csv"), ReadText(moved / "tables" / "theta.csv"));
+}
+
+// An airfoil table is an input like a schedule's: copied to DIR/tables/, named there, and the
+// moved directory reruns the same loads.
+TEST_F(RunCaseTest, AirfoilTablesTravelWithTheRunDirectory) {
+  fs::create_directories(dir() / "inputs" / "airfoils");
+  std::vector<double> alpha;
+  for (double a = -180.0; a <= 180.0; a += 2.0) alpha.push_back(a);
+  std::ofstream(dir() / "inputs" / "airfoils" / "tip.c81") << FormatC81(
+      solver::TabulateAirfoil(solver::BeddoesAirfoil(), "TIP", {0.0, 0.3, 0.6}, alpha));
+  std::ifstream tiny(std::string(ROTORWAKE_TEST_DATA_DIR) + "/cases/tiny_hover.yaml");
+  std::string text((std::istreambuf_iterator<char>(tiny)), std::istreambuf_iterator<char>());
+  const std::string anchor = "    omega_rad_s: 100.0\n";
+  text.replace(text.find(anchor), anchor.size(),
+               anchor + "    airfoil: [{from_r: 0, name: naca0012}, "
+                        "{from_r: 0.7, c81: airfoils/tip.c81}]\n");
+  std::ofstream(dir() / "inputs" / "case.yaml") << text;
+  const fs::path first = dir() / "first";
+  ASSERT_EQ(Run(dir() / "inputs" / "case.yaml", first), kExitOk);
+  EXPECT_EQ(ReadText(first / "tables" / "tip.c81"),
+            ReadText(dir() / "inputs" / "airfoils" / "tip.c81"));
+  EXPECT_NE(ReadText(first / "case.yaml").find("c81: tables/tip.c81"), std::string::npos)
+      << ReadText(first / "case.yaml");
+  const fs::path moved = dir() / "moved";
+  fs::rename(first, moved);
+  fs::remove_all(dir() / "inputs");
+  const fs::path second = dir() / "second";
+  ASSERT_EQ(Run(moved / "case.yaml", second), kExitOk);
+  EXPECT_EQ(ReadText(second / "spanwise.csv"), ReadText(moved / "spanwise.csv"));
 }
 
 TEST_F(RunCaseTest, RerunIntoItsOwnDirectoryWithForce) {

@@ -345,7 +345,7 @@ TEST_F(RunCommandTest, SpanwiseCsvIsLongFormatWithPanelsTimesBladesRowsPerSnapsh
   EXPECT_EQ(s.column_names(),
             (std::vector<std::string>{"step", "time_s", "rotor", "blade", "psi_deg", "r_R", "dr_m",
                                       "alpha_deg", "Cl", "ClM2", "gamma_m2_s", "inflow_m_s", "Cd",
-                                      "Fn_N_m", "Fc_N_m"}));
+                                      "Fn_N_m", "Fc_N_m", "Cm"}));
   // output-files.md: one row per blade station per output step; snapshots at steps 0, 9, 18.
   constexpr int kSnapshots = kSteps / kSnapshotEvery + 1;
   ASSERT_EQ(s.num_rows(), static_cast<std::size_t>(kSnapshots * kBlades * kPanels));

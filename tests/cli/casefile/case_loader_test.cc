@@ -93,7 +93,8 @@ TEST(CaseLoader, EveryKeyParsesWithItsValue) {
   EXPECT_EQ(u.hinge_offset, 0.05);
   EXPECT_EQ(u.lock_number, 5.5);
   EXPECT_EQ(u.flap_frequency, 1.04);
-  EXPECT_EQ(u.airfoil, "naca0012");
+  ASSERT_EQ(u.airfoil.size(), 1u);
+  EXPECT_EQ(u.airfoil[0].name, "naca0012");
   EXPECT_EQ(u.hub_m, Eigen::Vector3d(0, 0, 0.7));
   EXPECT_EQ(u.shaft_tilt_deg, 3.0);
   EXPECT_EQ(c.rotors[1].chord_m, 0.287);
@@ -244,7 +245,8 @@ TEST(CaseLoader, OmittedKeysTakeDocumentedDefaults) {
   EXPECT_EQ(r.hinge_offset, 0.0);
   EXPECT_EQ(r.lock_number, 8.0);
   EXPECT_EQ(r.flap_frequency, 1.0);
-  EXPECT_EQ(r.airfoil, "naca0012");
+  ASSERT_EQ(r.airfoil.size(), 1u);
+  EXPECT_EQ(r.airfoil[0].name, "naca0012");
   EXPECT_EQ(r.hub_m, Eigen::Vector3d::Zero());
   EXPECT_EQ(r.shaft_tilt_deg, 0.0);
   ASSERT_EQ(c.controls.size(), 1u);  // every rotor gets controls, zero by default

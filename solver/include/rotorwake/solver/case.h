@@ -10,9 +10,11 @@
 #include <numbers>
 #include <optional>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
+#include "rotorwake/solver/airfoil_table.h"
 #include "rotorwake/solver/biot_savart.h"
 #include "rotorwake/solver/schedule.h"
 #include "rotorwake/solver/velocity_field.h"
@@ -26,6 +28,20 @@ struct AtmosphereCase {
 };
 
 enum class Rotation { kCcw, kCw };  // seen from above
+
+// The airfoil of the blade from r/R = from_r out to the next section's from_r (the first from
+// the root): the built-in model `name` or, with `table`, a C81 table read from `c81_file`.
+struct AirfoilSection {
+  double from_r = 0.0;
+  std::string name = "naca0012";
+  std::string c81_file;
+  SharedAirfoilTable table;
+};
+inline AirfoilSection BuiltInAirfoil(std::string name) {
+  AirfoilSection s;
+  s.name = std::move(name);
+  return s;
+}
 
 struct RotorCase {
   std::string name;  // column prefix in outputs; unique, an identifier
@@ -42,7 +58,7 @@ struct RotorCase {
   double hinge_offset = 0.0;    // e / R
   double lock_number = 8.0;     // γ = ρ a c R⁴ / I_b
   double flap_frequency = 1.0;  // ν_β, per rev
-  std::string airfoil = "naca0012";
+  std::vector<AirfoilSection> airfoil = {AirfoilSection{}};  // root to tip, from_r increasing
   Eigen::Vector3d hub_m = Eigen::Vector3d::Zero();  // hub in the body frame, from the CG
   double shaft_tilt_deg = 0.0;                      // forward tilt of the shaft (positive forward)
 };

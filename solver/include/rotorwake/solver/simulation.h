@@ -11,6 +11,7 @@
 // (seed eq. 2.68) through their own motion (docs/maneuvers.md §1).
 #include <Eigen/Core>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -45,6 +46,9 @@ struct SectionOutput {
   double normal_force_n_m = 0.0;     // per unit span, along z of the flapped blade
   double chordwise_force_n_m = 0.0;  // per unit span, toward the trailing edge (−y_b)
   double cd = 0.0;                   // section drag coefficient (about the resultant)
+  // Quarter-chord pitching moment coefficient, nose up, of a tabled section (NaN: the built-in
+  // NACA 0012 model has no moment fit).
+  double cm = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct BladeOutput {
@@ -156,6 +160,7 @@ class Simulation {
     RotorMount mount;
     FlapParameters flap;
     WeissingerBlade blade;
+    std::vector<IndicialAirfoil> section_airfoils;  // per panel (RotorCase::airfoil)
     FarWakeLayout far_wake;
     double flap_inertia_kg_m2 = 0.0;
     PitchControls base_controls;
@@ -290,7 +295,6 @@ class Simulation {
   // BladeVortices at the current time: the wake's external velocity at the old level, the flow
   // field and the ground images.
   SegmentArrays blade_vortices_now_;
-  IndicialAirfoil airfoil_;
   std::function<bool()> stop_request_;
 };
 

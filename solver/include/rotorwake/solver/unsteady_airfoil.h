@@ -58,6 +58,7 @@ struct UnsteadySectionLoads {
   double cn_circulatory = 0.0;       // Beddoes C_n at α_E
   double cn_noncirculatory = 0.0;    // eqs. 2.37 + 2.39
   double cn = 0.0, cc = 0.0, cl = 0.0, cd = 0.0, f = 1.0;
+  double cm = 0.0;  // quasi-steady, the table's at α_E (NaN for the built-in model, airfoil.h)
 };
 
 class IndicialAirfoil {

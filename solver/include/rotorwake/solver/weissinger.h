@@ -36,6 +36,10 @@ struct WeissingerOptions {
   // control points are off every segment, so 0 is the classical lattice). Keep it well inside half
   // the narrowest panel: a wider one hides the tip trailers and spikes the tip panel's Γ.
   double core_radius_m = 0.0;
+  // Zero-lift angle of each panel's section (a cambered airfoil's α0 < 0): the onset flow is
+  // resolved on the normal of the zero-lift line, pitched θ − α0, so that Γ = ½ c U a (α − α0);
+  // like a pitch offset it leaves [A·n] at the reference pitch. Empty: symmetric sections.
+  std::vector<double> zero_lift_angle_rad;
 
   bool IsValid(std::string* error) const;
 };
@@ -65,8 +69,8 @@ class WeissingerBlade {
   // [A_ij · n_i]: normal velocity at control point i per unit Γ of horseshoe j (eq. 2.11).
   const Eigen::MatrixXd& influence_matrix() const { return influence_; }
 
-  // Unit normal at control point i when the blade is pitched `pitch_offset_rad` above the
-  // reference: (0, −sin θ, cos θ) in the blade frame.
+  // Unit normal of the zero-lift line at control point i when the blade is pitched
+  // `pitch_offset_rad` above the reference: (0, −sin θ', cos θ'), θ' = θ − α0, blade frame.
   Eigen::Vector3d ControlPointNormal(int i, double pitch_offset_rad) const;
 
   // Γ [m²/s] per panel from the velocity of the air relative to the blade at each control point,
