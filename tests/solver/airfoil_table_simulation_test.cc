@@ -12,6 +12,7 @@
 #include <memory>
 #include <numbers>
 
+#include "airfoil_tables.h"
 #include "hover_measurement.h"
 #include "rotor_cases.h"
 #include "rotorwake/solver/airfoil.h"
@@ -20,32 +21,9 @@
 namespace rotorwake::solver {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
-
-std::vector<double> AlphaGridDeg() {
-  std::vector<double> a;
-  for (double x = -180.0; x < -30.0; x += 10.0) a.push_back(x);
-  for (double x = -30.0; x < 30.0; x += 1.0) a.push_back(x);
-  for (double x = 30.0; x <= 180.0; x += 10.0) a.push_back(x);
-  return a;
-}
-
-// The built-in model's C_l, C_d at α + shift: zero lift at α0 = −shift.
 SharedAirfoilTable ShiftedBuiltInTable(double shift_deg) {
-  const std::vector<double> mach = {0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6};
-  std::vector<double> alpha = AlphaGridDeg();
-  AirfoilTable t = TabulateAirfoil(BeddoesAirfoil(), "shifted", mach, alpha);
-  const BeddoesAirfoil model;
-  t.cl.values.clear();
-  t.cd.values.clear();
-  for (double a : alpha) {
-    for (double m : mach) {
-      const AirfoilCoefficients c = model.Coefficients((a + shift_deg) * kDeg, m);
-      t.cl.values.push_back(c.cl);
-      t.cd.values.push_back(c.cd);
-    }
-  }
-  return std::make_shared<const AirfoilTable>(std::move(t));
+  return std::make_shared<const AirfoilTable>(
+      testing::ShiftedBuiltInTable(shift_deg, "shifted", {0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6}));
 }
 
 Case HoverCase(double collective_deg, SharedAirfoilTable table) {

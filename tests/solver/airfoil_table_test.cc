@@ -11,6 +11,7 @@
 #include <memory>
 #include <numbers>
 
+#include "airfoil_tables.h"
 #include "rotorwake/solver/airfoil.h"
 #include "rotorwake/solver/airfoil_fit.h"
 
@@ -20,19 +21,11 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;
 
-// −180° … 180°: 10° steps outside ±30°, 1° inside (91 angles, within C81's I2 count).
-std::vector<double> AlphaGridDeg() {
-  std::vector<double> a;
-  for (double x = -180.0; x < -30.0; x += 10.0) a.push_back(x);
-  for (double x = -30.0; x < 30.0; x += 1.0) a.push_back(x);
-  for (double x = 30.0; x <= 180.0; x += 10.0) a.push_back(x);
-  return a;
-}
-
 const std::vector<double> kMachGrid = {0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7};
 
 AirfoilTable BuiltInTable() {
-  return TabulateAirfoil(BeddoesAirfoil(), "NACA 0012 (Beddoes)", kMachGrid, AlphaGridDeg());
+  return TabulateAirfoil(BeddoesAirfoil(), "NACA 0012 (Beddoes)", kMachGrid,
+                         testing::TableAlphaGridDeg());
 }
 
 // c(α, M) = 1 + 0.01 α − 2 M + 0.05 α M on a 2 × 3 grid: bilinear, so interpolation is exact.
@@ -163,17 +156,7 @@ TEST(BeddoesFit, RecoversTheZeroLiftSlopeAndKneeOfTheBuiltInModelsTable) {
 // zero lift at α0 = −2° by thin-airfoil theory's reading of camber, C_l = a (α − α0); the fit
 // finds it, and the table-mode model reports it.
 TEST(BeddoesFit, FindsTheZeroLiftAngleOfAShiftedSection) {
-  AirfoilTable t = BuiltInTable();
-  const BeddoesAirfoil model;
-  t.cl.values.clear();
-  t.cd.values.clear();
-  for (double a : t.cl.alpha_deg) {
-    for (double m : t.cl.mach) {
-      const AirfoilCoefficients c = model.Coefficients((a + 2.0) * kDeg, m);
-      t.cl.values.push_back(c.cl);
-      t.cd.values.push_back(c.cd);
-    }
-  }
+  const AirfoilTable t = testing::ShiftedBuiltInTable(2.0, "shifted", kMachGrid);
   std::string error;
   ASSERT_TRUE(CheckAirfoilTable(t, &error)) << error;
   BeddoesAirfoilOptions options;

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "airfoil_tables.h"
 #include "app.h"
 #include "c81_table.h"
-#include "rotorwake/solver/airfoil.h"
 #include "rotorwake_process.h"
 #include "scratch_dir.h"
 #include "shell_quote.h"
@@ -73,16 +73,15 @@ TEST_F(RunCaseTest, CaseYamlInTheRunDirectoryReproducesTheRun) {
 // moved directory reruns the same loads.
 TEST_F(RunCaseTest, AirfoilTablesTravelWithTheRunDirectory) {
   fs::create_directories(dir() / "inputs" / "airfoils");
-  std::vector<double> alpha;
-  for (double a = -180.0; a <= 180.0; a += 2.0) alpha.push_back(a);
-  std::ofstream(dir() / "inputs" / "airfoils" / "tip.c81") << FormatC81(
-      solver::TabulateAirfoil(solver::BeddoesAirfoil(), "TIP", {0.0, 0.3, 0.6}, alpha));
+  std::ofstream(dir() / "inputs" / "airfoils" / "tip.c81")
+      << FormatC81(solver::testing::ShiftedBuiltInTable(0.0, "TIP", {0.0, 0.3, 0.6}));
   std::ifstream tiny(std::string(ROTORWAKE_TEST_DATA_DIR) + "/cases/tiny_hover.yaml");
   std::string text((std::istreambuf_iterator<char>(tiny)), std::istreambuf_iterator<char>());
   const std::string anchor = "    omega_rad_s: 100.0\n";
   text.replace(text.find(anchor), anchor.size(),
-               anchor + "    airfoil: [{from_r: 0, name: naca0012}, "
-                        "{from_r: 0.7, c81: airfoils/tip.c81}]\n");
+               anchor +
+                   "    airfoil: [{from_r: 0, name: naca0012}, "
+                   "{from_r: 0.7, c81: airfoils/tip.c81}]\n");
   std::ofstream(dir() / "inputs" / "case.yaml") << text;
   const fs::path first = dir() / "first";
   ASSERT_EQ(Run(dir() / "inputs" / "case.yaml", first), kExitOk);

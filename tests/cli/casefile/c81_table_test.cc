@@ -10,6 +10,7 @@
 #include <fstream>
 #include <string>
 
+#include "airfoil_tables.h"
 #include "case_loader.h"
 #include "case_printer.h"
 #include "rotorwake/solver/airfoil.h"
@@ -22,36 +23,24 @@ namespace {
 // where a field is full (" -180.0-0.1800"). C_l = α/1000 + M, C_d = 0.01 + M/100, C_m = −0.01.
 std::string HandWrittenC81() {
   std::string t = "TEST SECTION" + std::string(18, ' ') + "10 310 3 1 3\n";
-  auto mach_line = [&] {
+  // One block of 10 Mach numbers and 3 rows, the 10th value on a continuation line.
+  auto block = [&t](auto value) {
     t += "         0.0    0.1    0.2    0.3    0.4    0.5    0.6    0.7    0.8\n";
     t += "         0.9\n";
+    for (double a : {-180.0, 0.0, 180.0}) {
+      char field[16];
+      std::snprintf(field, sizeof field, "%7.1f", a);
+      t += field;
+      for (int j = 0; j < 10; ++j) {
+        std::snprintf(field, sizeof field, "%7.4f", value(a, j));
+        if (j == 9) t += "\n       ";
+        t += field;
+      }
+      t += "\n";
+    }
   };
-  mach_line();
-  for (double a : {-180.0, 0.0, 180.0}) {
-    char head[16];
-    std::snprintf(head, sizeof head, "%7.1f", a);
-    t += head;
-    for (int j = 0; j < 10; ++j) {
-      char field[16];
-      std::snprintf(field, sizeof field, "%7.4f", a / 1000.0 + 0.1 * j);
-      if (j == 9) t += "\n       ";
-      t += field;
-    }
-    t += "\n";
-  }
-  mach_line();
-  for (double a : {-180.0, 0.0, 180.0}) {
-    char head[16];
-    std::snprintf(head, sizeof head, "%7.1f", a);
-    t += head;
-    for (int j = 0; j < 10; ++j) {
-      char field[16];
-      std::snprintf(field, sizeof field, "%7.4f", 0.01 + 0.001 * j);
-      if (j == 9) t += "\n       ";
-      t += field;
-    }
-    t += "\n";
-  }
+  block([](double a, int j) { return a / 1000.0 + 0.1 * j; });
+  block([](double, int j) { return 0.01 + 0.001 * j; });
   t += "        0.0\n";
   t += " -180.0-0.0100\n";
   t += "    0.0-0.0100\n";
@@ -75,12 +64,8 @@ TEST(C81Table, ReadsFixedColumnsWithTouchingFieldsAndContinuationLines) {
 }
 
 TEST(C81Table, WriterRoundTripsTheBuiltInModelsTable) {
-  std::vector<double> alpha;
-  for (double a = -180.0; a < -30.0; a += 10.0) alpha.push_back(a);
-  for (double a = -30.0; a < 30.0; a += 1.0) alpha.push_back(a);
-  for (double a = 30.0; a <= 180.0; a += 10.0) alpha.push_back(a);
-  const solver::AirfoilTable written = solver::TabulateAirfoil(
-      solver::BeddoesAirfoil(), "NACA 0012", {0.0, 0.2, 0.4, 0.6, 0.8}, alpha);
+  const solver::AirfoilTable written =
+      solver::testing::ShiftedBuiltInTable(0.0, "NACA 0012", {0.0, 0.2, 0.4, 0.6, 0.8});
   const std::string text = FormatC81(written);
   // Every line after the header is whole 7-column fields.
   EXPECT_EQ(text.substr(0, 42), "NACA 0012" + std::string(21, ' ') + " 591 591 591");
@@ -141,12 +126,8 @@ class AirfoilCaseTest : public testing::ScratchDirTest {
  protected:
   void SetUp() override {
     ScratchDirTest::SetUp();
-    std::vector<double> alpha;
-    for (double a = -180.0; a < -30.0; a += 10.0) alpha.push_back(a);
-    for (double a = -30.0; a < 30.0; a += 1.0) alpha.push_back(a);
-    for (double a = 30.0; a <= 180.0; a += 10.0) alpha.push_back(a);
-    std::ofstream(dir() / "tip.c81") << FormatC81(
-        solver::TabulateAirfoil(solver::BeddoesAirfoil(), "TIP", {0.0, 0.4, 0.8}, alpha));
+    std::ofstream(dir() / "tip.c81")
+        << FormatC81(solver::testing::ShiftedBuiltInTable(0.0, "TIP", {0.0, 0.4, 0.8}));
   }
   LoadedCase Load(const std::string& airfoil) {
     return LoadCaseText(
