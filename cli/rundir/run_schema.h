@@ -130,6 +130,7 @@ inline constexpr std::array<Column, 3> kProbeVelocity = {
 
 // wake/<rotor>_<step>.vtp arrays: per point, and per polyline (one per filament).
 inline constexpr std::string_view kAgeDeg = "age_deg";
+inline constexpr std::string_view kShedTime = "shed_time_s";
 inline constexpr std::string_view kGamma = "gamma_m2_s";
 inline constexpr std::string_view kCoreRadius = "core_radius_m";
 inline constexpr std::string_view kStrain = "strain";

@@ -247,9 +247,10 @@ IoStatus RunWriters::WriteWake(const RunDirectory& dir, const solver::Simulation
   pd.time_s = time_s;
   // Per point: age, and copies of the segment data (the segment ahead of each marker; the last
   // marker takes the last segment) so that colour maps along a filament show Γ, r_c and strain.
-  VtkArray age = array(schema::kAgeDeg), gamma_p = array(schema::kGamma),
-           core_p = array(schema::kCoreRadius), strain_p = array(schema::kStrain);
-  // Per polyline: which blade trailed it and which of its far-wake filaments it is (0: the tip
+  VtkArray age = array(schema::kAgeDeg), shed = array(schema::kShedTime),
+           gamma_p = array(schema::kGamma), core_p = array(schema::kCoreRadius),
+           strain_p = array(schema::kStrain);
+  // Per polyline: which blade trailed it (1 … N_b) and which of its far-wake filaments (0: the tip
   // vortex, 1 … the inboard trailers from the root; solver/far_wake.h), and its segments' means.
   VtkArray blade = array(schema::kBlade), trailer = array(schema::kTrailer),
            gamma = array(schema::kGamma), core = array(schema::kCoreRadius),
@@ -262,6 +263,7 @@ IoStatus RunWriters::WriteWake(const RunDirectory& dir, const solver::Simulation
       const std::size_t s = std::min(j, fil.segments() - 1);
       pd.points.push_back({p.x(), -p.y(), -p.z()});
       age.values.push_back(fil.age_s[j] * omega * kRadToDeg);
+      shed.values.push_back(time_s - fil.age_s[j]);
       gamma_p.values.push_back(fil.gamma_m2_s[s]);
       core_p.values.push_back(fil.core_radius_m[s]);
       strain_p.values.push_back(fil.strain[s]);
@@ -273,13 +275,13 @@ IoStatus RunWriters::WriteWake(const RunDirectory& dir, const solver::Simulation
       e += fil.strain[s];
     }
     const double n = static_cast<double>(std::max<std::size_t>(1, fil.segments()));
-    blade.values.push_back((f - first) / sim.filaments_per_blade());
+    blade.values.push_back((f - first) / sim.filaments_per_blade() + 1);
     trailer.values.push_back((f - first) % sim.filaments_per_blade());
     gamma.values.push_back(g / n);
     core.values.push_back(rc / n);
     strain.values.push_back(e / n);
   }
-  pd.point_data = {age, gamma_p, core_p, strain_p};
+  pd.point_data = {age, shed, gamma_p, core_p, strain_p};
   pd.cell_data = {blade, trailer, gamma, core, strain};
   const std::string name = c.rotors[rotor].name;
   if (IoStatus s = WriteVtp(dir.wake_vtp(name, sim.step()), pd); !s.ok()) return s;

@@ -43,7 +43,8 @@ def _data_array(element):
 
 def read_vtp(path):
     """A .vtp snapshot: one dict per polyline (filament) with "points" ((n, 3), metres, z up),
-    every point-data array sliced to it, and the file's "time_s"."""
+    every point-data array sliced to it, the file's "time_s", and its cell data in "cell"
+    (per-filament values; "blade" 1 … N_b and "trailer", 0 the tip vortex, also as ints)."""
     root = ET.parse(path).getroot()
     time_s = None
     for a in root.iter("DataArray"):
@@ -56,12 +57,23 @@ def read_vtp(path):
     points = _data_array(piece.find("Points/DataArray"))
     point_data = {a.get("Name"): _data_array(a) for a in piece.findall("PointData/DataArray")}
     cells = {a.get("Name"): _data_array(a) for a in lines.findall("DataArray")}
+    cell_data = {a.get("Name"): _data_array(a) for a in piece.findall("CellData/DataArray")}
+    # VTK orders cell data vertices first, then polylines.
+    first_line = 0
+    verts = piece.find("Verts")
+    if verts is not None:
+        offsets = [a for a in verts.findall("DataArray") if a.get("Name") == "offsets"]
+        first_line = len(_data_array(offsets[0])) if offsets else 0
     filaments, start = [], 0
-    for end in cells["offsets"]:
+    for i, end in enumerate(cells["offsets"]):
         index = cells["connectivity"][start:end]
-        filament = {"points": points[index], "time_s": time_s}
+        filament = {"points": points[index], "time_s": time_s,
+                    "cell": {name: values[first_line + i] for name, values in cell_data.items()}}
         for name, values in point_data.items():
             filament[name] = values[index]
+        for name in ("blade", "trailer"):
+            if name in filament["cell"]:
+                filament[name] = int(filament["cell"][name])
         filaments.append(filament)
         start = end
     return filaments

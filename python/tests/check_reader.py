@@ -31,6 +31,11 @@ def main(directory):
     for f in filaments:
         assert f["points"].shape[1] == 3
         assert f["age_deg"][0] == 0 and np.all(np.diff(f["age_deg"]) > 0)
+        # Shed time + age is the snapshot's time along the whole filament.
+        omega = run.manifest["case"]["rotors"][0]["omega_rad_s"]
+        assert np.allclose(f["shed_time_s"] + np.radians(f["age_deg"]) / omega, f["time_s"])
+    assert sorted({f["blade"] for f in filaments}) == [1, 2], [f["blade"] for f in filaments]
+    assert filaments[0]["trailer"] == 0
     assert abs(filaments[0]["time_s"] - run.history["time_s"].iloc[-1]) < 1e-9
     # The integer step column joins the per-step files with the snapshots: one history row per
     # step, consecutive, and every snapshot step among them with the snapshot's time.

@@ -428,7 +428,7 @@ TEST_F(RunCommandTest, WakePvdListsExistingVtpFilesWithOnePolylinePerBlade) {
     // docs/design.md §6: point data age_deg, gamma_m2_s, core_radius_m, strain, one value per
     // marker.
     const std::map<std::string, std::string> point_data = SectionArrays(vtp, "PointData");
-    for (const char* name : {"age_deg", "gamma_m2_s", "core_radius_m", "strain"}) {
+    for (const char* name : {"age_deg", "shed_time_s", "gamma_m2_s", "core_radius_m", "strain"}) {
       ASSERT_TRUE(point_data.count(name)) << name;
       const std::vector<double> v = DecodeArray<double>(point_data.at(name));
       EXPECT_EQ(static_cast<long>(v.size()), points) << name;
@@ -438,6 +438,7 @@ TEST_F(RunCommandTest, WakePvdListsExistingVtpFilesWithOnePolylinePerBlade) {
     // output-files.md: markers run from the blade (age 0) to the end of the wake (1 turn); the
     // polylines' ends come from the Lines offsets (VTK: end of each cell). 1e-9° for round-off.
     const std::vector<double> age = DecodeArray<double>(point_data.at("age_deg"));
+    const std::vector<double> shed = DecodeArray<double>(point_data.at("shed_time_s"));
     const std::map<std::string, std::string> lines = SectionArrays(vtp, "Lines");
     ASSERT_TRUE(lines.count("offsets"));
     const std::vector<std::int64_t> offsets = DecodeArray<std::int64_t>(lines.at("offsets"));
@@ -448,7 +449,12 @@ TEST_F(RunCommandTest, WakePvdListsExistingVtpFilesWithOnePolylinePerBlade) {
       ASSERT_GT(end - first, 1);
       EXPECT_NEAR(age[first], 0.0, 1e-9);
       EXPECT_NEAR(age[end - 1], kWakeAgeDeg, 1e-9);
-      for (std::int64_t j = first + 1; j < end; ++j) EXPECT_GT(age[j], age[j - 1]) << j;
+      for (std::int64_t j = first + 1; j < end; ++j) {
+        EXPECT_GT(age[j], age[j - 1]) << j;
+        // output-files.md: shed time + age is the snapshot's time, the same along a filament
+        // (Ω = 100 rad/s; 1e-12 s for round-off).
+        EXPECT_NEAR(shed[j] + age[j] * std::numbers::pi / 180.0 / 100.0, shed[first], 1e-12);
+      }
       first = end;
     }
   }
