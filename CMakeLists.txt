@@ -71,6 +71,9 @@ if(NOT ROTORWAKE_GIT_SHA)
   set(ROTORWAKE_GIT_SHA "unknown")
 endif()
 
+include(GNUInstallDirs)
+# Where an installed rotorwake keeps its data (the gallery), relative to the install prefix.
+set(ROTORWAKE_INSTALL_DATADIR "${CMAKE_INSTALL_DATADIR}/rotorwake")
 include(cmake/RotorwakeModule.cmake)
 add_subdirectory(solver)
 add_subdirectory(render)
@@ -80,6 +83,10 @@ add_subdirectory(cli)
 # fuzz/: the in-memory entry points of the readers (always: the unit tests replay the fuzzers'
 # regressions through them) and, in a sanitizer build with clang, the libFuzzer harnesses.
 add_subdirectory(fuzz)
+
+# cmake --install and the .deb (docs/install.md): the executable, the gallery, the man page and
+# the physics libraries as a CMake package.
+include(cmake/RotorwakeInstall.cmake)
 
 if(ROTORWAKE_BUILD_TESTS)
   enable_testing()

@@ -12,7 +12,10 @@ function(rotorwake_add_module name)
   endforeach()
   add_library(rotorwake_${name} ${sources})
   add_library(rotorwake::${name} ALIAS rotorwake_${name})
-  target_include_directories(rotorwake_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${M_INCLUDE})
+  # The source tree's headers while building; the installed ones for a find_package user.
+  target_include_directories(rotorwake_${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${M_INCLUDE}>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   if(M_HEADERS_PRIVATE)
     target_include_directories(rotorwake_${name}
       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/${M_HEADERS_PRIVATE})

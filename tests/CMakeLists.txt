@@ -55,4 +55,9 @@ foreach(dir ${test_dirs})
   endforeach()
 endforeach()
 
+# cmake --install, the relocated executable's gallery, find_package(rotorwake) and the .deb.
+add_test(NAME InstallTest COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh
+  ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+set_tests_properties(InstallTest PROPERTIES LABELS slow TIMEOUT 600)
+
 add_subdirectory(bench)

@@ -319,6 +319,7 @@ int RunGallery(const GalleryOptions& options, std::ostream& out, std::ostream& e
     return Fail(err, kExitBadInput,
                 std::to_string(errors.size()) + " error(s) in " + manifest_path.string());
   }
+  spdlog::info("gallery: cases of {}", manifest_path.string());
   std::vector<const GalleryCase*> selected;
   std::vector<CaseWork> work;
   if (!SelectCases(manifest, options, err, &selected) ||

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "case_enums.h"
+#include "process_pool.h"
 #include "rotorwake/cli/version.h"
 #include "yaml_reader.h"
 
@@ -218,6 +219,10 @@ bool LoadGalleryManifest(const fs::path& path, GalleryManifest* manifest,
 fs::path DefaultGalleryManifest() {
   const fs::path local = fs::path("gallery") / "manifest.yaml";
   if (fs::is_regular_file(local)) return local;
+  // Installed: PREFIX/bin/rotorwake → PREFIX/share/rotorwake/gallery, relative to the executable.
+  const fs::path installed =
+      SelfExecutable().parent_path().parent_path() / kInstallDataDir / "gallery" / "manifest.yaml";
+  if (fs::is_regular_file(installed)) return installed;
   return fs::path(kSourceDir) / "gallery" / "manifest.yaml";
 }
 

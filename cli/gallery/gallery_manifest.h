@@ -62,8 +62,9 @@ struct GalleryManifest {
 bool LoadGalleryManifest(const std::filesystem::path& path, GalleryManifest* manifest,
                          std::vector<CaseError>* errors);
 
-// Where the gallery's manifest is when --manifest is not given: ./gallery/manifest.yaml, else
-// the source tree's, found from the executable's location (build/cli/rotorwake → gallery/).
+// Where the gallery's manifest is when --manifest is not given: ./gallery/manifest.yaml, else an
+// installed executable's (PREFIX/share/rotorwake/gallery, found from /proc/self/exe), else the
+// source tree the executable was built from.
 std::filesystem::path DefaultGalleryManifest();
 
 }  // namespace rotorwake::cli
