@@ -1,9 +1,9 @@
 // The Python reader (python/rotorwake) on a real run: tests/data/cases/tiny_resume.yaml (a roll
 // with point and averaging-plane probes, BVI and wake snapshots) run by the rotorwake binary, then
-// python/tests/check_reader.py against it: history, blades and spanwise as DataFrames with their
+// python/tests/check_reader.py against the package as `pip install` installs it: history, blades and spanwise as DataFrames with their
 // units, probes with their sidecar's frame, BVI tables and wake snapshots at the same steps,
 // filaments aging from the blade. Skipped when no Python 3 with numpy and pandas is installed
-// (scripts/setup installs Debian's).
+// (scripts/setup installs Debian's, with pip and setuptools).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -35,8 +35,16 @@ TEST_F(PythonReaderTest, ReadsARealRunDirectory) {
                                  .c_str())),
             0)
       << ReadText(log);
-  const std::string check = "PYTHONPATH=" + ShellQuote(source + "/python") + " " +
-                            ShellQuote(*python) + " " +
+  // `pip install` as docs say (Debian's numpy and pandas, no downloads), from a copy of
+  // python/ so the build leaves nothing in the source tree, into a directory of its own.
+  const std::string copy = (dir() / "python").string(), site = (dir() / "site").string();
+  const std::string install = "cp -r " + ShellQuote(source + "/python") + " " + ShellQuote(copy) +
+                              " && " + ShellQuote(*python) +
+                              " -m pip install -q --no-deps --no-build-isolation --target " +
+                              ShellQuote(site) + " " + ShellQuote(copy) + " >" + ShellQuote(log) +
+                              " 2>&1";
+  ASSERT_EQ(Exit(std::system(install.c_str())), 0) << ReadText(log);
+  const std::string check = "PYTHONPATH=" + ShellQuote(site) + " " + ShellQuote(*python) + " " +
                             ShellQuote(source + "/python/tests/check_reader.py") + " " +
                             ShellQuote(run) + " >" + ShellQuote(log) + " 2>&1";
   EXPECT_EQ(Exit(std::system(check.c_str())), 0) << ReadText(log);
