@@ -25,11 +25,12 @@ bool IsHiddenTemporary(const std::filesystem::path& path) {
 // Removes what a previous run wrote (the contract's names only).
 IoStatus RemovePreviousRun(const RunDirectory& directory) {
   std::vector<std::filesystem::path> outputs = {
-      directory.manifest_json(), directory.history_csv(),     directory.blades_csv(),
-      directory.spanwise_csv(),  directory.identify_json(),   directory.identify_fit_csv(),
-      directory.wake_pvd(),      directory.wake_dir(),        directory.bvi_dir(),
-      directory.figures_dir(),   directory.directivity_dir(), directory.probes_dir(),
-      directory.checkpoint(),    directory.case_yaml(),       directory.tables_dir()};
+      directory.manifest_json(), directory.history_csv(),   directory.blades_csv(),
+      directory.spanwise_csv(),  directory.identify_json(), directory.identify_fit_csv(),
+      directory.wake_pvd(),      directory.wake_dir(),      directory.blade_lines_dir(),
+      directory.bvi_dir(),       directory.figures_dir(),   directory.directivity_dir(),
+      directory.probes_dir(),    directory.checkpoint(),    directory.case_yaml(),
+      directory.tables_dir()};
   const std::size_t listed = outputs.size();
   for (std::size_t i = 0; i < listed; ++i) {
     if (outputs[i].extension() == ".csv") outputs.push_back(CsvSidecarPath(outputs[i]));
@@ -55,8 +56,9 @@ IoStatus RemovePreviousRun(const RunDirectory& directory) {
 // files is what a killed one was writing; it will be written again, and left, it would lie beside
 // the published files. (The march's CSVs are continued from their .partial files.)
 IoStatus RemoveDeadWritersTemporaries(const RunDirectory& directory) {
-  for (const std::filesystem::path& folder : {directory.bvi_dir(), directory.directivity_dir(),
-                                              directory.wake_dir(), directory.figures_dir()}) {
+  for (const std::filesystem::path& folder :
+       {directory.bvi_dir(), directory.directivity_dir(), directory.wake_dir(),
+        directory.blade_lines_dir(), directory.figures_dir()}) {
     std::error_code listing;
     for (const auto& entry : std::filesystem::directory_iterator(folder, listing)) {
       if (!IsHiddenTemporary(entry.path())) continue;
@@ -75,6 +77,11 @@ IoStatus RemoveDeadWritersTemporaries(const RunDirectory& directory) {
 
 std::string RunDirectory::WakeVtpRelative(std::string_view rotor, std::int64_t step) {
   return std::string(run_schema::kWakeDir) + "/" + std::string(rotor) + "_" + StepText(step) +
+         ".vtp";
+}
+
+std::string RunDirectory::BladeLinesVtpRelative(std::string_view rotor, std::int64_t step) {
+  return std::string(run_schema::kBladeLinesDir) + "/" + std::string(rotor) + "_" + StepText(step) +
          ".vtp";
 }
 
@@ -131,7 +138,8 @@ IoStatus RunDirectory::Create(const std::filesystem::path& root, const RunDirect
                                   "its resolved case there: choose another output "
                                   "directory, or move the file"));
   }
-  std::vector<std::filesystem::path> folders = {root, result.wake_dir(), result.figures_dir()};
+  std::vector<std::filesystem::path> folders = {root, result.wake_dir(), result.blade_lines_dir(),
+                                                result.figures_dir()};
   if (options.bvi) {
     folders.push_back(result.bvi_dir());
     folders.push_back(result.directivity_dir());

@@ -3,7 +3,8 @@
 // path,
 // used by `run` to write and by `render`, `identify` and the gallery to read (names: run_schema.h).
 //   DIR/manifest.json  history.csv  blades.csv  spanwise.csv  identify.json  identify_fit.csv
-//   DIR/wake.pvd  DIR/wake/<rotor>_<step>.vtp  DIR/bvi/<step>.csv  DIR/figures/
+//   DIR/wake.pvd  DIR/wake/<rotor>_<step>.vtp  DIR/blade_lines/<rotor>_<step>.vtp
+//   DIR/bvi/<step>.csv  DIR/figures/
 //   DIR/directivity/<step>.csv  DIR/directivity/<step>_focus.csv  DIR/probes/<name>[_mean].csv
 // <step> is the time-step index zero-padded to 6 digits so that names sort in time order.
 #include <cstdint>
@@ -51,6 +52,7 @@ class RunDirectory {
   std::filesystem::path identify_fit_csv() const { return root_ / run_schema::kIdentifyFitCsv; }
   std::filesystem::path wake_pvd() const { return root_ / run_schema::kWakePvd; }
   std::filesystem::path wake_dir() const { return root_ / run_schema::kWakeDir; }
+  std::filesystem::path blade_lines_dir() const { return root_ / run_schema::kBladeLinesDir; }
   std::filesystem::path bvi_dir() const { return root_ / run_schema::kBviDir; }
   std::filesystem::path directivity_dir() const { return root_ / run_schema::kDirectivityDir; }
   std::filesystem::path probes_dir() const { return root_ / run_schema::kProbesDir; }
@@ -66,6 +68,11 @@ class RunDirectory {
   static std::string WakeVtpRelative(std::string_view rotor, std::int64_t step);
   std::filesystem::path wake_vtp(std::string_view rotor, std::int64_t step) const {
     return root_ / WakeVtpRelative(rotor, step);
+  }
+  // "blade_lines/<rotor>_<step>.vtp", relative to root(), as wake.pvd lists it.
+  static std::string BladeLinesVtpRelative(std::string_view rotor, std::int64_t step);
+  std::filesystem::path blade_lines_vtp(std::string_view rotor, std::int64_t step) const {
+    return root_ / BladeLinesVtpRelative(rotor, step);
   }
   std::filesystem::path bvi_csv(std::int64_t step) const;
   // directivity/<step>.csv (acoustic lines) and directivity/<step>_focus.csv (focusing grid).

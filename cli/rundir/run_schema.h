@@ -20,6 +20,8 @@ inline constexpr std::string_view kIdentifyJson = "identify.json";
 inline constexpr std::string_view kIdentifyFitCsv = "identify_fit.csv";
 inline constexpr std::string_view kWakePvd = "wake.pvd";
 inline constexpr std::string_view kWakeDir = "wake";
+// blade_lines/<rotor>_<step>.vtp: each blade's lifting line at a snapshot (listed in wake.pvd).
+inline constexpr std::string_view kBladeLinesDir = "blade_lines";
 inline constexpr std::string_view kBviDir = "bvi";
 inline constexpr std::string_view kDirectivityDir = "directivity";
 inline constexpr std::string_view kProbesDir = "probes";
@@ -114,6 +116,13 @@ inline constexpr std::string_view kRotorName = "rotor";
 inline constexpr std::string_view kAzimuth = "psi_deg";
 inline constexpr std::string_view kRadialStation = "r_R";
 inline constexpr std::string_view kLiftMach2 = "ClM2";
+// Spanwise quantities the blade-line snapshots carry too, by the names of kSpanwise.
+inline constexpr std::string_view kAngleOfAttack = kSpanwise[7].name;
+inline constexpr std::string_view kLiftCoefficient = kSpanwise[8].name;
+inline constexpr std::string_view kSectionInflow = kSpanwise[11].name;
+inline constexpr std::string_view kNormalForce = kSpanwise[13].name;
+static_assert(kAngleOfAttack == "alpha_deg" && kLiftCoefficient == "Cl" &&
+              kSectionInflow == "inflow_m_s" && kNormalForce == "Fn_N_m");
 // identify_fit.csv: time, then per fitted output "<output>.data" and "<output>.model".
 inline constexpr std::string_view kFitData = ".data";
 inline constexpr std::string_view kFitModel = ".model";

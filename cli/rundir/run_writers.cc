@@ -135,6 +135,9 @@ IoStatus RunWriters::WriteStep(const RunDirectory& dir, const solver::Simulation
   for (std::size_t r = 0; r < sim.rotors().size(); ++r) {
     if (IoStatus st = WriteWake(dir, sim, static_cast<int>(r), time_s); !st.ok()) return st;
   }
+  for (std::size_t r = 0; r < sim.rotors().size(); ++r) {
+    if (IoStatus st = WriteBladeLines(dir, sim, static_cast<int>(r), time_s); !st.ok()) return st;
+  }
   return IoStatus::Ok();
 }
 
@@ -286,6 +289,51 @@ IoStatus RunWriters::WriteWake(const RunDirectory& dir, const solver::Simulation
   const std::string name = c.rotors[rotor].name;
   if (IoStatus s = WriteVtp(dir.wake_vtp(name, sim.step()), pd); !s.ok()) return s;
   return pvd_->Add({time_s, rotor, RunDirectory::WakeVtpRelative(name, sim.step())});
+}
+
+// Each blade's lifting line: a polyline through its sections' bound-vortex mid-points (the
+// quarter chord, where the section loads act), flapped and at its azimuth, in the wake files'
+// z-up frame, with the section values of spanwise.csv per point. Listed in wake.pvd as the part
+// after the rotors' wakes, so ParaView shows blades and wake of a snapshot together.
+IoStatus RunWriters::WriteBladeLines(const RunDirectory& dir, const solver::Simulation& sim,
+                                     int rotor, double time_s) {
+  const solver::Case& c = sim.case_definition();
+  const double radius = c.rotors[rotor].radius_m;
+  const auto array = [](std::string_view name) { return VtkArray{std::string(name), 1, {}}; };
+  VtkPolyData pd;
+  pd.time_s = time_s;
+  VtkArray r_r = array(schema::kRadialStation), gamma = array(schema::kGamma),
+           cl = array(schema::kLiftCoefficient), alpha = array(schema::kAngleOfAttack),
+           inflow = array(schema::kSectionInflow), normal = array(schema::kNormalForce);
+  VtkArray blade = array(schema::kBlade), psi = array(schema::kAzimuth),
+           beta = array(schema::kBladeFlap);
+  const Eigen::Affine3d wake_from_hub = sim.WakeFromHub(rotor);
+  const std::vector<solver::BladeOutput>& blades = sim.rotors()[rotor].blades;
+  for (std::size_t k = 0; k < blades.size(); ++k) {
+    const solver::BladeOutput& b = blades[k];
+    const Eigen::Affine3d to_wake =
+        wake_from_hub * solver::HubFromBladeTransform(sim.mount(rotor), b.azimuth_rad, b.flap_rad);
+    pd.polylines.push_back(VtkPolyData::PointRange{pd.points.size(), b.sections.size()});
+    for (const solver::SectionOutput& s : b.sections) {
+      const Eigen::Vector3d p = to_wake * Eigen::Vector3d(s.r_over_radius * radius, 0.0, 0.0);
+      pd.points.push_back({p.x(), -p.y(), -p.z()});
+      r_r.values.push_back(s.r_over_radius);
+      gamma.values.push_back(s.gamma_m2_s);
+      cl.values.push_back(s.cl);
+      alpha.values.push_back(s.alpha_rad * kRadToDeg);
+      inflow.values.push_back(s.inflow_m_s);
+      normal.values.push_back(s.normal_force_n_m);
+    }
+    blade.values.push_back(static_cast<double>(k + 1));
+    psi.values.push_back(WrapDeg(b.azimuth_rad));
+    beta.values.push_back(b.flap_rad * kRadToDeg);
+  }
+  pd.point_data = {r_r, gamma, cl, alpha, inflow, normal};
+  pd.cell_data = {blade, psi, beta};
+  const std::string name = c.rotors[rotor].name;
+  if (IoStatus s = WriteVtp(dir.blade_lines_vtp(name, sim.step()), pd); !s.ok()) return s;
+  const int part = static_cast<int>(c.rotors.size()) + rotor;
+  return pvd_->Add({time_s, part, RunDirectory::BladeLinesVtpRelative(name, sim.step())});
 }
 
 IoStatus WriteIdentifyFit(const RunDirectory& dir, const std::vector<double>& time_s,

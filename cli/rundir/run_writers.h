@@ -53,6 +53,8 @@ class RunWriters {
   IoStatus WriteSpanwiseRows(const solver::Simulation& sim, double time_s);
   IoStatus WriteWake(const RunDirectory& dir, const solver::Simulation& sim, int rotor,
                      double time_s);
+  IoStatus WriteBladeLines(const RunDirectory& dir, const solver::Simulation& sim, int rotor,
+                           double time_s);
 
   CsvWriter history_, blades_, spanwise_;
   std::unique_ptr<PvdSeries> pvd_;

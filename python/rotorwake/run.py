@@ -141,8 +141,17 @@ class Run:
 
     def wake(self, step):
         """{rotor: [filament dicts]} of the snapshot at `step` (read_vtp)."""
+        return self._snapshot("wake", step)
+
+    def blade_lines(self, step):
+        """{rotor: [one dict per blade]} at snapshot `step`: "points" along the blade's lifting
+        line (its sections' quarter-chord points, z up), the section values per point (r_R,
+        gamma_m2_s, Cl, alpha_deg, inflow_m_s, Fn_N_m) and "blade" 1 … N_b."""
+        return self._snapshot("blade_lines", step)
+
+    def _snapshot(self, folder, step):
         out = {}
-        for p in sorted((self.directory / "wake").glob(f"*_{step:06d}.vtp")):
+        for p in sorted((self.directory / folder).glob(f"*_{step:06d}.vtp")):
             out[p.stem.rsplit("_", 1)[0]] = read_vtp(p)
         return out
 

@@ -35,6 +35,11 @@ def main(directory):
         omega = run.manifest["case"]["rotors"][0]["omega_rad_s"]
         assert np.allclose(f["shed_time_s"] + np.radians(f["age_deg"]) / omega, f["time_s"])
     assert sorted({f["blade"] for f in filaments}) == [1, 2], [f["blade"] for f in filaments]
+    # Blade lifting lines at the same snapshot, through the stations spanwise.csv lists.
+    lines = run.blade_lines(run.wake_steps[-1])["main"]
+    assert [line["blade"] for line in lines] == [1, 2], [line["blade"] for line in lines]
+    stations = run.spanwise.query("step == @run.wake_steps[-1] and blade == 1")["r_R"].to_numpy()
+    assert np.allclose(lines[0]["r_R"], stations), (lines[0]["r_R"], stations)
     assert filaments[0]["trailer"] == 0
     assert abs(filaments[0]["time_s"] - run.history["time_s"].iloc[-1]) < 1e-9
     # The integer step column joins the per-step files with the snapshots: one history row per

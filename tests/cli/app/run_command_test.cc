@@ -285,11 +285,11 @@ TEST_F(RunCommandTest, BladesCsvHasFlapAndWrappedAzimuthPerBlade) {
   // docs/design.md §6: step, time_s, then per blade k = 1…N_b <rotor>.b<k>.beta_deg,
   // <rotor>.b<k>.psi_deg.
   EXPECT_EQ(b.column_names(),
-            (std::vector<std::string>{"step", "time_s", "main.b1.beta_deg", "main.b1.psi_deg",
-                                      "main.b1.root_shear_N", "main.b1.root_flap_moment_Nm",
-                                      "main.b1.root_lag_moment_Nm", "main.b2.beta_deg",
-                                      "main.b2.psi_deg", "main.b2.root_shear_N",
-                                      "main.b2.root_flap_moment_Nm", "main.b2.root_lag_moment_Nm"}));
+            (std::vector<std::string>{
+                "step", "time_s", "main.b1.beta_deg", "main.b1.psi_deg", "main.b1.root_shear_N",
+                "main.b1.root_flap_moment_Nm", "main.b1.root_lag_moment_Nm", "main.b2.beta_deg",
+                "main.b2.psi_deg", "main.b2.root_shear_N", "main.b2.root_flap_moment_Nm",
+                "main.b2.root_lag_moment_Nm"}));
   ASSERT_EQ(b.num_rows(), static_cast<std::size_t>(kSteps + 1));  // one row per step
   const std::vector<double> psi1 = Column(b, "main.b1.psi_deg"),
                             psi2 = Column(b, "main.b2.psi_deg");
@@ -384,7 +384,8 @@ TEST_F(RunCommandTest, SectionForcesAddUpToTheRootAndHubLoads) {
   const CsvTable h = ReadCsv(Out() / "history.csv");
   const std::vector<double> step = Column(s, "step"), blade = Column(s, "blade");
   const std::vector<double> fn = Column(s, "Fn_N_m"), dr = Column(s, "dr_m");
-  const std::vector<double> blade_step = Column(b, "step"), shear = Column(b, "main.b1.root_shear_N");
+  const std::vector<double> blade_step = Column(b, "step"),
+                            shear = Column(b, "main.b1.root_shear_N");
   ASSERT_FALSE(step.empty());
   double sum = 0.0;
   for (std::size_t i = 0; i < step.size(); ++i) {
@@ -406,12 +407,37 @@ TEST_F(RunCommandTest, WakePvdListsExistingVtpFilesWithOnePolylinePerBlade) {
   const std::string pvd = ReadText(Out() / "wake.pvd");
   static const std::regex kDataSet(
       R"re(<DataSet timestep="([^"]+)" group="" part="(\d+)" file="([^"]+)"/>)re");
-  std::vector<std::string> files;
-  std::vector<double> times;
+  std::vector<std::string> files, blade_files;
+  std::vector<double> times, blade_times;
   for (std::sregex_iterator it(pvd.begin(), pvd.end(), kDataSet), stop; it != stop; ++it) {
-    times.push_back(std::stod((*it)[1]));
-    EXPECT_EQ((*it)[2], "0");  // part = rotor index
-    files.push_back((*it)[3]);
+    // part = rotor index for the wakes, rotors + rotor index for the blade lines.
+    const bool wake = (*it)[2] == "0";
+    EXPECT_TRUE(wake || (*it)[2] == "1") << (*it)[0];
+    (wake ? times : blade_times).push_back(std::stod((*it)[1]));
+    (wake ? files : blade_files).push_back((*it)[3]);
+  }
+  // output-files.md: each snapshot's blade lifting lines, one polyline per blade through its
+  // sections (spanwise.csv's r_R), at the same time as the wake.
+  ASSERT_EQ(blade_files,
+            (std::vector<std::string>{"blade_lines/main_000000.vtp", "blade_lines/main_000009.vtp",
+                                      "blade_lines/main_000018.vtp"}))
+      << pvd;
+  EXPECT_EQ(blade_times, times);
+  for (const std::string& file : blade_files) {
+    SCOPED_TRACE(file);
+    const std::string vtp = ReadText(Out() / file);
+    EXPECT_EQ(Attribute(vtp, "NumberOfLines"), kBlades);
+    EXPECT_EQ(Attribute(vtp, "NumberOfPoints"), kBlades * kPanels);
+    const std::map<std::string, std::string> point_data = SectionArrays(vtp, "PointData");
+    ASSERT_TRUE(point_data.count("r_R"));
+    const std::vector<double> r = DecodeArray<double>(point_data.at("r_R"));
+    ASSERT_EQ(r.size(), static_cast<std::size_t>(kBlades * kPanels));
+    for (int k = 0; k < kBlades; ++k) {
+      for (int i = 1; i < kPanels; ++i) EXPECT_GT(r[k * kPanels + i], r[k * kPanels + i - 1]);
+    }
+    const std::map<std::string, std::string> cells = SectionArrays(vtp, "CellData");
+    ASSERT_TRUE(cells.count("blade"));
+    EXPECT_EQ(DecodeArray<double>(cells.at("blade")), (std::vector<double>{1.0, 2.0}));
   }
   // output-files.md: one DataSet per snapshot, wake/<rotor>_<step 6 digits>.vtp, relative to DIR.
   ASSERT_EQ(files, (std::vector<std::string>{"wake/main_000000.vtp", "wake/main_000009.vtp",
@@ -462,6 +488,11 @@ TEST_F(RunCommandTest, WakePvdListsExistingVtpFilesWithOnePolylinePerBlade) {
   std::size_t vtp_count = 0;
   for (const auto& e : fs::directory_iterator(Out() / "wake")) vtp_count += e.is_regular_file();
   EXPECT_EQ(vtp_count, files.size());
+  std::size_t blade_count = 0;
+  for (const auto& e : fs::directory_iterator(Out() / "blade_lines")) {
+    blade_count += e.is_regular_file();
+  }
+  EXPECT_EQ(blade_count, blade_files.size());
 }
 
 TEST_F(RunCommandTest, SuccessLeavesNoPartialOrTemporaryFiles) {
