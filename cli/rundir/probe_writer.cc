@@ -4,6 +4,8 @@
 
 #include "rotorwake/solver/simulation.h"
 #include "run_directory.h"
+#include "run_schema.h"
+#include "vtk_writer.h"
 
 namespace rotorwake::cli {
 namespace {
@@ -70,6 +72,7 @@ IoStatus ProbeWriter::Open(const std::filesystem::path& run_root, const solver::
   if (!probes) return IoStatus::Error(error);
   probes_ = std::make_unique<solver::ProbeSet>(std::move(*probes));
   open_step_ = sim.step();
+  run_root_ = run_root;
   std::error_code ec;
   std::filesystem::create_directories(run_root / "probes", ec);
   if (ec) {
@@ -117,6 +120,9 @@ IoStatus ProbeWriter::WriteStep(const solver::Simulation& sim, double time_s, bo
           !s.ok()) {
         return s;
       }
+      if (plane) {
+        if (IoStatus s = WritePlaneGrid(p, sim.step(), time_s); !s.ok()) return s;
+      }
     }
     if (probes_->mean_completed(p)) {
       const solver::RevolutionMean& m = *probes_->mean(p);
@@ -128,6 +134,21 @@ IoStatus ProbeWriter::WriteStep(const solver::Simulation& sim, double time_s, bo
     }
   }
   return IoStatus::Ok();
+}
+
+IoStatus ProbeWriter::WritePlaneGrid(std::size_t p, long step, double time_s) const {
+  VtkStructuredGrid grid;
+  grid.nu = probes_->grid_width(p);
+  grid.nv = grid.nu > 0 ? static_cast<int>(probes_->points_m(p).size()) / grid.nu : 0;
+  grid.time_s = time_s;
+  VtkArray velocity{std::string(run_schema::kProbeVelocityArray), 3, {}};
+  for (const Eigen::Vector3d& x : probes_->points_m(p))
+    grid.points.push_back({x.x(), x.y(), x.z()});
+  for (const Eigen::Vector3d& v : probes_->velocity_m_s(p)) {
+    velocity.values.insert(velocity.values.end(), {v.x(), v.y(), v.z()});
+  }
+  grid.point_data = {std::move(velocity)};
+  return WriteVts(RunDirectory(run_root_).probe_plane_vts(probes_->definition(p).name, step), grid);
 }
 
 IoStatus ProbeWriter::Close() {

@@ -6,6 +6,8 @@
 //   time_s,point,i,j,x_m,y_m,z_m,u_m_s,v_m_s,w_m_s          (instantaneous)
 //   rev,point,i,j,x_m,y_m,z_m,u_m_s,v_m_s,w_m_s             (mean)
 // in the probe's frame (solver/probes.h). Written through CsvWriter: temporary names until Close().
+// A plane probe's snapshot is also DIR/probes/<name>_<step>.vts, its grid with the velocity as a
+// 3-component point array (ParaView opens the numbered files as one time series).
 #include <filesystem>
 #include <memory>
 #include <vector>
@@ -52,6 +54,9 @@ class ProbeWriter {
                                             const std::string& probe);
 
  private:
+  IoStatus WritePlaneGrid(std::size_t p, long step, double time_s) const;
+
+  std::filesystem::path run_root_;
   std::unique_ptr<solver::ProbeSet> probes_;
   long open_step_ = 0;  // sim.step() at Open()
   // One instantaneous writer per probe; mean writers only for averaging probes (null otherwise).

@@ -58,7 +58,7 @@ IoStatus RemovePreviousRun(const RunDirectory& directory) {
 IoStatus RemoveDeadWritersTemporaries(const RunDirectory& directory) {
   for (const std::filesystem::path& folder :
        {directory.bvi_dir(), directory.directivity_dir(), directory.wake_dir(),
-        directory.blade_lines_dir(), directory.figures_dir()}) {
+        directory.blade_lines_dir(), directory.probes_dir(), directory.figures_dir()}) {
     std::error_code listing;
     for (const auto& entry : std::filesystem::directory_iterator(folder, listing)) {
       if (!IsHiddenTemporary(entry.path())) continue;
@@ -91,6 +91,11 @@ std::filesystem::path RunDirectory::probe_csv(std::string_view name) const {
 
 std::filesystem::path RunDirectory::probe_mean_csv(std::string_view name) const {
   return probes_dir() / (std::string(name) + "_mean.csv");
+}
+
+std::filesystem::path RunDirectory::probe_plane_vts(std::string_view name,
+                                                    std::int64_t step) const {
+  return probes_dir() / (std::string(name) + "_" + StepText(step) + ".vts");
 }
 
 std::filesystem::path RunDirectory::Partial(const std::filesystem::path& file) {

@@ -61,6 +61,8 @@ class RunDirectory {
   // probes/<name>.csv (every sample) and probes/<name>_mean.csv (revolution means).
   std::filesystem::path probe_csv(std::string_view name) const;
   std::filesystem::path probe_mean_csv(std::string_view name) const;
+  // probes/<name>_<step>.vts: a plane probe's grid at a snapshot (VTK XML StructuredGrid).
+  std::filesystem::path probe_plane_vts(std::string_view name, std::int64_t step) const;
   // `file` while it is still being written: `file`.partial.
   static std::filesystem::path Partial(const std::filesystem::path& file);
 

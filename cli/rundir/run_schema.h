@@ -134,6 +134,8 @@ inline constexpr std::string_view kProbeI = "i";
 inline constexpr std::string_view kProbeJ = "j";
 inline constexpr std::array<Column, 3> kProbePosition = {
     {{"x_m", "m"}, {"y_m", "m"}, {"z_m", "m"}}};
+// The velocity (u, v, w) as one 3-component array of a plane probe's .vts grid.
+inline constexpr std::string_view kProbeVelocityArray = "velocity_m_s";
 inline constexpr std::array<Column, 3> kProbeVelocity = {
     {{"u_m_s", "m_s"}, {"v_m_s", "m_s"}, {"w_m_s", "m_s"}}};
 

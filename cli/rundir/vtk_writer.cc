@@ -1,5 +1,6 @@
 #include "vtk_writer.h"
 
+#include <algorithm>
 #include <bit>
 #include <cstdint>
 #include <cstring>
@@ -139,38 +140,75 @@ IoStatus ValidatePolyData(const VtkPolyData& data) {
   return ValidateArrays("cell", data.cell_data, data.vertices.size() + data.polylines.size());
 }
 
+namespace {
+
+// The file's head up to its dataset element, with the time as FieldData "TimeValue".
+void AppendHead(std::string_view type, std::string_view dataset_attributes,
+                const std::optional<double>& time_s, std::string* xml) {
+  *xml += "<?xml version=\"1.0\"?>\n";
+  *xml += StrCat("<VTKFile type=\"", type,
+                 "\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n");
+  *xml += StrCat("  <", type, dataset_attributes, ">\n");
+  if (time_s) {
+    *xml += "    <FieldData>\n";
+    *xml +=
+        "      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" "
+        "format=\"ascii\">";
+    AppendShortestDouble(*time_s, xml);
+    *xml += "</DataArray>\n";
+    *xml += "    </FieldData>\n";
+  }
+}
+
+void AppendPoints(const std::vector<std::array<double, 3>>& points, std::string* xml) {
+  *xml += "      <Points>\n";
+  std::vector<double> xyz;
+  xyz.reserve(3 * points.size());
+  for (const auto& point : points) xyz.insert(xyz.end(), point.begin(), point.end());
+  AppendDataArray<double>("        ", "Float64", "Points", 3, xyz, xml);
+  *xml += "      </Points>\n";
+}
+
+}  // namespace
+
+IoStatus WriteVts(const std::filesystem::path& path, const VtkStructuredGrid& grid) {
+  const std::size_t n = static_cast<std::size_t>(std::max(grid.nu, 0)) * std::max(grid.nv, 0);
+  IoStatus status = IoStatus::Ok();
+  if (grid.nu < 1 || grid.nv < 1 || grid.points.size() != n) {
+    status = IoStatus::Error(StrCat("a ", std::to_string(grid.nu), " × ", std::to_string(grid.nv),
+                                    " grid needs ", std::to_string(n), " points, got ",
+                                    std::to_string(grid.points.size())));
+  } else {
+    status = ValidateArrays("point", grid.point_data, n);
+  }
+  if (!status.ok()) {
+    return IoStatus::Error(StrCat("cannot write ", Quoted(path), ": ", status.message()));
+  }
+  const std::string extent =
+      StrCat("0 ", std::to_string(grid.nu - 1), " 0 ", std::to_string(grid.nv - 1), " 0 0");
+  std::string xml;
+  AppendHead("StructuredGrid", StrCat(" WholeExtent=\"", extent, "\""), grid.time_s, &xml);
+  xml += StrCat("    <Piece Extent=\"", extent, "\">\n");
+  AppendAttributeArrays("PointData", grid.point_data, &xml);
+  AppendPoints(grid.points, &xml);
+  xml += "    </Piece>\n";
+  xml += "  </StructuredGrid>\n";
+  xml += "</VTKFile>\n";
+  return WriteFileAtomically(path, xml);
+}
+
 IoStatus WriteVtp(const std::filesystem::path& path, const VtkPolyData& data) {
   if (IoStatus status = ValidatePolyData(data); !status.ok()) {
     return IoStatus::Error(StrCat("cannot write ", Quoted(path), ": ", status.message()));
   }
   std::string xml;
-  xml += "<?xml version=\"1.0\"?>\n";
-  xml +=
-      "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" "
-      "header_type=\"UInt64\">\n";
-  xml += "  <PolyData>\n";
-  if (data.time_s) {
-    xml += "    <FieldData>\n";
-    const double time = *data.time_s;
-    xml +=
-        "      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" "
-        "format=\"ascii\">";
-    AppendShortestDouble(time, &xml);
-    xml += "</DataArray>\n";
-    xml += "    </FieldData>\n";
-  }
+  AppendHead("PolyData", "", data.time_s, &xml);
   xml += "    <Piece NumberOfPoints=\"" + std::to_string(data.points.size()) +
          "\" NumberOfVerts=\"" + std::to_string(data.vertices.size()) + "\" NumberOfLines=\"" +
          std::to_string(data.polylines.size()) + "\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n";
   AppendAttributeArrays("PointData", data.point_data, &xml);
   AppendAttributeArrays("CellData", data.cell_data, &xml);
-
-  xml += "      <Points>\n";
-  std::vector<double> xyz;
-  xyz.reserve(3 * data.points.size());
-  for (const auto& point : data.points) xyz.insert(xyz.end(), point.begin(), point.end());
-  AppendDataArray<double>("        ", "Float64", "Points", 3, xyz, &xml);
-  xml += "      </Points>\n";
+  AppendPoints(data.points, &xml);
 
   std::vector<std::int64_t> connectivity;
   std::vector<std::int64_t> offsets;

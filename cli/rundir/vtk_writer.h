@@ -52,6 +52,19 @@ IoStatus ValidatePolyData(const VtkPolyData& data);
 // Validates and writes `data` atomically to `path` (a .vtp file).
 IoStatus WriteVtp(const std::filesystem::path& path, const VtkPolyData& data);
 
+// A structured grid of nu × nv points (a plane probe), point (i, j) at flat index i + nu·j, for
+// a .vts file (VTK XML StructuredGrid): ParaView shows it as a surface it can slice, contour and
+// trace streamlines on, with the grid's i, j kept.
+struct VtkStructuredGrid {
+  int nu = 0, nv = 0;
+  std::vector<std::array<double, 3>> points;  // nu·nv, x, y, z in metres
+  std::vector<VtkArray> point_data;
+  std::optional<double> time_s;
+};
+
+// Validates (point count nu·nv, arrays as for poly data) and writes `grid` atomically to `path`.
+IoStatus WriteVts(const std::filesystem::path& path, const VtkStructuredGrid& grid);
+
 // One dataset of a .pvd collection. Datasets with equal time_s and different `part` are shown
 // together (one per rotor).
 struct PvdDataSet {

@@ -15,6 +15,7 @@
 #include "app.h"
 #include "csv_reader.h"
 #include "run_command.h"
+#include "run_directory.h"
 #include "scratch_dir.h"
 
 namespace rotorwake::cli {
@@ -112,6 +113,21 @@ TEST_F(ProbeWriterTest, ColumnsUnitsAndRowCounts) {
   }
 }
 
+// A plane probe's snapshots are also structured grids (docs/output-files.md), one per snapshot
+// step, of the plane's nu × nv points (the grid's content: vtk_writer_test).
+TEST_F(ProbeWriterTest, PlaneSnapshotsAreStructuredGrids) {
+  for (int step = 0; step <= kSteps; step += kSteps / (kSnapshots - 1)) {
+    const fs::path vts = RunDirectory(Run()).probe_plane_vts("plane", step);
+    ASSERT_TRUE(fs::is_regular_file(vts)) << vts;
+    EXPECT_NE(ReadText(vts).find("WholeExtent=\"0 2 0 1 0 0\""), std::string::npos);
+  }
+  std::size_t grids = 0;
+  for (const auto& e : fs::directory_iterator(Run() / "probes")) {
+    grids += e.path().extension() == ".vts";
+  }
+  EXPECT_EQ(grids, static_cast<std::size_t>(kSnapshots));
+}
+
 // Below a lifting rotor at 0.6 R (hub frame, z up the shaft) the air moves down: w < 0 once the
 // wake has developed (the last revolution). Not on the axis: inside the root-most trailers the
 // blades' trailed circulation sums to zero and the downwash nearly vanishes.
@@ -131,7 +147,7 @@ TEST_F(ProbeWriterTest, PointBelowTheRotorSeesDownwash) {
 TEST_F(ProbeWriterTest, RevolutionMeanAveragesTheStepsOfEachRevolution) {
   const CsvTable mean = Read(ProbeWriter::ProbeMeanCsv(Run(), "rake"));
   std::vector<std::string> columns(kColumns.begin() + 1, kColumns.end());  // no step …
-  columns[0] = "rev";                                                         // … and no time
+  columns[0] = "rev";                                                      // … and no time
   EXPECT_EQ(mean.column_names(), columns);
   ASSERT_EQ(mean.num_rows(), static_cast<std::size_t>(2 * kLinePoints));
   const CsvTable line = Read(ProbeWriter::ProbeCsv(Run(), "rake"));

@@ -10,6 +10,7 @@
 #include <cctype>
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <map>
 #include <string>
 #include <string_view>
@@ -281,6 +282,42 @@ TEST_F(VtkWriterTest, InconsistentInputIsRefusedAndNothingIsWritten) {
     EXPECT_NE(status.message().find("bad.vtp"), std::string::npos) << status.message();
   }
   EXPECT_TRUE(Entries().empty());
+}
+
+// A plane probe's grid (VTK XML StructuredGrid): extents from the point counts, points in flat
+// order i + nu j, a 3-component array, the time; a wrong point count is refused, nothing written.
+TEST_F(VtkWriterTest, StructuredGridFileCarriesTheExtentsPointsAndArrays) {
+  VtkStructuredGrid grid;
+  grid.nu = 3;
+  grid.nv = 2;
+  for (int j = 0; j < 2; ++j) {
+    for (int i = 0; i < 3; ++i) grid.points.push_back({1.0 * i, 0.0, 0.5 * j});
+  }
+  VtkArray velocity{"velocity_m_s", 3, {}};
+  for (double p = 0; p < 6; ++p) velocity.values.insert(velocity.values.end(), {p, -p, 0.25 * p});
+  grid.point_data = {velocity};
+  grid.time_s = 0.5;
+  const auto path = dir() / "plane_000009.vts";
+  ASSERT_TRUE(WriteVts(path, grid).ok());
+  std::vector<XmlElement> xml;
+  ASSERT_TRUE(ParseXml(ReadText(path), &xml));
+  EXPECT_EQ(xml.front().attributes.at("type"), "StructuredGrid");
+  EXPECT_EQ(Only(xml, "StructuredGrid").attributes.at("WholeExtent"), "0 2 0 1 0 0");
+  EXPECT_EQ(Only(xml, "Piece").attributes.at("Extent"), "0 2 0 1 0 0");
+  EXPECT_EQ(DecodeArray<double>(*FindArray(xml, "Points", "Points")),
+            (std::vector<double>{0, 0, 0, 1, 0, 0, 2, 0, 0, 0, 0, 0.5, 1, 0, 0.5, 2, 0, 0.5}));
+  const XmlElement* v = FindArray(xml, "PointData", "velocity_m_s");
+  ASSERT_NE(v, nullptr);
+  EXPECT_EQ(v->attributes.at("NumberOfComponents"), "3");
+  EXPECT_EQ(DecodeArray<double>(*v), velocity.values);
+  EXPECT_EQ(FindArray(xml, "FieldData", "TimeValue")->text, "0.5");
+
+  grid.points.pop_back();
+  const IoStatus bad = WriteVts(dir() / "bad.vts", grid);
+  EXPECT_FALSE(bad.ok());
+  EXPECT_NE(bad.message().find("a 3 × 2 grid needs 6 points, got 5"), std::string::npos)
+      << bad.message();
+  EXPECT_FALSE(std::filesystem::exists(dir() / "bad.vts"));
 }
 
 TEST_F(VtkWriterTest, ArrayNamesAreEscaped) {
