@@ -108,7 +108,7 @@ int RunRun(const RunOptions& options) {
   }
   ManifestStart start;
   start.command_line = options.command_line;
-  start.resolved_case = CaseToJson(c, loaded.frames);
+  start.resolved_case = CaseToJson(case_files.in_directory, loaded.frames);
   start.threads = threads;
   start.ranks = solver::Ranks();
   if (IoStatus s = writes ? WriteManifestStart(dir.manifest_json(), start) : IoStatus::Ok();

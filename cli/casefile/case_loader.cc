@@ -174,17 +174,14 @@ void ReadAtmosphere(MapReader& top, Context& ctx) {
 
 // One section of `airfoil:`: {c81: FILE} or {name: naca0012}, with from_r in a list.
 void ReadAirfoilSection(MapReader& m, Context& ctx, bool in_list, solver::AirfoilSection* s) {
-  if (in_list && m.Require("from_r")) m.Read("from_r", &s->from_r, NumberRange::FromBelow(0.0, 1.0));
+  if (in_list && m.Require("from_r"))
+    m.Read("from_r", &s->from_r, NumberRange::FromBelow(0.0, 1.0));
   if (m.Has("c81") && m.Has("name")) {
     m.Error("name", "give c81 (a table file) or name (a built-in airfoil), not both");
   } else if (m.Has("c81")) {
     std::string file;
     if (m.Read("c81", &file)) {
-      // Absolute, so that the resolved case loads from anywhere (as table schedules).
-      std::error_code error;
-      fs::path path = fs::absolute(ctx.base_dir / file, error);
-      if (error) path = ctx.base_dir / file;
-      s->c81_file = path.lexically_normal().string();
+      s->c81_file = AbsoluteInputPath(ctx.base_dir, file);
       solver::AirfoilTable table;
       IoStatus status = ReadC81File(s->c81_file, &table);
       if (!status.ok()) {
@@ -208,8 +205,10 @@ void ReadAirfoil(MapReader& rotor, Context& ctx, solver::RotorCase* r) {
   if (node.IsScalar()) {
     std::string name;
     if (rotor.Read("airfoil", &name) && !IsIdentifier(name)) {
-      rotor.Error("airfoil", "expected a built-in airfoil name such as naca0012, a mapping "
-                             "{c81: FILE} or a list of sections, got " + Quote(name));
+      rotor.Error("airfoil",
+                  "expected a built-in airfoil name such as naca0012, a mapping "
+                  "{c81: FILE} or a list of sections, got " +
+                      Quote(name));
     }
     r->airfoil = {solver::BuiltInAirfoil(name)};
   } else if (node.IsMap()) {
@@ -221,9 +220,10 @@ void ReadAirfoil(MapReader& rotor, Context& ctx, solver::RotorCase* r) {
     for (std::size_t i = 0; i < node.size(); ++i) {
       MapReader m(node[i], path + "[" + std::to_string(i) + "]", ctx.diagnostics);
       if (!m.is_map()) {
-        ctx.diagnostics->Error(node[i], m.path(), "expected a section {from_r: …, c81: FILE} or "
-                                                  "{from_r: …, name: naca0012}, got " +
-                                                      DescribeNode(node[i]));
+        ctx.diagnostics->Error(node[i], m.path(),
+                               "expected a section {from_r: …, c81: FILE} or "
+                               "{from_r: …, name: naca0012}, got " +
+                                   DescribeNode(node[i]));
         continue;
       }
       ReadAirfoilSection(m, ctx, true, &r->airfoil[i]);
@@ -898,7 +898,8 @@ LoadedCase LoadRunCase(const fs::path& run_dir) {
     loaded.errors = diagnostics.TakeErrors();
     return loaded;
   }
-  return LoadCaseNode(manifest["case"], std::move(diagnostics), source, {}, {});
+  // Its table files are named below the run directory (DIR/tables/, run_case.h).
+  return LoadCaseNode(manifest["case"], std::move(diagnostics), source, run_dir, {});
 }
 
 static LoadedCase LoadCaseNode(YAML::Node root, CaseDiagnostics diagnostics,

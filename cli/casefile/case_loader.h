@@ -38,8 +38,9 @@ LoadedCase LoadCaseText(std::string_view yaml_text, const std::string& source,
                         const std::vector<std::string>& set_arguments = {});
 
 // The resolved case of the run directory `run_dir`, read from its manifest.json and validated
-// like a case file (the manifest's "case" is one, in JSON): the one typed reader of a finished
-// run's case for `render`, `identify` and `resume`. Errors name manifest.json, the key and what
+// like a case file (the manifest's "case" is one, in JSON, its table files relative to the run
+// directory): the one typed reader of a finished run's case for `render`, `identify` and
+// `resume`. Errors name manifest.json, the key and what
 // was expected; no manifest, or no "case" in it, is one error.
 LoadedCase LoadRunCase(const std::filesystem::path& run_dir);
 

@@ -76,6 +76,7 @@ IoStatus PrepareRunCase(const solver::Case& resolved, const std::vector<FrameCas
   }
   if (!status.ok()) return status;
   out->yaml = CaseToYaml(copy, frames);
+  out->in_directory = std::move(copy);
   return IoStatus::Ok();
 }
 

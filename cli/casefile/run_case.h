@@ -15,6 +15,9 @@
 namespace rotorwake::cli {
 
 struct RunCaseFiles {
+  // The case with its table files named below DIR: case.yaml's and manifest.json's, so that the
+  // run directory's readers (render, identify, resume) find its inputs inside it.
+  solver::Case in_directory;
   std::string yaml;                                         // case.yaml's text
   std::vector<std::pair<std::string, std::string>> tables;  // path below DIR → the file's bytes
 };

@@ -80,12 +80,8 @@ Schedule ReadTable(MapReader& p, const std::filesystem::path& base_dir) {
   p.ReadEnumKey("time_unit", &s.time_unit);
   p.ReadEnumKey("interpolation", &s.interpolation);
   if (!has_file || !has_column) return s;
-  // Absolute, so that the resolved case (`check`'s output, manifest.json) loads from anywhere.
-  std::error_code error;
-  std::filesystem::path path = std::filesystem::absolute(base_dir / s.file, error);
-  if (error) path = base_dir / s.file;
-  path = path.lexically_normal();
-  s.file = path.string();
+  s.file = AbsoluteInputPath(base_dir, s.file);
+  const std::filesystem::path path = s.file;
   CsvTable csv;
   IoStatus status = CsvTable::Read(path, &csv);
   if (status.ok()) status = FillTableSchedule(csv, path.string(), &s);
@@ -94,6 +90,13 @@ Schedule ReadTable(MapReader& p, const std::filesystem::path& base_dir) {
 }
 
 }  // namespace
+
+std::string AbsoluteInputPath(const std::filesystem::path& base_dir, const std::string& file) {
+  std::error_code error;
+  std::filesystem::path path = std::filesystem::absolute(base_dir / file, error);
+  if (error) path = base_dir / file;
+  return path.lexically_normal().string();
+}
 
 IoStatus FillTableSchedule(const CsvTable& csv, std::string_view source_name,
                            solver::TableSchedule* table) {

@@ -14,6 +14,10 @@
 
 namespace rotorwake::cli {
 
+// A file a case names, resolved against the case file's directory and made absolute, so that
+// the resolved case (`check`'s output, manifest.json) loads from anywhere.
+std::string AbsoluteInputPath(const std::filesystem::path& base_dir, const std::string& file);
+
 // The samples of a table schedule from its CSV: the columns `table->time_column` and
 // `table->column`, checked and prepared for interpolation (solver::PrepareTable). Errors name
 // `source_name` (the file), the line and what was expected.

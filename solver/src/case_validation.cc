@@ -31,12 +31,14 @@ void CheckAirfoilSections(const RotorCase& r, const std::string& key,
     const AirfoilSection& s = r.airfoil[i];
     const std::string at = r.airfoil.size() > 1 ? key + "[" + std::to_string(i) + "]" : key;
     if (i == 0 && s.from_r > r.root_cutout) {
-      issues->push_back({at + ".from_r", "the first section must start at the root (from_r <= "
-                                         "root_cutout)"});
+      issues->push_back({at + ".from_r",
+                         "the first section must start at the root (from_r <= "
+                         "root_cutout)"});
     }
     if (i > 0 && !(s.from_r > r.airfoil[i - 1].from_r && s.from_r < 1.0)) {
-      issues->push_back({at + ".from_r", "sections start further out than the one before, below "
-                                         "the tip (r/R < 1)"});
+      issues->push_back({at + ".from_r",
+                         "sections start further out than the one before, below "
+                         "the tip (r/R < 1)"});
     }
     std::string error;
     if (s.table && !CheckAirfoilTable(*s.table, &error)) {

@@ -61,12 +61,17 @@ struct StartingInflow {
   double lambda_climb = 0.0;     // air moving down through the disk, per ΩR
 };
 
+// The section of RotorCase::airfoil that r/R lies in (from its from_r to the next one's).
+const AirfoilSection& SectionAt(const RotorCase& def, double r_over_radius) {
+  std::size_t s = 0;
+  while (s + 1 < def.airfoil.size() && def.airfoil[s + 1].from_r <= r_over_radius) ++s;
+  return def.airfoil[s];
+}
+
 // α0 of the airfoil section at 0.75 R, at its hover Mach number.
 double ZeroLiftAt75(const Case& c, const RotorCase& def) {
-  std::size_t s = 0;
-  while (s + 1 < def.airfoil.size() && def.airfoil[s + 1].from_r <= 0.75) ++s;
   BeddoesAirfoilOptions options;
-  options.table = def.airfoil[s].table;
+  options.table = SectionAt(def, 0.75).table;
   const double mach = 0.75 * def.omega_rad_s * def.radius_m / c.atmosphere.speed_of_sound_m_s;
   return BeddoesAirfoil(options).ZeroLiftAngle(mach);
 }
@@ -96,14 +101,12 @@ StartingInflow StartingInflowOf(const Case& c, std::size_t r, const RotorMount& 
     s.lambda_i = internal::MomentumInflow(c.trim.thrust_coefficient, mu, s.lambda_climb);
     if (Evaluate(c.controls[r].collective_deg, 0.0, 0, 0.0) == 0.0) {
       // Uniform-inflow blade element theory (Leishman eq. 3.77 form) for the initial θ0.
-      s.theta75_rad =
-          6.0 * ct / sigma_a + 1.5 * (s.lambda_i + s.lambda_climb) + s.zero_lift75_rad;
+      s.theta75_rad = 6.0 * ct / sigma_a + 1.5 * (s.lambda_i + s.lambda_climb) + s.zero_lift75_rad;
     }
   } else {
     for (int it = 0; it < 100; ++it) {  // C_T = σa/2 (θ75/3 − λ/2), λ from momentum
       const double lift_pitch = s.theta75_rad - s.zero_lift75_rad;
-      ct = std::max(0.0,
-                    0.5 * sigma_a * (lift_pitch / 3.0 - 0.5 * (s.lambda_i + s.lambda_climb)));
+      ct = std::max(0.0, 0.5 * sigma_a * (lift_pitch / 3.0 - 0.5 * (s.lambda_i + s.lambda_climb)));
       s.lambda_i = 0.5 * (s.lambda_i + internal::MomentumInflow(ct, mu, s.lambda_climb));
     }
   }
@@ -127,11 +130,8 @@ std::optional<BladePlanform> MakePlanform(const Case& c, const RotorCase& def, s
 std::vector<IndicialAirfoil> MakeSectionAirfoils(const RotorCase& def, const BladePlanform& plan) {
   std::vector<IndicialAirfoil> out;
   for (int i = 0; i < plan.panels(); ++i) {
-    const double r = plan.mid_span_m[i] / def.radius_m;
-    std::size_t s = 0;
-    while (s + 1 < def.airfoil.size() && def.airfoil[s + 1].from_r <= r) ++s;
     IndicialOptions options;
-    options.airfoil.table = def.airfoil[s].table;
+    options.airfoil.table = SectionAt(def, plan.mid_span_m[i] / def.radius_m).table;
     out.emplace_back(options);
   }
   return out;
@@ -254,8 +254,9 @@ bool Simulation::InitializeRotors(std::vector<double>* inflow_guess_m_s, std::st
     std::optional<WeissingerBlade> blade;
     if (plan) {
       foils = MakeSectionAirfoils(def, *plan);
-      blade = MakeBlade(c, *plan, ZeroLiftAngles(foils, def, *plan, c.atmosphere.speed_of_sound_m_s),
-                        def.chord_m, base.collective_rad, why);
+      blade =
+          MakeBlade(c, *plan, ZeroLiftAngles(foils, def, *plan, c.atmosphere.speed_of_sound_m_s),
+                    def.chord_m, base.collective_rad, why);
     }
     FlapParameters fp;
     fp.flap_frequency_per_rev = def.flap_frequency;

@@ -95,6 +95,10 @@ TEST_F(RunCaseTest, AirfoilTablesTravelWithTheRunDirectory) {
   const fs::path second = dir() / "second";
   ASSERT_EQ(Run(moved / "case.yaml", second), kExitOk);
   EXPECT_EQ(ReadText(second / "spanwise.csv"), ReadText(moved / "spanwise.csv"));
+  // manifest.json's case names the copies too: the moved run still renders.
+  const auto [code, err] =
+      RunRotorwake("render " + ShellQuote(moved.string()) + " --what history", dir());
+  EXPECT_EQ(code, kExitOk) << err;
 }
 
 TEST_F(RunCaseTest, RerunIntoItsOwnDirectoryWithForce) {

@@ -88,8 +88,7 @@ class BeddoesAirfoil {
 // The model's steady C_l, C_d (C_m = 0: it has none) on the grid given, as a table: the C81 file
 // a user starts from, and what tests compare tables with.
 AirfoilTable TabulateAirfoil(const BeddoesAirfoil& airfoil, const std::string& name,
-                             const std::vector<double>& mach,
-                             const std::vector<double>& alpha_deg);
+                             const std::vector<double>& mach, const std::vector<double>& alpha_deg);
 
 // α wrapped to (−π, π] and folded into [−π/2, π/2]; *reverse is set when the flow comes from the
 // trailing edge (|α| > π/2).
