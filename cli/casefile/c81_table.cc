@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <optional>
 #include <vector>
@@ -17,6 +18,8 @@ constexpr std::size_t kField = 7;    // F7.x and the 7X of continuation lines
 constexpr std::size_t kTitle = 30;   // A30
 constexpr std::size_t kPerLine = 9;  // values after the first field of a line
 constexpr int kMaxFixedCount = 99;   // what the I2 count fields hold
+// Counts beyond any real table (a 0.1° grid over the circle is 3601 angles): refused as a header.
+constexpr double kMaxCount = 100000.0;
 
 std::string_view Trim(std::string_view s) {
   const auto first = s.find_first_not_of(" \t\r");
@@ -81,14 +84,21 @@ struct Numbers {
   std::size_t next = 0;
 };
 
+// A count of the header: a whole number in [1, kMaxCount].
+std::optional<int> ParseCount(std::string_view s) {
+  const std::optional<double> v = ParseNumber(s);
+  if (!v || !(*v >= 1.0 && *v <= kMaxCount) || *v != std::floor(*v)) return std::nullopt;
+  return static_cast<int>(*v);
+}
+
 // Title and the six counts (NML, NAL, NMD, NAD, NMM, NAM) from the header line.
 bool ReadHeader(std::string_view header, std::string* title, std::array<int, 6>* counts) {
   if (header.size() >= kTitle + 12) {
     bool fixed = true;
     for (int i = 0; i < 6 && fixed; ++i) {
-      const std::optional<double> v = ParseNumber(header.substr(kTitle + 2 * i, 2));
-      fixed = v && *v >= 1.0 && *v == static_cast<int>(*v);
-      if (fixed) (*counts)[i] = static_cast<int>(*v);
+      const std::optional<int> v = ParseCount(header.substr(kTitle + 2 * i, 2));
+      fixed = v.has_value();
+      if (fixed) (*counts)[i] = *v;
     }
     if (fixed && Trim(header.substr(kTitle + 12)).empty()) {
       *title = std::string(Trim(header.substr(0, kTitle)));
@@ -98,9 +108,9 @@ bool ReadHeader(std::string_view header, std::string* title, std::array<int, 6>*
   const std::vector<std::string_view> tokens = Tokens(header);
   if (tokens.size() < 6) return false;
   for (int i = 0; i < 6; ++i) {
-    const std::optional<double> v = ParseNumber(tokens[tokens.size() - 6 + i]);
-    if (!v || *v < 1.0 || *v != static_cast<int>(*v)) return false;
-    (*counts)[i] = static_cast<int>(*v);
+    const std::optional<int> v = ParseCount(tokens[tokens.size() - 6 + i]);
+    if (!v) return false;
+    (*counts)[i] = *v;
   }
   const std::size_t title_end = tokens[tokens.size() - 6].data() - header.data();
   *title = std::string(Trim(header.substr(0, title_end)));
