@@ -111,7 +111,10 @@ AirfoilCoefficients BeddoesAirfoil::TableCoefficientsAt(double alpha_rad, double
   // Body axes from wind axes: C_n normal to the chord, C_c along it toward the leading edge.
   c.cn = t.cl * std::cos(alpha_rad) + t.cd * std::sin(alpha_rad);
   c.cc = t.cl * std::sin(alpha_rad) - t.cd * std::cos(alpha_rad);
-  c.f = TableSeparationPoint(*options_.table, FitAt(mach), alpha_rad, mach);
+  // f from the same lookup (the pressure normal force, C_d0 off the chord force: airfoil_fit.h).
+  const BeddoesFit fit = FitAt(mach);
+  const double pressure_cn = t.cl * std::cos(alpha_rad) + (t.cd - fit.cd0) * std::sin(alpha_rad);
+  c.f = KirchhoffSeparationPoint(fit, alpha_rad, pressure_cn);
   return c;
 }
 

@@ -54,14 +54,18 @@ double TableNormalForce(const AirfoilTable& table, double alpha_rad, double mach
   return c.cl * std::cos(alpha_rad) + (c.cd - cd0) * std::sin(alpha_rad);
 }
 
-double TableSeparationPoint(const AirfoilTable& table, const BeddoesFit& fit, double alpha_rad,
-                            double mach) {
+double KirchhoffSeparationPoint(const BeddoesFit& fit, double alpha_rad, double pressure_cn) {
   const double da = alpha_rad - fit.alpha0_rad;
   if (std::abs(da) * kDegPerRad < 0.5 || fit.cn_alpha_per_rad <= 0.0) return 1.0;
-  const double ratio =
-      TableNormalForce(table, alpha_rad, mach, fit.cd0) / (fit.cn_alpha_per_rad * da);
+  const double ratio = pressure_cn / (fit.cn_alpha_per_rad * da);
   const double root = 2.0 * std::sqrt(std::max(0.0, ratio)) - 1.0;
   return std::clamp(root < 0.0 ? 0.0 : root * root, 0.0, 1.0);
+}
+
+double TableSeparationPoint(const AirfoilTable& table, const BeddoesFit& fit, double alpha_rad,
+                            double mach) {
+  return KirchhoffSeparationPoint(fit, alpha_rad,
+                                  TableNormalForce(table, alpha_rad, mach, fit.cd0));
 }
 
 std::optional<BeddoesFit> FitBeddoes(const AirfoilTable& t, double mach, std::string* error) {

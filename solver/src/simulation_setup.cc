@@ -128,11 +128,17 @@ std::optional<BladePlanform> MakePlanform(const Case& c, const RotorCase& def, s
 
 // Each panel's airfoil: the section of RotorCase::airfoil its mid-span lies in.
 std::vector<IndicialAirfoil> MakeSectionAirfoils(const RotorCase& def, const BladePlanform& plan) {
+  // One model per section (a table's fits are computed once), copied to its panels.
+  std::vector<IndicialAirfoil> per_section;
+  for (const AirfoilSection& section : def.airfoil) {
+    IndicialOptions options;
+    options.airfoil.table = section.table;
+    per_section.emplace_back(options);
+  }
   std::vector<IndicialAirfoil> out;
   for (int i = 0; i < plan.panels(); ++i) {
-    IndicialOptions options;
-    options.airfoil.table = SectionAt(def, plan.mid_span_m[i] / def.radius_m).table;
-    out.emplace_back(options);
+    const AirfoilSection& section = SectionAt(def, plan.mid_span_m[i] / def.radius_m);
+    out.push_back(per_section[&section - def.airfoil.data()]);
   }
   return out;
 }

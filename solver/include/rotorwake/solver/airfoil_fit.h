@@ -27,6 +27,8 @@ struct BeddoesFit {
 // reads tables so). And the f at α that C_n implies through a fit's α0, C_nα (Kirchhoff
 // inverted, f clamped to [0, 1]; 1 within 0.5° of α0, where C_n/(α − α0) is not resolved).
 double TableNormalForce(const AirfoilTable& table, double alpha_rad, double mach, double cd0);
+// The same f from a pressure normal force already looked up.
+double KirchhoffSeparationPoint(const BeddoesFit& fit, double alpha_rad, double pressure_cn);
 double TableSeparationPoint(const AirfoilTable& table, const BeddoesFit& fit, double alpha_rad,
                             double mach);
 
