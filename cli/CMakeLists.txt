@@ -11,7 +11,8 @@ add_library(rotorwake_version INTERFACE)
 target_include_directories(rotorwake_version INTERFACE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 rotorwake_add_module(rundir SOURCES rundir INCLUDE rundir
-  PUBLIC rotorwake::solver nlohmann_json::nlohmann_json rotorwake_version)
+  PUBLIC rotorwake::solver nlohmann_json::nlohmann_json rotorwake_version
+  PRIVATE ZLIB::ZLIB)
 rotorwake_add_module(casefile SOURCES casefile INCLUDE casefile
   PUBLIC rotorwake::solver rotorwake::rundir yaml-cpp nlohmann_json::nlohmann_json)
 rotorwake_add_module(figures SOURCES figures INCLUDE figures

@@ -40,6 +40,7 @@ ROTORWAKE_ENUM_NAMES(solver::ProbeFrame, "hub", "inertial");
 ROTORWAKE_ENUM_NAMES(solver::ProbeAverage, "none", "revolution");
 ROTORWAKE_ENUM_NAMES(solver::TableTimeUnit, "s", "revs");
 ROTORWAKE_ENUM_NAMES(solver::TableInterpolation, "linear", "cubic");
+ROTORWAKE_ENUM_NAMES(solver::VtkCompression, "none", "zlib");
 
 #undef ROTORWAKE_ENUM_NAMES
 

@@ -573,6 +573,7 @@ void ReadOutput(MapReader& top, Context& ctx) {
   m.Read("bvi", &o.bvi);
   m.Read("bvi_miss_distance_chords", &o.bvi_miss_distance_chords, NumberRange::Positive());
   m.Read("bvi_observer_below_radii", &o.bvi_observer_below_radii, NumberRange::Positive());
+  m.ReadEnumKey("vtk_compression", &o.vtk_compression);
   ForEachItem(m, "frames", [&](const YAML::Node& item, const std::string& path) {
     MapReader f(item, path, ctx.diagnostics);
     if (!f.is_map()) return;

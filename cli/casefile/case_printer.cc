@@ -295,6 +295,7 @@ Json BuildCaseJson(const solver::Case& c, const std::vector<FrameCase>& frame_li
         {"bvi", c.output.bvi},
         {"bvi_miss_distance_chords", c.output.bvi_miss_distance_chords},
         {"bvi_observer_below_radii", c.output.bvi_observer_below_radii},
+        {"vtk_compression", Name<Json>(c.output.vtk_compression)},
         {"frames", std::move(frames)},
         {"probes", std::move(probes)}}},
   };

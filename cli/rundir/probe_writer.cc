@@ -121,7 +121,11 @@ IoStatus ProbeWriter::WriteStep(const solver::Simulation& sim, double time_s, bo
         return s;
       }
       if (plane) {
-        if (IoStatus s = WritePlaneGrid(p, sim.step(), time_s); !s.ok()) return s;
+        if (IoStatus s = WritePlaneGrid(p, sim.step(), time_s,
+                                        EncodingFor(sim.case_definition().output.vtk_compression));
+            !s.ok()) {
+          return s;
+        }
       }
     }
     if (probes_->mean_completed(p)) {
@@ -136,7 +140,8 @@ IoStatus ProbeWriter::WriteStep(const solver::Simulation& sim, double time_s, bo
   return IoStatus::Ok();
 }
 
-IoStatus ProbeWriter::WritePlaneGrid(std::size_t p, long step, double time_s) const {
+IoStatus ProbeWriter::WritePlaneGrid(std::size_t p, long step, double time_s,
+                                     VtkEncoding encoding) const {
   VtkStructuredGrid grid;
   grid.nu = probes_->grid_width(p);
   grid.nv = grid.nu > 0 ? static_cast<int>(probes_->points_m(p).size()) / grid.nu : 0;
@@ -148,7 +153,8 @@ IoStatus ProbeWriter::WritePlaneGrid(std::size_t p, long step, double time_s) co
     velocity.values.insert(velocity.values.end(), {v.x(), v.y(), v.z()});
   }
   grid.point_data = {std::move(velocity)};
-  return WriteVts(RunDirectory(run_root_).probe_plane_vts(probes_->definition(p).name, step), grid);
+  return WriteVts(RunDirectory(run_root_).probe_plane_vts(probes_->definition(p).name, step), grid,
+                  encoding);
 }
 
 IoStatus ProbeWriter::Close() {

@@ -16,6 +16,7 @@
 #include "io_status.h"
 #include "rotorwake/solver/probes.h"
 #include "rotorwake/solver/state_archive.h"
+#include "vtk_writer.h"
 
 namespace rotorwake::solver {
 class Simulation;
@@ -54,7 +55,7 @@ class ProbeWriter {
                                             const std::string& probe);
 
  private:
-  IoStatus WritePlaneGrid(std::size_t p, long step, double time_s) const;
+  IoStatus WritePlaneGrid(std::size_t p, long step, double time_s, VtkEncoding encoding) const;
 
   std::filesystem::path run_root_;
   std::unique_ptr<solver::ProbeSet> probes_;

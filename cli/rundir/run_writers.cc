@@ -287,7 +287,11 @@ IoStatus RunWriters::WriteWake(const RunDirectory& dir, const solver::Simulation
   pd.point_data = {age, shed, gamma_p, core_p, strain_p};
   pd.cell_data = {blade, trailer, gamma, core, strain};
   const std::string name = c.rotors[rotor].name;
-  if (IoStatus s = WriteVtp(dir.wake_vtp(name, sim.step()), pd); !s.ok()) return s;
+  if (IoStatus s =
+          WriteVtp(dir.wake_vtp(name, sim.step()), pd, EncodingFor(c.output.vtk_compression));
+      !s.ok()) {
+    return s;
+  }
   return pvd_->Add({time_s, rotor, RunDirectory::WakeVtpRelative(name, sim.step())});
 }
 
@@ -331,7 +335,11 @@ IoStatus RunWriters::WriteBladeLines(const RunDirectory& dir, const solver::Simu
   pd.point_data = {r_r, gamma, cl, alpha, inflow, normal};
   pd.cell_data = {blade, psi, beta};
   const std::string name = c.rotors[rotor].name;
-  if (IoStatus s = WriteVtp(dir.blade_lines_vtp(name, sim.step()), pd); !s.ok()) return s;
+  if (IoStatus s = WriteVtp(dir.blade_lines_vtp(name, sim.step()), pd,
+                            EncodingFor(c.output.vtk_compression));
+      !s.ok()) {
+    return s;
+  }
   const int part = static_cast<int>(c.rotors.size()) + rotor;
   return pvd_->Add({time_s, part, RunDirectory::BladeLinesVtpRelative(name, sim.step())});
 }

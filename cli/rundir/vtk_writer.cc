@@ -1,5 +1,7 @@
 #include "vtk_writer.h"
 
+#include <zlib.h>
+
 #include <algorithm>
 #include <bit>
 #include <cstdint>
@@ -47,37 +49,75 @@ std::string XmlEscape(std::string_view text) {
   return escaped;
 }
 
-// Base64 of [UInt64 byte count][values], the "binary" inline encoding for header_type="UInt64".
 template <typename T>
-void AppendBinaryPayload(std::span<const T> values, std::string* out) {
-  const std::uint64_t byte_count = values.size_bytes();
-  std::vector<std::uint8_t> bytes(sizeof(byte_count) + values.size_bytes());
+std::span<const std::uint8_t> AsBytes(std::span<const T> values) {
+  return {reinterpret_cast<const std::uint8_t*>(values.data()), values.size_bytes()};
+}
+
+// Base64 of [UInt64 byte count][values], the "binary" inline encoding for header_type="UInt64".
+void AppendBinaryPayload(std::span<const std::uint8_t> values, std::string* out) {
+  const std::uint64_t byte_count = values.size();
+  std::vector<std::uint8_t> bytes(sizeof(byte_count) + values.size());
   std::memcpy(bytes.data(), &byte_count, sizeof(byte_count));
-  if (!values.empty()) {
-    std::memcpy(bytes.data() + sizeof(byte_count), values.data(), values.size_bytes());
-  }
+  if (!values.empty()) std::memcpy(bytes.data() + sizeof(byte_count), values.data(), values.size());
   AppendBase64(bytes, out);
+}
+
+// VTK's default block size for compressed arrays (vtkXMLWriter::BlockSize).
+constexpr std::size_t kZlibBlockBytes = 32768;
+
+// The compressed inline encoding of VtkEncoding::kZlib: header and blocks, each base64 on its own.
+void AppendZlibPayload(std::span<const std::uint8_t> values, std::string* out) {
+  const std::size_t blocks = (values.size() + kZlibBlockBytes - 1) / kZlibBlockBytes;
+  std::vector<std::uint64_t> header{blocks, kZlibBlockBytes, values.size() % kZlibBlockBytes};
+  std::vector<std::uint8_t> compressed;
+  for (std::size_t b = 0; b < blocks; ++b) {
+    const std::span<const std::uint8_t> block = values.subspan(
+        b * kZlibBlockBytes, std::min(kZlibBlockBytes, values.size() - b * kZlibBlockBytes));
+    uLongf size = compressBound(static_cast<uLong>(block.size()));
+    const std::size_t at = compressed.size();
+    compressed.resize(at + size);
+    // compress2 fails only for lack of memory or a buffer below compressBound, neither here.
+    compress2(compressed.data() + at, &size, block.data(), static_cast<uLong>(block.size()),
+              Z_DEFAULT_COMPRESSION);
+    compressed.resize(at + size);
+    header.push_back(size);
+  }
+  AppendBase64(AsBytes(std::span<const std::uint64_t>(header)), out);
+  AppendBase64(compressed, out);
+}
+
+template <typename T>
+void AppendPayload(std::span<const T> values, VtkEncoding encoding, std::string* out) {
+  const std::span<const std::uint8_t> raw = AsBytes(values);
+  if (encoding == VtkEncoding::kZlib) {
+    AppendZlibPayload(raw, out);
+  } else {
+    AppendBinaryPayload(raw, out);
+  }
 }
 
 template <typename T>
 void AppendDataArray(std::string_view indent, std::string_view type, std::string_view name,
-                     int components, std::span<const T> values, std::string* xml) {
+                     int components, std::span<const T> values, VtkEncoding encoding,
+                     std::string* xml) {
   *xml += indent;
   *xml += "<DataArray type=\"";
   *xml += type;
   *xml += '"';
   if (!name.empty()) *xml += " Name=\"" + XmlEscape(name) + "\"";
   *xml += " NumberOfComponents=\"" + std::to_string(components) + "\" format=\"binary\">";
-  AppendBinaryPayload(values, xml);
+  AppendPayload(values, encoding, xml);
   *xml += "</DataArray>\n";
 }
 
 void AppendAttributeArrays(std::string_view tag, const std::vector<VtkArray>& arrays,
-                           std::string* xml) {
+                           VtkEncoding encoding, std::string* xml) {
   if (arrays.empty()) return;
   *xml += "      <" + std::string(tag) + ">\n";
   for (const VtkArray& array : arrays) {
-    AppendDataArray<double>("        ", "Float64", array.name, array.components, array.values, xml);
+    AppendDataArray<double>("        ", "Float64", array.name, array.components, array.values,
+                            encoding, xml);
   }
   *xml += "      </" + std::string(tag) + ">\n";
 }
@@ -85,10 +125,11 @@ void AppendAttributeArrays(std::string_view tag, const std::vector<VtkArray>& ar
 // A Verts or Lines section: connectivity lists the point ids of every cell, offsets the end of
 // each cell in connectivity (VTK XML convention, no leading zero).
 void AppendCells(std::string_view tag, const std::vector<std::int64_t>& connectivity,
-                 const std::vector<std::int64_t>& offsets, std::string* xml) {
+                 const std::vector<std::int64_t>& offsets, VtkEncoding encoding, std::string* xml) {
   *xml += "      <" + std::string(tag) + ">\n";
-  AppendDataArray<std::int64_t>("        ", "Int64", "connectivity", 1, connectivity, xml);
-  AppendDataArray<std::int64_t>("        ", "Int64", "offsets", 1, offsets, xml);
+  AppendDataArray<std::int64_t>("        ", "Int64", "connectivity", 1, connectivity, encoding,
+                                xml);
+  AppendDataArray<std::int64_t>("        ", "Int64", "offsets", 1, offsets, encoding, xml);
   *xml += "      </" + std::string(tag) + ">\n";
 }
 
@@ -144,10 +185,12 @@ namespace {
 
 // The file's head up to its dataset element, with the time as FieldData "TimeValue".
 void AppendHead(std::string_view type, std::string_view dataset_attributes,
-                const std::optional<double>& time_s, std::string* xml) {
+                const std::optional<double>& time_s, VtkEncoding encoding, std::string* xml) {
   *xml += "<?xml version=\"1.0\"?>\n";
-  *xml += StrCat("<VTKFile type=\"", type,
-                 "\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n");
+  *xml +=
+      StrCat("<VTKFile type=\"", type,
+             "\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\"",
+             encoding == VtkEncoding::kZlib ? " compressor=\"vtkZLibDataCompressor\"" : "", ">\n");
   *xml += StrCat("  <", type, dataset_attributes, ">\n");
   if (time_s) {
     *xml += "    <FieldData>\n";
@@ -160,18 +203,20 @@ void AppendHead(std::string_view type, std::string_view dataset_attributes,
   }
 }
 
-void AppendPoints(const std::vector<std::array<double, 3>>& points, std::string* xml) {
+void AppendPoints(const std::vector<std::array<double, 3>>& points, VtkEncoding encoding,
+                  std::string* xml) {
   *xml += "      <Points>\n";
   std::vector<double> xyz;
   xyz.reserve(3 * points.size());
   for (const auto& point : points) xyz.insert(xyz.end(), point.begin(), point.end());
-  AppendDataArray<double>("        ", "Float64", "Points", 3, xyz, xml);
+  AppendDataArray<double>("        ", "Float64", "Points", 3, xyz, encoding, xml);
   *xml += "      </Points>\n";
 }
 
 }  // namespace
 
-IoStatus WriteVts(const std::filesystem::path& path, const VtkStructuredGrid& grid) {
+IoStatus WriteVts(const std::filesystem::path& path, const VtkStructuredGrid& grid,
+                  VtkEncoding encoding) {
   const std::size_t n = static_cast<std::size_t>(std::max(grid.nu, 0)) * std::max(grid.nv, 0);
   IoStatus status = IoStatus::Ok();
   if (grid.nu < 1 || grid.nv < 1 || grid.points.size() != n) {
@@ -187,28 +232,30 @@ IoStatus WriteVts(const std::filesystem::path& path, const VtkStructuredGrid& gr
   const std::string extent =
       StrCat("0 ", std::to_string(grid.nu - 1), " 0 ", std::to_string(grid.nv - 1), " 0 0");
   std::string xml;
-  AppendHead("StructuredGrid", StrCat(" WholeExtent=\"", extent, "\""), grid.time_s, &xml);
+  AppendHead("StructuredGrid", StrCat(" WholeExtent=\"", extent, "\""), grid.time_s, encoding,
+             &xml);
   xml += StrCat("    <Piece Extent=\"", extent, "\">\n");
-  AppendAttributeArrays("PointData", grid.point_data, &xml);
-  AppendPoints(grid.points, &xml);
+  AppendAttributeArrays("PointData", grid.point_data, encoding, &xml);
+  AppendPoints(grid.points, encoding, &xml);
   xml += "    </Piece>\n";
   xml += "  </StructuredGrid>\n";
   xml += "</VTKFile>\n";
   return WriteFileAtomically(path, xml);
 }
 
-IoStatus WriteVtp(const std::filesystem::path& path, const VtkPolyData& data) {
+IoStatus WriteVtp(const std::filesystem::path& path, const VtkPolyData& data,
+                  VtkEncoding encoding) {
   if (IoStatus status = ValidatePolyData(data); !status.ok()) {
     return IoStatus::Error(StrCat("cannot write ", Quoted(path), ": ", status.message()));
   }
   std::string xml;
-  AppendHead("PolyData", "", data.time_s, &xml);
+  AppendHead("PolyData", "", data.time_s, encoding, &xml);
   xml += "    <Piece NumberOfPoints=\"" + std::to_string(data.points.size()) +
          "\" NumberOfVerts=\"" + std::to_string(data.vertices.size()) + "\" NumberOfLines=\"" +
          std::to_string(data.polylines.size()) + "\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n";
-  AppendAttributeArrays("PointData", data.point_data, &xml);
-  AppendAttributeArrays("CellData", data.cell_data, &xml);
-  AppendPoints(data.points, &xml);
+  AppendAttributeArrays("PointData", data.point_data, encoding, &xml);
+  AppendAttributeArrays("CellData", data.cell_data, encoding, &xml);
+  AppendPoints(data.points, encoding, &xml);
 
   std::vector<std::int64_t> connectivity;
   std::vector<std::int64_t> offsets;
@@ -217,7 +264,7 @@ IoStatus WriteVtp(const std::filesystem::path& path, const VtkPolyData& data) {
       connectivity.push_back(static_cast<std::int64_t>(index));
       offsets.push_back(static_cast<std::int64_t>(connectivity.size()));
     }
-    AppendCells("Verts", connectivity, offsets, &xml);
+    AppendCells("Verts", connectivity, offsets, encoding, &xml);
   }
   if (!data.polylines.empty()) {
     connectivity.clear();
@@ -228,7 +275,7 @@ IoStatus WriteVtp(const std::filesystem::path& path, const VtkPolyData& data) {
       }
       offsets.push_back(static_cast<std::int64_t>(connectivity.size()));
     }
-    AppendCells("Lines", connectivity, offsets, &xml);
+    AppendCells("Lines", connectivity, offsets, encoding, &xml);
   }
   xml += "    </Piece>\n";
   xml += "  </PolyData>\n";

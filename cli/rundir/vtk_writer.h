@@ -1,10 +1,8 @@
 #pragma once
 // VTK XML PolyData (.vtp) and ParaView collection (.pvd) writers, without a VTK dependency.
 // Files follow the VTK XML format, version 1.0: type="PolyData", byte_order="LittleEndian",
-// header_type="UInt64". Every DataArray is format="binary": inline base64 of one byte stream made
-// of a UInt64 byte count followed by the raw little-endian values (uncompressed; this is the
-// layout vtkXMLDataParser::ReadUncompressedData reads). Point coordinates and data arrays are
-// Float64, connectivity/offsets Int64.
+// header_type="UInt64". Every DataArray is format="binary", in one of two encodings (VtkEncoding).
+// Point coordinates and data arrays are Float64, connectivity/offsets Int64.
 #include <array>
 #include <cstddef>
 #include <filesystem>
@@ -15,12 +13,28 @@
 #include <vector>
 
 #include "io_status.h"
+#include "rotorwake/solver/case.h"
 
 namespace rotorwake::solver {
 class StateArchive;
 }
 
 namespace rotorwake::cli {
+
+// How the inline binary arrays are stored.
+//   kBinary: base64 of one byte stream, a UInt64 byte count followed by the raw little-endian
+//            values (the layout vtkXMLDataParser::ReadUncompressedData reads).
+//   kZlib:   compressor="vtkZLibDataCompressor": the values cut into blocks of 32 KiB, each
+//            deflated; base64 of the header [UInt64 block count, block size, size of the last
+//            block (0: a full one), compressed size of each block], then, encoded separately,
+//            base64 of the compressed blocks one after another (what vtkXMLWriter writes).
+//            A hover wake's snapshot takes about 60 % of its uncompressed size.
+enum class VtkEncoding { kBinary, kZlib };
+
+// The encoding a case's output.vtk_compression asks for.
+inline VtkEncoding EncodingFor(solver::VtkCompression compression) {
+  return compression == solver::VtkCompression::kZlib ? VtkEncoding::kZlib : VtkEncoding::kBinary;
+}
 
 // A named Float64 array with 1 (scalar) or 3 (vector) components, stored tuple by tuple.
 struct VtkArray {
@@ -50,7 +64,8 @@ struct VtkPolyData {
 IoStatus ValidatePolyData(const VtkPolyData& data);
 
 // Validates and writes `data` atomically to `path` (a .vtp file).
-IoStatus WriteVtp(const std::filesystem::path& path, const VtkPolyData& data);
+IoStatus WriteVtp(const std::filesystem::path& path, const VtkPolyData& data,
+                  VtkEncoding encoding = VtkEncoding::kBinary);
 
 // A structured grid of nu × nv points (a plane probe), point (i, j) at flat index i + nu·j, for
 // a .vts file (VTK XML StructuredGrid): ParaView shows it as a surface it can slice, contour and
@@ -63,7 +78,8 @@ struct VtkStructuredGrid {
 };
 
 // Validates (point count nu·nv, arrays as for poly data) and writes `grid` atomically to `path`.
-IoStatus WriteVts(const std::filesystem::path& path, const VtkStructuredGrid& grid);
+IoStatus WriteVts(const std::filesystem::path& path, const VtkStructuredGrid& grid,
+                  VtkEncoding encoding = VtkEncoding::kBinary);
 
 // One dataset of a .pvd collection. Datasets with equal time_s and different `part` are shown
 // together (one per rotor).

@@ -1,5 +1,7 @@
 #include "vtp_reader.h"
 
+#include <zlib.h>
+
 #include <bit>
 #include <charconv>
 #include <cstdint>
@@ -29,8 +31,93 @@ std::string Attribute(std::string_view tag, std::string_view name) {
                                        : std::string(tag.substr(start, end - start));
 }
 
+// The text of a binary array without the whitespace a writer may wrap it in.
+std::string Unwrapped(std::string_view body) {
+  std::string text;
+  for (const char c : body) {
+    if (c != ' ' && c != '\n' && c != '\r' && c != '\t') text += c;
+  }
+  return text;
+}
+
+// [UInt64 byte count][bytes] (VtkEncoding::kBinary) → the bytes.
+IoStatus DecodeUncompressed(std::string_view text, std::vector<std::uint8_t>* out) {
+  std::vector<std::uint8_t> bytes;
+  if (!Base64Decode(text, &bytes)) return IoStatus::Error("invalid base64");
+  std::uint64_t byte_count = 0;
+  if (bytes.size() < sizeof(byte_count)) return IoStatus::Error("binary array without header");
+  std::memcpy(&byte_count, bytes.data(), sizeof(byte_count));
+  if (byte_count != bytes.size() - sizeof(byte_count)) {
+    return IoStatus::Error(StrCat("header says ", std::to_string(byte_count),
+                                  " bytes, payload has ",
+                                  std::to_string(bytes.size() - sizeof(byte_count))));
+  }
+  out->assign(bytes.begin() + sizeof(byte_count), bytes.end());
+  return IoStatus::Ok();
+}
+
+// Deflate expands at most about 1032-fold; a header that claims more is not a writer's.
+constexpr std::uint64_t kMaxInflateRatio = 1100;
+
+// base64(header) base64(blocks) (VtkEncoding::kZlib) → the bytes.
+IoStatus DecodeZlib(std::string_view text, std::vector<std::uint8_t>* out) {
+  std::vector<std::uint8_t> bytes;
+  std::uint64_t counts[3] = {0, 0, 0};  // blocks, block size, last block's size (0: full)
+  if (text.size() < 32 || !Base64Decode(text.substr(0, 32), &bytes) || bytes.size() != 24) {
+    return IoStatus::Error("compressed array without a block header");
+  }
+  std::memcpy(counts, bytes.data(), sizeof(counts));
+  const std::uint64_t blocks = counts[0], block_size = counts[1], last = counts[2];
+  if (blocks > text.size() || (blocks > 0 && block_size == 0) || last > block_size) {
+    return IoStatus::Error("compressed array with an impossible block header");
+  }
+  const std::size_t header_bytes = 24 + 8 * blocks;
+  const std::size_t header_chars = 4 * ((header_bytes + 2) / 3);
+  if (header_chars > text.size() || !Base64Decode(text.substr(0, header_chars), &bytes) ||
+      bytes.size() != header_bytes) {
+    return IoStatus::Error("compressed array header ends early");
+  }
+  std::vector<std::uint64_t> sizes(blocks);
+  if (blocks > 0) std::memcpy(sizes.data(), bytes.data() + 24, 8 * blocks);
+  if (!Base64Decode(text.substr(header_chars), &bytes)) return IoStatus::Error("invalid base64");
+  std::uint64_t compressed_total = 0;
+  bool sizes_fit = true;
+  for (const std::uint64_t size : sizes) {
+    sizes_fit = sizes_fit && size <= bytes.size() - compressed_total;
+    if (sizes_fit) compressed_total += size;
+  }
+  if (!sizes_fit || compressed_total != bytes.size()) {
+    return IoStatus::Error(StrCat("block sizes do not add up to the array's ",
+                                  std::to_string(bytes.size()), " compressed bytes"));
+  }
+  const std::uint64_t cap = kMaxInflateRatio * bytes.size() + 64;
+  if (blocks > 1 && (block_size > cap || blocks - 1 > cap / block_size)) {
+    return IoStatus::Error("compressed array claims more data than deflate can hold");
+  }
+  const std::uint64_t total =
+      blocks == 0 ? 0 : (blocks - 1) * block_size + (last == 0 ? block_size : last);
+  if (total > cap)
+    return IoStatus::Error("compressed array claims more data than deflate can hold");
+  out->resize(total);
+  std::size_t in_at = 0, out_at = 0;
+  for (std::uint64_t b = 0; b < blocks; ++b) {
+    const std::uint64_t expected = b + 1 == blocks ? total - out_at : block_size;
+    uLongf size = static_cast<uLongf>(expected);
+    if (uncompress(out->data() + out_at, &size, bytes.data() + in_at,
+                   static_cast<uLong>(sizes[b])) != Z_OK ||
+        size != expected) {
+      return IoStatus::Error(StrCat("block ", std::to_string(b), " does not inflate to ",
+                                    std::to_string(expected), " bytes"));
+    }
+    in_at += sizes[b];
+    out_at += expected;
+  }
+  return IoStatus::Ok();
+}
+
 template <typename T>
-IoStatus DecodeArray(std::string_view format, std::string_view body, std::vector<T>* values) {
+IoStatus DecodeArray(std::string_view format, bool compressed, std::string_view body,
+                     std::vector<T>* values) {
   values->clear();
   if (format == "ascii") {
     std::istringstream in{std::string(body)};
@@ -39,22 +126,18 @@ IoStatus DecodeArray(std::string_view format, std::string_view body, std::vector
     return IoStatus::Ok();
   }
   if (format != "binary") return IoStatus::Error(StrCat("unsupported format '", format, "'"));
-  std::string text;
-  for (const char c : body) {
-    if (c != ' ' && c != '\n' && c != '\r' && c != '\t') text += c;
-  }
   std::vector<std::uint8_t> bytes;
-  if (!Base64Decode(text, &bytes)) return IoStatus::Error("invalid base64");
-  std::uint64_t byte_count = 0;
-  if (bytes.size() < sizeof(byte_count)) return IoStatus::Error("binary array without header");
-  std::memcpy(&byte_count, bytes.data(), sizeof(byte_count));
-  if (byte_count != bytes.size() - sizeof(byte_count) || byte_count % sizeof(T) != 0) {
-    return IoStatus::Error(StrCat("header says ", std::to_string(byte_count),
-                                  " bytes, payload has ",
-                                  std::to_string(bytes.size() - sizeof(byte_count))));
+  const std::string text = Unwrapped(body);
+  if (IoStatus s = compressed ? DecodeZlib(text, &bytes) : DecodeUncompressed(text, &bytes);
+      !s.ok()) {
+    return s;
   }
-  values->resize(byte_count / sizeof(T));
-  if (byte_count > 0) std::memcpy(values->data(), bytes.data() + sizeof(byte_count), byte_count);
+  if (bytes.size() % sizeof(T) != 0) {
+    return IoStatus::Error(StrCat(std::to_string(bytes.size()), " bytes, not whole values of ",
+                                  std::to_string(sizeof(T))));
+  }
+  values->resize(bytes.size() / sizeof(T));
+  if (!bytes.empty()) std::memcpy(values->data(), bytes.data(), bytes.size());
   return IoStatus::Ok();
 }
 
@@ -66,7 +149,12 @@ IoStatus ParseVtp(std::string_view xml, std::string_view source_name, VtkPolyDat
     return IoStatus::Error(StrCat(source_name, ": ", what));
   };
   if (xml.find("type=\"PolyData\"") == std::string_view::npos) return fail("not a PolyData file");
-  if (xml.find("compressor=") != std::string_view::npos) return fail("compressed data unsupported");
+  // The writer's two encodings (VtkEncoding); any other compressor is refused.
+  const bool compressed =
+      xml.find("compressor=\"vtkZLibDataCompressor\"") != std::string_view::npos;
+  if (!compressed && xml.find("compressor=") != std::string_view::npos) {
+    return fail("unsupported compressor (vtkZLibDataCompressor or none)");
+  }
   if (xml.find("header_type=\"UInt64\"") == std::string_view::npos) {
     return fail("header_type must be UInt64");
   }
@@ -107,7 +195,7 @@ IoStatus ParseVtp(std::string_view xml, std::string_view source_name, VtkPolyDat
     }
     if (type == "Int64") {
       std::vector<std::int64_t> values;
-      if (IoStatus s = DecodeArray(format, body, &values); !s.ok()) {
+      if (IoStatus s = DecodeArray(format, compressed, body, &values); !s.ok()) {
         return fail(StrCat(where(), s.message()));
       }
       const bool is_lines = section == "Lines";
@@ -119,7 +207,7 @@ IoStatus ParseVtp(std::string_view xml, std::string_view source_name, VtkPolyDat
     }
     if (type != "Float64") return fail(StrCat(where(), "type '", type, "' unsupported"));
     VtkArray array{name, components, {}};
-    if (IoStatus s = DecodeArray(format, body, &array.values); !s.ok()) {
+    if (IoStatus s = DecodeArray(format, compressed, body, &array.values); !s.ok()) {
       return fail(StrCat(where(), s.message()));
     }
     if (section == "Points") {

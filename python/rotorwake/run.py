@@ -9,6 +9,7 @@ import json
 import pathlib
 import struct
 import xml.etree.ElementTree as ET
+import zlib
 
 import numpy as np
 import pandas as pd
@@ -25,15 +26,37 @@ def _read_csv(path):
     return frame
 
 
-def _data_array(element):
+def _zlib_bytes(text):
+    """The bytes of a compressor="vtkZLibDataCompressor" inline array: base64 of the header
+    [blocks, block size, last block's size (0: full), compressed size of each block] (UInt64),
+    then, encoded separately, base64 of the deflated blocks."""
+    blocks, block_size, last = struct.unpack("<3Q", base64.b64decode(text[:32]))
+    header_chars = 4 * ((24 + 8 * blocks + 2) // 3)
+    sizes = struct.unpack(f"<{blocks}Q", base64.b64decode(text[:header_chars])[24:])
+    data = base64.b64decode(text[header_chars:])
+    out, at = [], 0
+    for size in sizes:
+        out.append(zlib.decompress(data[at:at + size]))
+        at += size
+    raw = b"".join(out)
+    expected = 0 if blocks == 0 else (blocks - 1) * block_size + (last or block_size)
+    if len(raw) != expected:
+        raise ValueError(f"compressed array inflates to {len(raw)} bytes, header says {expected}")
+    return raw
+
+
+def _data_array(element, compressed=False):
     """A VTK XML DataArray written format="binary" (UInt64 byte count, then raw little-endian
-    values, base64 encoded) or format="ascii", as a numpy array."""
+    values, base64 encoded; or zlib blocks when `compressed`) or format="ascii", as a numpy
+    array."""
     dtype = {"Float64": "<f8", "Float32": "<f4", "Int64": "<i8", "Int32": "<i4",
              "UInt64": "<u8", "UInt8": "u1"}[element.get("type")]
     components = int(element.get("NumberOfComponents", "1"))
-    text = (element.text or "").strip()
+    text = "".join((element.text or "").split())
     if element.get("format") == "ascii":
-        values = np.array(text.split(), dtype=dtype)
+        values = np.array((element.text or "").split(), dtype=dtype)
+    elif compressed:
+        values = np.frombuffer(_zlib_bytes(text), dtype=dtype)
     else:
         raw = base64.b64decode(text)
         (count,) = struct.unpack("<Q", raw[:8])
@@ -41,29 +64,55 @@ def _data_array(element):
     return values.reshape(-1, components) if components > 1 else values
 
 
+def _vtk_file(path):
+    """(root element, array decoder, TimeValue or None) of a VTK XML file of the run."""
+    root = ET.parse(path).getroot()
+    compressed = root.get("compressor") == "vtkZLibDataCompressor"
+
+    def array(element):
+        return _data_array(element, compressed)
+
+    time_s = None
+    for a in root.iter("DataArray"):
+        if a.get("Name") == "TimeValue":
+            time_s = float(array(a)[0])
+    return root, array, time_s
+
+
+def read_vts(path):
+    """A plane probe's .vts grid: "points" (nv, nu, 3) and every point array (nv, nu[, k]), at
+    index [j, i] for the grid point origin + i/(nu-1) u + j/(nv-1) v, and the file's "time_s"."""
+    root, array, time_s = _vtk_file(path)
+    grid = root.find("StructuredGrid")
+    extent = [int(v) for v in grid.get("WholeExtent").split()]
+    nu, nv = extent[1] + 1, extent[3] + 1
+    piece = grid.find("Piece")
+    out = {"time_s": time_s, "points": array(piece.find("Points/DataArray")).reshape(nv, nu, 3)}
+    for a in piece.findall("PointData/DataArray"):
+        values = array(a)
+        out[a.get("Name")] = values.reshape((nv, nu) + values.shape[1:])
+    return out
+
+
 def read_vtp(path):
     """A .vtp snapshot: one dict per polyline (filament) with "points" ((n, 3), metres, z up),
     every point-data array sliced to it, the file's "time_s", and its cell data in "cell"
     (per-filament values; "blade" 1 … N_b and "trailer", 0 the tip vortex, also as ints)."""
-    root = ET.parse(path).getroot()
-    time_s = None
-    for a in root.iter("DataArray"):
-        if a.get("Name") == "TimeValue":
-            time_s = float(_data_array(a)[0])
+    root, array, time_s = _vtk_file(path)
     piece = root.find("PolyData/Piece")
     lines = piece.find("Lines")
     if lines is None:
         return []
-    points = _data_array(piece.find("Points/DataArray"))
-    point_data = {a.get("Name"): _data_array(a) for a in piece.findall("PointData/DataArray")}
-    cells = {a.get("Name"): _data_array(a) for a in lines.findall("DataArray")}
-    cell_data = {a.get("Name"): _data_array(a) for a in piece.findall("CellData/DataArray")}
+    points = array(piece.find("Points/DataArray"))
+    point_data = {a.get("Name"): array(a) for a in piece.findall("PointData/DataArray")}
+    cells = {a.get("Name"): array(a) for a in lines.findall("DataArray")}
+    cell_data = {a.get("Name"): array(a) for a in piece.findall("CellData/DataArray")}
     # VTK orders cell data vertices first, then polylines.
     first_line = 0
     verts = piece.find("Verts")
     if verts is not None:
         offsets = [a for a in verts.findall("DataArray") if a.get("Name") == "offsets"]
-        first_line = len(_data_array(offsets[0])) if offsets else 0
+        first_line = len(array(offsets[0])) if offsets else 0
     filaments, start = [], 0
     for i, end in enumerate(cells["offsets"]):
         index = cells["connectivity"][start:end]
@@ -148,6 +197,14 @@ class Run:
         line (its sections' quarter-chord points, z up), the section values per point (r_R,
         gamma_m2_s, Cl, alpha_deg, inflow_m_s, Fn_N_m) and "blade" 1 … N_b."""
         return self._snapshot("blade_lines", step)
+
+    def plane_probe(self, name, step):
+        """The plane probe `name` at snapshot `step` (read_vts): its grid of points and
+        velocity_m_s in the probe's frame."""
+        path = self.directory / "probes" / f"{name}_{step:06d}.vts"
+        if not path.exists():
+            raise FileNotFoundError(f"{path}: no such plane-probe grid in the run")
+        return read_vts(path)
 
     def _snapshot(self, folder, step):
         out = {}

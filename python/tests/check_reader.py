@@ -1,5 +1,7 @@
 """Checks the Python reader against a real run directory (tests/cli/app/python_reader_test.cc
-runs it on a tiny case with probes, BVI and wake snapshots). Usage: check_reader.py RUN_DIR.
+runs it on a tiny case with probes, BVI and wake snapshots). Usage: check_reader.py RUN_DIR
+[SAME_RUN_DIR]: with a second directory of the same case (written with another
+output.vtk_compression), every wake, blade-line and plane-probe array must be equal in both.
 Exit status 0 when every check holds; the failing check's message otherwise."""
 import sys
 
@@ -53,9 +55,37 @@ def main(directory):
     assert set(run.spanwise["step"]) <= set(history["step"])
     assert run.blades["step"].equals(history["step"])
     assert run.probes["below"]["step"].dtype.kind == "i"
+    # The plane probe's grid at a snapshot holds the velocities of its CSV rows of that step.
+    grid = run.plane_probe("disk", run.wake_steps[-1])
+    rows = run.probes["disk"].query("step == @run.wake_steps[-1]").sort_values(["j", "i"])
+    nv, nu = grid["points"].shape[:2]
+    assert len(rows) == nu * nv, (len(rows), nu, nv)
+    assert np.allclose(grid["points"].reshape(-1, 3), rows[["x_m", "y_m", "z_m"]].to_numpy())
+    assert np.allclose(grid["velocity_m_s"].reshape(-1, 3),
+                       rows[["u_m_s", "v_m_s", "w_m_s"]].to_numpy())
     print(f"reader ok: {steps} steps, {len(run.probes)} probes, {len(run.wake_steps)} snapshots")
     return 0
 
 
+def same_arrays(directory, other_directory):
+    """Every VTK array of two runs of one case is equal (bit for bit: the encodings are lossless)."""
+    a, b = rotorwake.read_run(directory), rotorwake.read_run(other_directory)
+    assert a.wake_steps == b.wake_steps, (a.wake_steps, b.wake_steps)
+    for step in a.wake_steps:
+        for read in (rotorwake.Run.wake, rotorwake.Run.blade_lines):
+            for rotor, filaments in read(a, step).items():
+                for fa, fb in zip(filaments, read(b, step)[rotor], strict=True):
+                    for name, values in fa.items():
+                        if isinstance(values, np.ndarray):
+                            assert np.array_equal(values, fb[name]), (step, rotor, name)
+        ga, gb = a.plane_probe("disk", step), b.plane_probe("disk", step)
+        assert all(np.array_equal(ga[k], gb[k]) for k in ("points", "velocity_m_s")), step
+    print(f"encodings agree: {len(a.wake_steps)} snapshots")
+    return 0
+
+
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1]))
+    status = main(sys.argv[1])
+    if status == 0 and len(sys.argv) > 2:
+        status = main(sys.argv[2]) or same_arrays(sys.argv[1], sys.argv[2])
+    sys.exit(status)

@@ -96,7 +96,7 @@ TEST(SimulationState, RollInGroundEffectResumesBitForBit) {
   roll.max_rate_deg_s = 30.0;
   roll.max_bank_deg = 10.0;
   roll.duration_revs = 10.0;
-  c.maneuver.push_back(roll);
+  c.maneuver.emplace_back(roll);  // in place: GCC 12 warns (-Wrestrict) on moving the variant
   c.ground = GroundCase{1.0};
   ExpectResumesExactly(c, 24, 40, 30);
 }

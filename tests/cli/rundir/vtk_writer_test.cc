@@ -6,6 +6,7 @@
 #include "vtk_writer.h"
 
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #include <cctype>
 #include <cstdint>
@@ -238,6 +239,42 @@ TEST_F(VtkWriterTest, PolylinesFileIsWellFormedAndDecodesToTheInput) {
   const XmlElement* time = FindArray(xml, "FieldData", "TimeValue");
   ASSERT_NE(time, nullptr);
   EXPECT_EQ(time->text, "0.25");
+}
+
+// VtkEncoding::kZlib as vtkXMLDataParser reads it: compressor="vtkZLibDataCompressor" on the root;
+// per array base64 of [blocks, 32768, last block's bytes, compressed bytes of each block], then,
+// encoded on its own, base64 of the deflate streams, which inflate to the raw values.
+TEST_F(VtkWriterTest, CompressedArraysAreVtkZlibBlocks) {
+  const VtkPolyData data = TwoFilaments();
+  const auto path = dir() / "main_000018.vtp";
+  ASSERT_TRUE(WriteVtp(path, data, VtkEncoding::kZlib).ok());
+  std::vector<XmlElement> xml;
+  ASSERT_TRUE(ParseXml(ReadText(path), &xml));
+  EXPECT_EQ(xml.front().attributes.at("compressor"), "vtkZLibDataCompressor");
+  const XmlElement* points = FindArray(xml, "Points", "Points");
+  ASSERT_NE(points, nullptr);
+  EXPECT_EQ(points->attributes.at("format"), "binary");
+  const std::string& text = points->text;
+  std::vector<std::uint8_t> header;
+  ASSERT_TRUE(Base64Decode(std::string_view(text).substr(0, 44), &header));
+  ASSERT_EQ(header.size(), 32u);  // 4 UInt64: 32 bytes, 44 base64 characters with padding
+  std::uint64_t words[4];
+  std::memcpy(words, header.data(), sizeof(words));
+  EXPECT_EQ(words[0], 1u);
+  EXPECT_EQ(words[1], 32768u);
+  EXPECT_EQ(words[2], 27u * 8u);
+  std::vector<std::uint8_t> deflated;
+  ASSERT_TRUE(Base64Decode(std::string_view(text).substr(44), &deflated));
+  ASSERT_EQ(deflated.size(), words[3]);
+  std::vector<double> xyz(27);
+  uLongf size = 27 * sizeof(double);
+  ASSERT_EQ(uncompress(reinterpret_cast<Bytef*>(xyz.data()), &size, deflated.data(),
+                       static_cast<uLong>(deflated.size())),
+            Z_OK);
+  ASSERT_EQ(size, 27 * sizeof(double));
+  for (std::size_t i = 0; i < 9; ++i) {
+    for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(xyz[3 * i + k], data.points[i][k]);
+  }
 }
 
 TEST_F(VtkWriterTest, VerticesOnlyFileForBviPoints) {

@@ -5,14 +5,20 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "base64.h"
 #include "scratch_dir.h"
 
 namespace rotorwake::cli {
 namespace {
 
 class VtpReaderTest : public testing::ScratchDirTest {};
+class VtpEncodingTest : public VtpReaderTest, public ::testing::WithParamInterface<VtkEncoding> {};
 
-TEST_F(VtpReaderTest, RoundTripsWhatTheWriterWrites) {
+TEST_P(VtpEncodingTest, RoundTripsWhatTheWriterWrites) {
   VtkPolyData data;
   data.points = {{0.1, 0.2, 0.3}, {1.0 / 3.0, -2.5, 1e-300}, {4, 5, 6}, {7, 8, 9}, {-1, -2, -3}};
   data.polylines = {{0, 3}, {3, 2}};
@@ -22,7 +28,7 @@ TEST_F(VtpReaderTest, RoundTripsWhatTheWriterWrites) {
   data.cell_data = {{"gamma_m2_s", 1, {9.5, 1.25, -3.0}}};
   data.time_s = 0.125;
   const auto path = dir() / "main_000003.vtp";
-  ASSERT_TRUE(WriteVtp(path, data).ok());
+  ASSERT_TRUE(WriteVtp(path, data, GetParam()).ok());
   VtkPolyData back;
   const IoStatus status = ReadVtp(path, &back);
   ASSERT_TRUE(status.ok()) << status.message();
@@ -41,11 +47,75 @@ TEST_F(VtpReaderTest, RoundTripsWhatTheWriterWrites) {
   EXPECT_EQ(*back.time_s, 0.125);
 }
 
+// Arrays longer than one 32 KiB block: several blocks, the last one partial (10000 points) or,
+// for 4096 points, full (1 and 3 blocks of 4096 values exactly; the last size written as 0).
+TEST_P(VtpEncodingTest, RoundTripsArraysOfSeveralBlocks) {
+  for (const std::size_t points : {std::size_t{4096}, std::size_t{10000}}) {
+    VtkPolyData data;
+    std::vector<double> age;
+    for (std::size_t i = 0; i < points; ++i) {
+      const double x = static_cast<double>(i);
+      data.points.push_back({std::sin(x), std::cos(0.1 * x), 1e-3 * x});
+      age.push_back(5.0 * static_cast<double>(i % 72));
+    }
+    data.polylines = {{0, points}};
+    data.point_data = {{"age_deg", 1, age}};
+    const auto path = dir() / "big.vtp";
+    ASSERT_TRUE(WriteVtp(path, data, GetParam()).ok());
+    VtkPolyData back;
+    const IoStatus status = ReadVtp(path, &back);
+    ASSERT_TRUE(status.ok()) << status.message();
+    EXPECT_EQ(back.points, data.points);
+    EXPECT_EQ(back.point_data[0].values, data.point_data[0].values);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Encodings, VtpEncodingTest,
+                         ::testing::Values(VtkEncoding::kBinary, VtkEncoding::kZlib),
+                         [](const ::testing::TestParamInfo<VtkEncoding>& info) {
+                           return info.param == VtkEncoding::kZlib ? "zlib" : "binary";
+                         });
+
+// One Float64 array of a compressed file, its base64 text given.
+std::string CompressedPoints(std::string_view base64) {
+  return StrCat(
+      "<VTKFile type=\"PolyData\" header_type=\"UInt64\" compressor=\"vtkZLibDataCompressor\">"
+      "<PolyData><Piece><Points><DataArray type=\"Float64\" Name=\"Points\" "
+      "NumberOfComponents=\"3\" format=\"binary\">",
+      base64, "</DataArray></Points></Piece></PolyData></VTKFile>");
+}
+
+// Compressed arrays that no writer made: the message says what is wrong, none is inflated
+// beyond what its bytes can hold.
+TEST(VtpReader, ImpossibleCompressedArraysAreErrors) {
+  const auto header = [](std::vector<std::uint64_t> words) {
+    return Base64Encode({reinterpret_cast<const std::uint8_t*>(words.data()), 8 * words.size()});
+  };
+  const auto message = [](const std::string& xml) {
+    VtkPolyData data;
+    const IoStatus s = ParseVtp(xml, "z.vtp", &data);
+    EXPECT_FALSE(s.ok());
+    EXPECT_NE(s.message().find("z.vtp"), std::string::npos) << s.message();
+    return s.message();
+  };
+  // One block said to hold 1 GiB, in 4 compressed bytes.
+  EXPECT_NE(message(CompressedPoints(header({1, 1u << 30, 0, 4}) + "AAAAAA==")).find("deflate"),
+            std::string::npos);
+  // Block sizes that overrun the 4 bytes present (wrapping to them if added without care).
+  EXPECT_NE(message(CompressedPoints(header({2, 24, 0, 1ull << 63, 1ull << 63}) + "AAAAAA=="))
+                .find("add up"),
+            std::string::npos);
+  // Bytes that are not deflate data.
+  EXPECT_NE(message(CompressedPoints(header({1, 24, 0, 4}) + "AAAAAA==")).find("inflate"),
+            std::string::npos);
+  EXPECT_NE(message(CompressedPoints("AAAA")).find("header"), std::string::npos);
+}
+
 TEST_F(VtpReaderTest, RejectsForeignFiles) {
   VtkPolyData data;
   EXPECT_FALSE(ParseVtp("<VTKFile type=\"UnstructuredGrid\">", "x.vtp", &data).ok());
   const IoStatus compressed = ParseVtp(
-      "<VTKFile type=\"PolyData\" header_type=\"UInt64\" compressor=\"vtkZLibDataCompressor\">",
+      "<VTKFile type=\"PolyData\" header_type=\"UInt64\" compressor=\"vtkLZ4DataCompressor\">",
       "z.vtp", &data);
   EXPECT_FALSE(compressed.ok());
   EXPECT_NE(compressed.message().find("z.vtp"), std::string::npos);

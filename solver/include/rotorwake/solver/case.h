@@ -237,6 +237,10 @@ struct ProbeCase {
   int nv = 0;
 };
 
+// How the VTK XML files of a run (wake, blade lines, plane probes) store their arrays: raw
+// base64, or zlib-compressed blocks (smaller files; ParaView reads both).
+enum class VtkCompression { kNone, kZlib };
+
 struct OutputCase {
   double every_deg = 90.0;  // wake snapshots cadence; a multiple of Δψ
   // spanwise.csv cadence (a multiple of Δψ; the loader sets it to every_deg when absent): every
@@ -250,6 +254,7 @@ struct OutputCase {
   // an interaction, and the observer plane's depth below the tip-path plane.
   double bvi_miss_distance_chords = 1.0;
   double bvi_observer_below_radii = 3.0;
+  VtkCompression vtk_compression = VtkCompression::kNone;
   std::vector<ProbeCase> probes;
 };
 
