@@ -59,5 +59,10 @@ endforeach()
 add_test(NAME InstallTest COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh
   ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
 set_tests_properties(InstallTest PROPERTIES LABELS slow TIMEOUT 600)
+# A new user's first day with the installed executable: a C81 section, check, run, the Python
+# reader and pandas, a rerun from DIR/case.yaml.
+add_test(NAME NewUserTest COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/new_user_test.sh
+  ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+set_tests_properties(NewUserTest PROPERTIES LABELS slow TIMEOUT 600)
 
 add_subdirectory(bench)

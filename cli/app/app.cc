@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "airfoil_command.h"
 #include "bench_command.h"
 #include "check_command.h"
 #include "command.h"
@@ -59,6 +60,7 @@ int RunApp(int argc, char** argv) {
   // One registration function per command, each in its own file.
   CommandRunner command;
   RegisterCheckCommand(app, &command);
+  RegisterAirfoilCommand(app, &command);
   RegisterRunCommand(app, &command, argc, argv);
   RegisterResumeCommand(app, &command, argc, argv);
   RegisterRenderCommand(app, &command);

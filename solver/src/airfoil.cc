@@ -54,6 +54,14 @@ AirfoilTable TabulateAirfoil(const BeddoesAirfoil& airfoil, const std::string& n
   return t;
 }
 
+std::vector<double> C81AlphaGridDeg() {
+  std::vector<double> a;
+  for (int x = -180; x < -30; x += 10) a.push_back(x);
+  for (int x = -30; x < 30; ++x) a.push_back(x);
+  for (int x = 30; x <= 180; x += 10) a.push_back(x);
+  return a;
+}
+
 double FoldAngleOfAttack(double alpha_rad, bool* reverse) {
   double a = std::remainder(alpha_rad, 2.0 * kPi);  // (−π, π]
   if (a <= -kPi) a += 2.0 * kPi;

@@ -24,8 +24,7 @@ constexpr double kDeg = kPi / 180.0;
 const std::vector<double> kMachGrid = {0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7};
 
 AirfoilTable BuiltInTable() {
-  return TabulateAirfoil(BeddoesAirfoil(), "NACA 0012 (Beddoes)", kMachGrid,
-                         testing::TableAlphaGridDeg());
+  return TabulateAirfoil(BeddoesAirfoil(), "NACA 0012 (Beddoes)", kMachGrid, C81AlphaGridDeg());
 }
 
 // c(α, M) = 1 + 0.01 α − 2 M + 0.05 α M on a 2 × 3 grid: bilinear, so interpolation is exact.

@@ -10,21 +10,12 @@
 
 namespace rotorwake::solver::testing {
 
-// −180° … 180°: 10° steps outside ±30°, 1° inside (91 angles, within C81's I2 count).
-inline std::vector<double> TableAlphaGridDeg() {
-  std::vector<double> a;
-  for (double x = -180.0; x < -30.0; x += 10.0) a.push_back(x);
-  for (double x = -30.0; x < 30.0; x += 1.0) a.push_back(x);
-  for (double x = 30.0; x <= 180.0; x += 10.0) a.push_back(x);
-  return a;
-}
-
 // The built-in model's C_l, C_d at α + shift on that grid (C_m = 0): zero lift at α0 = −shift.
 inline AirfoilTable ShiftedBuiltInTable(double shift_deg, const std::string& name,
                                         const std::vector<double>& mach) {
   constexpr double kDeg = std::numbers::pi / 180.0;
   const BeddoesAirfoil model;
-  AirfoilTable t = TabulateAirfoil(model, name, mach, TableAlphaGridDeg());
+  AirfoilTable t = TabulateAirfoil(model, name, mach, C81AlphaGridDeg());
   t.cl.values.clear();
   t.cd.values.clear();
   for (double a : t.cl.alpha_deg) {

@@ -90,6 +90,10 @@ class BeddoesAirfoil {
 AirfoilTable TabulateAirfoil(const BeddoesAirfoil& airfoil, const std::string& name,
                              const std::vector<double>& mach, const std::vector<double>& alpha_deg);
 
+// −180° … 180°: 10° steps outside ±30°, 1° inside, where lift and stall change (91 angles,
+// within C81's two-digit counts).
+std::vector<double> C81AlphaGridDeg();
+
 // α wrapped to (−π, π] and folded into [−π/2, π/2]; *reverse is set when the flow comes from the
 // trailing edge (|α| > π/2).
 double FoldAngleOfAttack(double alpha_rad, bool* reverse);
