@@ -22,12 +22,14 @@ void PrintAirfoilFits(const solver::Case& c, std::ostream& err) {
     for (std::size_t i = 0; i < r.airfoil.size(); ++i) {
       const solver::AirfoilSection& s = r.airfoil[i];
       if (!s.table) continue;
-      solver::BeddoesAirfoilOptions options;
-      options.table = s.table;
       err << "rotors." << r.name << ".airfoil"
           << (r.airfoil.size() > 1 ? "[" + std::to_string(i) + "]" : "") << ": " << s.name << " ("
-          << s.c81_file << "), fitted Beddoes parameters:\n";
-      const solver::BeddoesAirfoil airfoil(options);
+          << s.c81_file << "), "
+          << (s.beddoes.empty()
+                  ? "fitted Beddoes parameters"
+                  : "Beddoes parameters (alpha0, Cn_alpha, Cd0 given, the rest fitted)")
+          << ":\n";
+      const solver::BeddoesAirfoil airfoil(solver::AirfoilOptionsOf(s));
       for (const solver::BeddoesFit& f : airfoil.table_fits()) {
         char line[160];
         std::snprintf(

@@ -194,6 +194,22 @@ void ReadAirfoilSection(MapReader& m, Context& ctx, bool in_list, solver::Airfoi
   } else if (m.Read("name", &s->name) && !IsIdentifier(s->name)) {
     m.Error("name", "expected an airfoil name such as naca0012, got " + Quote(s->name));
   }
+  if (m.Has("beddoes") && !m.Has("c81")) {
+    m.Error("beddoes", "given Beddoes parameters replace a C81 table's fit: give c81 too");
+  }
+  // Ranges and order: solver::ValidateCase (rotors.X.airfoil.beddoes[j].KEY).
+  ForEachItem(m, "beddoes", [&](const YAML::Node& item, const std::string& path) {
+    MapReader b(item, path, ctx.diagnostics);
+    if (!b.is_map()) return;
+    solver::GivenBeddoesParameters g;
+    for (const auto& [key, value] :
+         {std::pair{"mach", &g.mach}, std::pair{"alpha0_deg", &g.alpha0_deg},
+          std::pair{"cn_alpha_per_rad", &g.cn_alpha_per_rad}, std::pair{"cd0", &g.cd0}}) {
+      if (b.Require(key)) b.Read(key, value);
+    }
+    b.Finish();
+    s->beddoes.push_back(g);
+  });
   m.Finish();
 }
 

@@ -97,6 +97,18 @@ Json AirfoilJson(const std::vector<solver::AirfoilSection>& sections) {
     } else {
       json["c81"] = s.c81_file;
     }
+    if (!s.beddoes.empty()) {
+      Json given = Json::array();
+      for (const solver::GivenBeddoesParameters& g : s.beddoes) {
+        Json entry = Json::object();
+        entry["mach"] = g.mach;
+        entry["alpha0_deg"] = g.alpha0_deg;
+        entry["cn_alpha_per_rad"] = g.cn_alpha_per_rad;
+        entry["cd0"] = g.cd0;
+        given.push_back(entry);
+      }
+      json["beddoes"] = given;
+    }
     return json;
   };
   if (sections.size() == 1) {

@@ -83,6 +83,7 @@ BeddoesAirfoil::BeddoesAirfoil(const BeddoesAirfoilOptions& options) : options_(
   if (!options_.table) return;
   for (double m : options_.table->cl.mach) {
     if (std::optional<BeddoesFit> fit = FitBeddoes(*options_.table, m, nullptr)) {
+      ApplyGivenParameters(options_.given, &*fit);
       fits_.push_back(*fit);
     }
   }

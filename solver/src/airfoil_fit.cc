@@ -119,4 +119,18 @@ std::optional<BeddoesFit> FitBeddoes(const AirfoilTable& t, double mach, std::st
   return fit;
 }
 
+void ApplyGivenParameters(std::span<const GivenBeddoesParameters> given, BeddoesFit* fit) {
+  if (given.empty()) return;
+  std::size_t j = 1;
+  while (j + 1 < given.size() && given[j].mach < fit->mach) ++j;
+  const GivenBeddoesParameters& a = given[given.size() > 1 ? j - 1 : 0];
+  const GivenBeddoesParameters& b = given[given.size() > 1 ? j : 0];
+  const double w =
+      b.mach > a.mach ? std::clamp((fit->mach - a.mach) / (b.mach - a.mach), 0.0, 1.0) : 0.0;
+  const auto mix = [w](double x, double y) { return (1.0 - w) * x + w * y; };
+  fit->alpha0_rad = mix(a.alpha0_deg, b.alpha0_deg) * std::numbers::pi / 180.0;
+  fit->cn_alpha_per_rad = mix(a.cn_alpha_per_rad, b.cn_alpha_per_rad);
+  fit->cd0 = mix(a.cd0, b.cd0);
+}
+
 }  // namespace rotorwake::solver

@@ -20,6 +20,31 @@ bool KnownAirfoil(const std::string& name) {
   return false;
 }
 
+// Beddoes parameters given for a table (airfoil_fit.h): Mach numbers increasing where
+// Prandtl–Glauert holds, α0 where a fit looks for it, C_nα up to 2π/β at M 0.95 (20 /rad) with
+// room, a skin friction of a section.
+void CheckGivenBeddoes(const AirfoilSection& s, const std::string& key,
+                       std::vector<CaseIssue>* issues) {
+  if (!s.beddoes.empty() && !s.table) {
+    issues->push_back({key, "given Beddoes parameters replace a C81 table's fit: give c81 too"});
+  }
+  for (std::size_t j = 0; j < s.beddoes.size(); ++j) {
+    const GivenBeddoesParameters& g = s.beddoes[j];
+    const std::string at = key + "[" + std::to_string(j) + "].";
+    if (!(g.mach >= 0.0 && g.mach < 0.95)) issues->push_back({at + "mach", "in [0, 0.95)"});
+    if (j > 0 && !(g.mach > s.beddoes[j - 1].mach)) {
+      issues->push_back({at + "mach", "Mach numbers must increase down the list"});
+    }
+    if (!(std::abs(g.alpha0_deg) <= 15.0)) {
+      issues->push_back({at + "alpha0_deg", "within ±15 deg"});
+    }
+    if (!(g.cn_alpha_per_rad > 0.0 && g.cn_alpha_per_rad <= 25.0)) {
+      issues->push_back({at + "cn_alpha_per_rad", "in (0, 25] per rad (2π/β: 6.28 at M 0)"});
+    }
+    if (!(g.cd0 >= 0.0 && g.cd0 <= 0.1)) issues->push_back({at + "cd0", "in [0, 0.1]"});
+  }
+}
+
 // Sections root to tip, each a built-in model or a complete table (airfoil.h).
 void CheckAirfoilSections(const RotorCase& r, const std::string& key,
                           std::vector<CaseIssue>* issues) {
@@ -48,6 +73,7 @@ void CheckAirfoilSections(const RotorCase& r, const std::string& key,
                                  "' has no model; allowed: naca0012 (Beddoes fits, seed eq. "
                                  "2.16), or a C81 table"});
     }
+    CheckGivenBeddoes(s, at + ".beddoes", issues);
   }
 }
 

@@ -70,8 +70,7 @@ const AirfoilSection& SectionAt(const RotorCase& def, double r_over_radius) {
 
 // α0 of the airfoil section at 0.75 R, at its hover Mach number.
 double ZeroLiftAt75(const Case& c, const RotorCase& def) {
-  BeddoesAirfoilOptions options;
-  options.table = SectionAt(def, 0.75).table;
+  const BeddoesAirfoilOptions options = AirfoilOptionsOf(SectionAt(def, 0.75));
   const double mach = 0.75 * def.omega_rad_s * def.radius_m / c.atmosphere.speed_of_sound_m_s;
   return BeddoesAirfoil(options).ZeroLiftAngle(mach);
 }
@@ -132,7 +131,7 @@ std::vector<IndicialAirfoil> MakeSectionAirfoils(const RotorCase& def, const Bla
   std::vector<IndicialAirfoil> per_section;
   for (const AirfoilSection& section : def.airfoil) {
     IndicialOptions options;
-    options.airfoil.table = section.table;
+    options.airfoil = AirfoilOptionsOf(section);
     per_section.emplace_back(options);
   }
   std::vector<IndicialAirfoil> out;

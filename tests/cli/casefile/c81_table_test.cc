@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <numbers>
 #include <string>
 
 #include "airfoil_tables.h"
@@ -192,6 +193,51 @@ TEST_F(AirfoilCaseTest, BadSectionsAreReportedAtTheirKeys) {
   EXPECT_NE(Errors(both).find("not both"), std::string::npos) << Errors(both);
   LoadedCase unknown = Load("sc1095");
   EXPECT_NE(Errors(unknown).find("'sc1095' has no model"), std::string::npos) << Errors(unknown);
+}
+
+// Beddoes parameters given for a table: read, in the resolved case, and used by the model in place
+// of the fit (α0 at the table's Mach numbers interpolated from the given ones).
+TEST_F(AirfoilCaseTest, GivenBeddoesParametersReplaceTheFitAndLoadBack) {
+  LoadedCase given = Load(
+      "{c81: tip.c81, beddoes: [{mach: 0.2, alpha0_deg: -2, cn_alpha_per_rad: 6.5, cd0: 0.009},"
+      " {mach: 0.6, alpha0_deg: -1, cn_alpha_per_rad: 8.0, cd0: 0.011}]}");
+  ASSERT_TRUE(given.ok()) << Errors(given);
+  const solver::AirfoilSection& s = given.resolved.rotors[0].airfoil[0];
+  ASSERT_EQ(s.beddoes.size(), 2u);
+  const solver::BeddoesAirfoil model(solver::AirfoilOptionsOf(s));
+  ASSERT_EQ(model.table_fits().size(), 3u);  // the table's Mach numbers 0, 0.4, 0.8
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  EXPECT_NEAR(model.table_fits()[0].alpha0_rad, -2.0 * kDeg, 1e-12);  // below the list: its edge
+  EXPECT_NEAR(model.table_fits()[1].alpha0_rad, -1.5 * kDeg, 1e-12);  // halfway
+  EXPECT_NEAR(model.table_fits()[1].cn_alpha_per_rad, 7.25, 1e-12);
+  EXPECT_NEAR(model.table_fits()[2].cd0, 0.011, 1e-12);
+  const solver::BeddoesAirfoil fitted(
+      solver::AirfoilOptionsOf(Load("{c81: tip.c81}").resolved.rotors[0].airfoil[0]));
+  EXPECT_EQ(model.table_fits()[1].alpha1_deg, fitted.table_fits()[1].alpha1_deg);
+  EXPECT_NEAR(model.ZeroLiftAngle(0.4), -1.5 * kDeg, 1e-12);
+
+  const std::string yaml = CaseToYaml(given.resolved, given.frames);
+  LoadedCase again = LoadCaseText(yaml, "resolved.yaml", "/");
+  ASSERT_TRUE(again.ok()) << Errors(again) << yaml;
+  const auto& back = again.resolved.rotors[0].airfoil[0].beddoes;
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[1].mach, 0.6);
+  EXPECT_EQ(back[1].cn_alpha_per_rad, 8.0);
+}
+
+TEST_F(AirfoilCaseTest, BadGivenBeddoesParametersAreReportedAtTheirKeys) {
+  const std::string e = Errors(Load(
+      "{c81: tip.c81, beddoes: [{mach: 0.5, alpha0_deg: -20, cn_alpha_per_rad: 6.5, cd0: 0.01},"
+      " {mach: 0.4, alpha0_deg: 0, cn_alpha_per_rad: -1, cd0: 0.01}]}"));
+  for (const char* key :
+       {"rotors.main.airfoil.beddoes[0].alpha0_deg", "rotors.main.airfoil.beddoes[1].mach",
+        "rotors.main.airfoil.beddoes[1].cn_alpha_per_rad"}) {
+    EXPECT_NE(e.find(key), std::string::npos) << key << "\n" << e;
+  }
+  EXPECT_NE(Errors(Load("{c81: tip.c81, beddoes: [{mach: 0.6}]}"))
+                .find("rotors.main.airfoil.beddoes[0].cd0: missing required key"),
+            std::string::npos);
+  EXPECT_NE(Errors(Load("{name: naca0012, beddoes: []}")).find("give c81 too"), std::string::npos);
 }
 
 }  // namespace

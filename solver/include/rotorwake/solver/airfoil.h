@@ -56,6 +56,8 @@ struct BeddoesAirfoilOptions {
   // A C81 table in place of the NACA 0012 fits (null: built-in); zero_lift_angle_rad is then the
   // table's. Check it with CheckAirfoilTable first.
   SharedAirfoilTable table;
+  // With a table: parameters that replace its fitted α0, C_nα, C_d0 (airfoil_fit.h).
+  std::vector<GivenBeddoesParameters> given;
 };
 
 // The table is complete and has Beddoes parameters at each of its C_l Mach numbers.

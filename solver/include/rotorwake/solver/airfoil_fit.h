@@ -6,6 +6,7 @@
 // C_nα; α1, S1, S2 describe the table's stall in the model's terms (rotorwake check prints them)
 // and, fitted to a table written from the built-in model, recover eq. 2.16.
 #include <optional>
+#include <span>
 #include <string>
 
 #include "rotorwake/solver/airfoil_table.h"
@@ -35,5 +36,20 @@ double TableSeparationPoint(const AirfoilTable& table, const BeddoesFit& fit, do
 // nullopt and *error when the table has no zero lift within ±15° or does not stall (f < 0.7)
 // by α0 + 40°.
 std::optional<BeddoesFit> FitBeddoes(const AirfoilTable& table, double mach, std::string* error);
+
+// The parameters the blade solve takes from a fit, as a case gives them for a tabulated section
+// at one Mach number (a wind-tunnel set, e.g.), in place of the fitted ones: the zero-lift line,
+// the attached slope (with α0, Kirchhoff's inversion for f) and the skin friction.
+struct GivenBeddoesParameters {
+  double mach = 0.0;
+  double alpha0_deg = 0.0;
+  double cn_alpha_per_rad = 0.0;
+  double cd0 = 0.0;
+};
+
+// `fit` with the given α0, C_nα, C_d0 at its Mach number, interpolated linearly in M between
+// the entries of `given` (increasing M; the edge entries beyond them). α1, S1, S2 stay the
+// table's own. `given` empty: unchanged.
+void ApplyGivenParameters(std::span<const GivenBeddoesParameters> given, BeddoesFit* fit);
 
 }  // namespace rotorwake::solver

@@ -14,6 +14,7 @@
 #include <variant>
 #include <vector>
 
+#include "rotorwake/solver/airfoil.h"
 #include "rotorwake/solver/airfoil_table.h"
 #include "rotorwake/solver/biot_savart.h"
 #include "rotorwake/solver/schedule.h"
@@ -30,13 +31,22 @@ struct AtmosphereCase {
 enum class Rotation { kCcw, kCw };  // seen from above
 
 // The airfoil of the blade from r/R = from_r out to the next section's from_r (the first from
-// the root): the built-in model `name` or, with `table`, a C81 table read from `c81_file`.
+// the root): the built-in model `name` or, with `table`, a C81 table read from `c81_file`,
+// optionally with the Beddoes parameters of `beddoes` in place of those fitted to it.
 struct AirfoilSection {
   double from_r = 0.0;
   std::string name = "naca0012";
   std::string c81_file;
   SharedAirfoilTable table;
+  std::vector<GivenBeddoesParameters> beddoes;  // by increasing Mach number; empty: fitted
 };
+// The section's airfoil model options (airfoil.h).
+inline BeddoesAirfoilOptions AirfoilOptionsOf(const AirfoilSection& s) {
+  BeddoesAirfoilOptions options;
+  options.table = s.table;
+  options.given = s.beddoes;
+  return options;
+}
 inline AirfoilSection BuiltInAirfoil(std::string name) {
   AirfoilSection s;
   s.name = std::move(name);
