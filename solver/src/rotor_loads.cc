@@ -13,8 +13,8 @@ RotorLoads NormaliseLoads(const RotorForces& f, double rho, double radius, doubl
   const double pi = std::numbers::pi;
   const double force_scale = rho * pi * omega * omega * std::pow(radius, 4);
   const double moment_scale = force_scale * radius;
-  l.ct = f.thrust_n / force_scale;
-  l.cq = f.torque_n_m / moment_scale;
+  l.ct = f.thrust_n() / force_scale;
+  l.cq = f.torque_n_m() / moment_scale;
   // P = ΩQ and the power scale is Ω times the torque scale, so C_P = C_Q (and its parts).
   l.cp = l.cq;
   l.cpi = f.induced_torque_n_m / moment_scale;

@@ -528,6 +528,60 @@ struct UpwardPass {
   }
 };
 
+// When a source cell is far from a target block (file comment): the opening angle θ, the core
+// clearance κ (segment_tree.h) and, when error_bound > 0, the error bound with expansion order p.
+struct InteractionCriteria {
+  double inv_theta = 1.0;
+  double clearance = 0.0;
+  double error_bound = 0.0;
+  int order = 0;
+};
+
+// The interaction list of target block `blk`: the far cells (taken as their expansions) and the
+// ranges of near segments (summed directly), depth first, left before right, so that near
+// ranges come in tree order. `stack` is scratch.
+void BuildInteractionList(const std::vector<Node>& nodes, const Node& blk,
+                          const InteractionCriteria& k, std::vector<int>* stack,
+                          std::vector<int>* far,
+                          std::vector<std::pair<std::size_t, std::size_t>>* near) {
+  // Cell c is far if (p + 2) B_(p+1)/gap^(p+3) + (1.5/√2) Σ|Γ|l r_c³/gap⁵ ≤ error_bound,
+  // gap = d_min − ρ_c (file comment).
+  constexpr double kCoreBound = 1.0606601717798212;  // 1.5/√2
+  const bool bounded = k.error_bound > 0;
+  far->clear();
+  near->clear();
+  stack->assign(1, 0);
+  while (!stack->empty()) {
+    const int id = stack->back();
+    stack->pop_back();
+    const Node& c = nodes[id];
+    const double dx = c.c[0] - blk.c[0], dy = c.c[1] - blk.c[1], dz = c.c[2] - blk.c[2];
+    const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
+    const double gap = dist - c.radius - blk.radius;  // d_min − ρ_c
+    bool within_bound = true;
+    if (bounded && gap > 0) {
+      const double ig2 = 1.0 / (gap * gap);
+      double ig_p3 = ig2 / gap;  // gap^−(p+3)
+      for (int e = 0; e < k.order; ++e) ig_p3 /= gap;
+      within_bound =
+          (k.order + 2) * c.bound * ig_p3 + kCoreBound * c.core_bound * ig2 * ig2 / gap <=
+          k.error_bound;
+    }
+    if (dist > c.radius * k.inv_theta + blk.radius && gap >= k.clearance * c.core && within_bound) {
+      far->push_back(id);  // every target of the block sees the cell within θ
+    } else if (c.leaf()) {
+      if (!near->empty() && near->back().second == c.begin) {
+        near->back().second = c.end;
+      } else {
+        near->emplace_back(c.begin, c.end);
+      }
+    } else {
+      stack->push_back(c.right);
+      stack->push_back(c.left);
+    }
+  }
+}
+
 }  // namespace
 
 SegmentTree::SegmentTree(const SegmentArrays& s, CoreModel model, const SegmentTreeOptions& options)
@@ -651,13 +705,9 @@ void SegmentTree::Impl::EvaluateWith(const PointArrays& targets, VelocityArrays*
     BoundingSphere({{sorted.x.data(), sorted.y.data(), sorted.z.data()}}, n.begin, n.end, &n);
     blocks.push_back(n);
   }
-  const double inv_theta = 1.0 / options.opening_angle;
-  const double clearance = options.core_clearance;  // κ (segment_tree.h)
   const int order = ExpansionOrder(options.multipole_order);
-  // Cell c is far if (p + 2) B_(p+1)/gap^(p+3) + (1.5/√2) Σ|Γ|l r_c³/gap⁵ ≤ error_bound,
-  // gap = d_min − ρ_c (file comment).
-  constexpr double kCoreBound = 1.0606601717798212;  // 1.5/√2
-  const bool bounded = error_bound > 0;
+  const InteractionCriteria criteria{1.0 / options.opening_angle, options.core_clearance,
+                                     error_bound, order};
   const std::size_t nblocks = blocks.size();
   double near_count = 0, far_count = 0;
   const bool parallel = static_cast<double>(segments.size()) * static_cast<double>(nt) > 1e5;
@@ -671,39 +721,7 @@ void SegmentTree::Impl::EvaluateWith(const PointArrays& targets, VelocityArrays*
 #pragma omp for schedule(dynamic, 1)
     for (std::size_t b = 0; b < nblocks; ++b) {
       const Node& blk = blocks[b];
-      // Interaction list, depth first, left before right: near ranges come in tree order.
-      far.clear();
-      near.clear();
-      stack.assign(1, 0);
-      while (!stack.empty()) {
-        const int id = stack.back();
-        stack.pop_back();
-        const Node& c = nodes[id];
-        const double dx = c.c[0] - blk.c[0], dy = c.c[1] - blk.c[1], dz = c.c[2] - blk.c[2];
-        const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
-        const double gap = dist - c.radius - blk.radius;  // d_min − ρ_c
-        bool within_bound = true;
-        if (bounded && gap > 0) {
-          const double ig2 = 1.0 / (gap * gap);
-          double ig_p3 = ig2 / gap;  // gap^−(p+3)
-          for (int e = 0; e < order; ++e) ig_p3 /= gap;
-          within_bound =
-              (order + 2) * c.bound * ig_p3 + kCoreBound * c.core_bound * ig2 * ig2 / gap <=
-              error_bound;
-        }
-        if (dist > c.radius * inv_theta + blk.radius && gap >= clearance * c.core && within_bound) {
-          far.push_back(id);  // every target of the block sees the cell within θ
-        } else if (c.leaf()) {
-          if (!near.empty() && near.back().second == c.begin) {
-            near.back().second = c.end;
-          } else {
-            near.emplace_back(c.begin, c.end);
-          }
-        } else {
-          stack.push_back(c.right);
-          stack.push_back(c.left);
-        }
-      }
+      BuildInteractionList(nodes, blk, criteria, &stack, &far, &near);
       std::size_t nn = 0;
       for (const auto& r : near) nn += r.second - r.first;
       local.resize(nn);

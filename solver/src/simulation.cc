@@ -339,6 +339,48 @@ double Simulation::PitchRateRadS(int r, int k, double tau_s, const BladeMotion& 
          (2.0 * m.h_s);
 }
 
+namespace {
+
+// One section's airfoil step and its lift and drag per unit span in the blade frame, across and
+// along the resultant velocity v_tot at the bound vortex.
+struct SectionForces {
+  UnsteadySectionLoads airfoil;
+  double mach = 0.0;
+  Eigen::Vector3d lift_n_m, drag_n_m;
+};
+
+SectionForces StepSection(const IndicialAirfoil& foil, IndicialSectionState* state, double gamma,
+                          double chord, const Eigen::Vector3d& v_tot, double pitch_rate_rad_s,
+                          double sound, double rho, double dt_s) {
+  const double u_t = -v_tot.y();  // air moving aft over the section (toward −y_b)
+  const double u_p = -v_tot.z();  // air moving down through the section
+  const double u = std::hypot(u_t, u_p);
+  SectionInput in;
+  // Kutta–Joukowski with the airfoil's lift slope a = 2π/β at the section's Mach number (the
+  // slope the Göthert boundary condition solved for): ρ U Γ = ½ ρ U² c a α → α = 2Γ/(a c U),
+  // so the attached lift is the lattice's ρUΓ.
+  // The lattice's Γ is measured from the zero-lift line (weissinger.h): α = α0 + 2Γ/(a c U).
+  const double slope = foil.airfoil().NormalForceSlope(u / sound);
+  const double alpha0 = foil.airfoil().ZeroLiftAngle(u / sound);
+  in.alpha_rad = alpha0 + (u > 0.0 ? 2.0 * gamma / (slope * chord * u) : 0.0);
+  in.pitch_rate = u > 0.0 ? pitch_rate_rad_s * chord / u : 0.0;
+  in.speed_m_s = u;
+  in.mach = u / sound;
+  in.chord_m = chord;
+  in.time_step_s = dt_s;
+  SectionForces out;
+  out.airfoil = foil.Step(in, state);
+  out.mach = in.mach;
+  const double q_dyn = 0.5 * rho * u * u * chord;
+  const double lift = q_dyn * out.airfoil.cl, drag = q_dyn * out.airfoil.cd;
+  const double phi = std::atan2(u_p, u_t);  // inflow angle of the resultant
+  out.lift_n_m = Eigen::Vector3d(0.0, -lift * std::sin(phi), lift * std::cos(phi));
+  out.drag_n_m = Eigen::Vector3d(0.0, -drag * std::cos(phi), -drag * std::sin(phi));
+  return out;
+}
+
+}  // namespace
+
 void Simulation::BladeLoads(int r, int k, double t_s, const BladeMotion& m,
                             const Eigen::VectorXd& gamma,
                             const std::vector<Eigen::Vector3d>& v_rel,
@@ -369,33 +411,12 @@ void Simulation::BladeLoads(int r, int k, double t_s, const BladeMotion& m,
   bo.azimuth_rad = m.psi_rad;
   bo.sections.resize(wb.panels());
   for (int i = 0; i < wb.panels(); ++i) {
-    const Eigen::Vector3d v_tot = v_rel[i] + v_self[i];
-    const double u_t = -v_tot.y();  // air moving aft over the section (toward −y_b)
-    const double u_p = -v_tot.z();  // air moving down through the section
-    const double u = std::hypot(u_t, u_p);
-    const double chord = plan.mid_chord_m[i];
-    SectionInput in;
-    // Kutta–Joukowski with the airfoil's lift slope a = 2π/β at the section's Mach number (the
-    // slope the Göthert boundary condition solved for): ρ U Γ = ½ ρ U² c a α → α = 2Γ/(a c U),
-    // so the attached lift is the lattice's ρUΓ.
-    // The lattice's Γ is measured from the zero-lift line (weissinger.h): α = α0 + 2Γ/(a c U).
-    const IndicialAirfoil& foil = rs.section_airfoils[i];
-    const double slope = foil.airfoil().NormalForceSlope(u / sound);
-    const double alpha0 = foil.airfoil().ZeroLiftAngle(u / sound);
-    in.alpha_rad = alpha0 + (u > 0.0 ? 2.0 * gamma[i] / (slope * chord * u) : 0.0);
-    in.pitch_rate = u > 0.0 ? pitch_rate_rad_s * chord / u : 0.0;
-    in.speed_m_s = u;
-    in.mach = u / sound;
-    in.chord_m = chord;
-    in.time_step_s = dt_s_;
-    const UnsteadySectionLoads sl = foil.Step(in, &bs.sections[i]);
-    const double q_dyn = 0.5 * rho * u * u * chord;
-    const double lift = q_dyn * sl.cl, drag = q_dyn * sl.cd;
-    const double phi = std::atan2(u_p, u_t);  // inflow angle of the resultant
+    const SectionForces sf =
+        StepSection(rs.section_airfoils[i], &bs.sections[i], gamma[i], plan.mid_chord_m[i],
+                    v_rel[i] + v_self[i], pitch_rate_rad_s, sound, rho, dt_s_);
+    const UnsteadySectionLoads& sl = sf.airfoil;
+    const Eigen::Vector3d &f_lift = sf.lift_n_m, &f_drag = sf.drag_n_m;
     const double dr = plan.width_m[i];
-    // Forces per unit span in the blade frame: lift ⟂ and drag ∥ to the resultant.
-    const Eigen::Vector3d f_lift(0.0, -lift * std::sin(phi), lift * std::cos(phi));
-    const Eigen::Vector3d f_drag(0.0, -drag * std::cos(phi), -drag * std::sin(phi));
     const Eigen::Vector3d& at_b = wb.lattice().bound_mid_m[i];
     // Aerodynamic root loads about the hinge; the flap moment is seed eq. 2.57's M_A.
     // Normal (along z) and chordwise (toward the trailing edge) force per span.
@@ -409,7 +430,6 @@ void Simulation::BladeLoads(int r, int k, double t_s, const BladeMotion& m,
     const Eigen::Vector3d p_h = wake_to_hub * (m.now * at_b - hub_to_wake.translation());
     const Eigen::Vector3d fl_h = hub_from_blade * f_lift * dr;
     const Eigen::Vector3d fd_h = hub_from_blade * f_drag * dr;
-    forces->thrust_n += (fl_h + fd_h).z();
     forces->hub_force_n += fl_h + fd_h;
     forces->hub_moment_n_m += p_h.cross(fl_h + fd_h);
     forces->induced_torque_n_m += -sense * p_h.cross(fl_h).z();
@@ -424,7 +444,7 @@ void Simulation::BladeLoads(int r, int k, double t_s, const BladeMotion& m,
     so.width_m = dr;
     so.alpha_rad = sl.alpha_effective_rad;
     so.cl = sl.cl;
-    so.cl_mach2 = sl.cl * in.mach * in.mach;
+    so.cl_mach2 = sl.cl * sf.mach * sf.mach;
     so.gamma_m2_s = gamma[i];
     so.inflow_m_s = -v_ind_h.z();
     so.normal_force_n_m = f_normal;
@@ -448,7 +468,6 @@ void Simulation::BladeLoads(int r, int k, double t_s, const BladeMotion& m,
 void Simulation::FinishRotorLoads(int r, double tau_s, RotorForces forces) {
   RotorState& rs = rotors_[r];
   RotorOutput& out = outputs_[r];
-  forces.torque_n_m = forces.induced_torque_n_m + forces.profile_torque_n_m;
   out.loads = NormaliseLoads(forces, case_.atmosphere.density_kg_m3, rs.def.radius_m,
                              rs.def.omega_rad_s);
   double c0 = 0.0, c1 = 0.0, c2 = 0.0;

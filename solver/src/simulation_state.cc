@@ -11,11 +11,11 @@ namespace rotorwake::solver {
 
 // "rotorwake-state" and a layout version: bump it when a visitor changes.
 constexpr std::string_view kStateMagic = "rotorwake-state";
-constexpr int kStateLayout = 3;
+constexpr int kStateLayout = 4;
 
 void Visit(StateArchive& a, RotorForces& f) {
-  VisitAll(a, f.thrust_n, f.torque_n_m, f.induced_torque_n_m, f.profile_torque_n_m,
-           f.roll_moment_n_m, f.pitch_moment_n_m, f.hub_force_n, f.hub_moment_n_m);
+  VisitAll(a, f.induced_torque_n_m, f.profile_torque_n_m, f.roll_moment_n_m, f.pitch_moment_n_m,
+           f.hub_force_n, f.hub_moment_n_m);
 }
 
 void Visit(StateArchive& a, RotorLoads& l) {

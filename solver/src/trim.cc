@@ -343,21 +343,67 @@ bool RunAndMeasure(Simulation* sim, int revolutions, std::vector<TrimMeasurement
   return true;
 }
 
+namespace {
+
+// Why `options` cannot trim the case of `sim`; empty if they can.
+std::string TrimSetupError(const Simulation& sim, const TrimOptions& options) {
+  std::string error;
+  if (!options.IsValid(&error)) return "invalid trim options: " + error;
+  const std::vector<RotorCase>& rotor_cases = sim.case_definition().rotors;
+  if (options.mode == TrimMode::kTorqueBalance &&
+      (rotor_cases.size() != 2 || rotor_cases[0].rotation == rotor_cases[1].rotation)) {
+    return "torque balance needs exactly two rotors turning in opposite senses "
+           "(seed eqs. 2.87–2.89)";
+  }
+  return {};
+}
+
+// Newton update, eq. 2.86 (2.89), applied to the simulation's controls; returns the step taken.
+// A step is at most 2° per control (the response is linear only near the solution); the whole
+// step is scaled, so a coupled step keeps its direction.
+Eigen::VectorXd NewtonStep(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& y,
+                           Simulation* sim) {
+  Eigen::VectorXd dx = jacobian.fullPivLu().solve(y);
+  const double limit = 2.0 * kDegToRad;
+  const double biggest = dx.cwiseAbs().maxCoeff();
+  if (biggest > limit) dx *= limit / biggest;
+  SetControlVector(ControlVector(*sim) - dx, sim);
+  return -dx;
+}
+
+// Whether the last step's predicted change stands above the scatter of a difference of two
+// m-revolution means (2√2 σ/√m), so that a Broyden update from it is not made of noise.
+bool StepAboveScatter(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& dx,
+                      const Eigen::VectorXd& sigma, int measured_revolutions) {
+  return dx.size() > 0 && ((jacobian * dx).cwiseAbs().array() >
+                           (2.0 * std::sqrt(2.0) * sigma / std::sqrt(measured_revolutions)).array())
+                              .any();
+}
+
+// Average more revolutions while the scatter of a mean (noise, of m revolutions) exceeds a
+// tolerance: m grows to (noise/tol)² m, at most kMaxMeasuredRevolutions, and an iteration runs
+// m + 1 revolutions.
+void AverageMoreWhileNoisy(const Eigen::VectorXd& noise, const Eigen::VectorXd& tolerance,
+                           int measured_revolutions, TrimOptions* run) {
+  const double need =
+      ((noise.array() / tolerance.array()).square()).maxCoeff() * measured_revolutions;
+  if (need > run->measured_revolutions) {
+    run->measured_revolutions =
+        std::min(kMaxMeasuredRevolutions,
+                 std::max(run->measured_revolutions, static_cast<int>(std::ceil(need))));
+    run->revolutions_per_iteration =
+        std::max(run->revolutions_per_iteration, run->measured_revolutions + 1);
+  }
+}
+
+}  // namespace
+
 TrimSummary Trim(Simulation* sim, const TrimOptions& options,
                  const std::function<void(const TrimIteration&)>& on_iteration) {
   TrimSummary summary;
+  summary.message = TrimSetupError(*sim, options);
+  if (!summary.message.empty()) return summary;
   std::string error;
-  if (!options.IsValid(&error)) {
-    summary.message = "invalid trim options: " + error;
-    return summary;
-  }
-  const std::vector<RotorCase>& rotor_cases = sim->case_definition().rotors;
-  if (options.mode == TrimMode::kTorqueBalance &&
-      (rotor_cases.size() != 2 || rotor_cases[0].rotation == rotor_cases[1].rotation)) {
-    summary.message = "torque balance needs exactly two rotors turning in opposite senses "
-                      "(seed eqs. 2.87–2.89)";
-    return summary;
-  }
   const TrimResidual residual(sim->case_definition(), options);
   const Eigen::VectorXd tolerance = residual.Tolerances(sim->rotors().size());
   TrimOptions run = options;  // its measured_revolutions grow with the scatter seen
@@ -412,10 +458,7 @@ TrimSummary Trim(Simulation* sim, const TrimOptions& options,
           summary.message = "trim Jacobian: " + error;
           return summary;
         }
-      } else if (previous_dx.size() > 0 &&
-                 ((jacobian * previous_dx).cwiseAbs().array() >
-                  (2.0 * std::sqrt(2.0) * sigma / std::sqrt(rec.measured_revolutions)).array())
-                     .any()) {
+      } else if (StepAboveScatter(jacobian, previous_dx, sigma, rec.measured_revolutions)) {
         BroydenUpdate(previous_dx, y - previous_y, residual.block_diagonal(), &jacobian);
       }
     }
@@ -427,26 +470,10 @@ TrimSummary Trim(Simulation* sim, const TrimOptions& options,
                         (rec.within_scatter ? ScatterNote(rec) : std::string());
       return summary;
     }
-    // Newton update, eq. 2.86 (2.89). A step is at most 2° per control (the response is linear
-    // only near the solution); the whole step is scaled, so a coupled step keeps its direction.
-    Eigen::VectorXd dx = jacobian.fullPivLu().solve(y);
-    const double limit = 2.0 * kDegToRad;
-    const double biggest = dx.cwiseAbs().maxCoeff();
-    if (biggest > limit) dx *= limit / biggest;
-    SetControlVector(ControlVector(*sim) - dx, sim);
-    previous_dx = -dx;
+    previous_dx = NewtonStep(jacobian, y, sim);
     previous_y = y;
     previous_norm = norm;
-    // Average more revolutions while the scatter of a mean exceeds a tolerance.
-    const double need = ((noise.array() / tolerance.array()).square()).maxCoeff() *
-                        rec.measured_revolutions;
-    if (need > run.measured_revolutions) {
-      run.measured_revolutions =
-          std::min(kMaxMeasuredRevolutions,
-                   std::max(run.measured_revolutions, static_cast<int>(std::ceil(need))));
-      run.revolutions_per_iteration =
-          std::max(run.revolutions_per_iteration, run.measured_revolutions + 1);
-    }
+    AverageMoreWhileNoisy(noise, tolerance, rec.measured_revolutions, &run);
   }
   summary.termination = TrimSummary::Termination::kNoConvergence;
   summary.message = NoConvergenceMessage(options, summary.iterations.back());

@@ -62,10 +62,9 @@ TEST(FirstHarmonicWindow, KeepsOnlyTheLastSteps) {
 // C_T = T/(ρπΩ²R⁴), C_Q = Q/(ρπΩ²R⁵) = C_P, C_P = C_Pi + C_P0 (seed nomenclature).
 TEST(RotorLoads, NormalisesLikeTheSeed) {
   RotorForces f;
-  f.thrust_n = 1000.0;
+  f.hub_force_n.z() = 1000.0;
   f.induced_torque_n_m = 30.0;
   f.profile_torque_n_m = 10.0;
-  f.torque_n_m = 40.0;
   f.roll_moment_n_m = 5.0;
   const double rho = 1.2, r = 2.0, om = 30.0;
   const RotorLoads l = NormaliseLoads(f, rho, r, om);

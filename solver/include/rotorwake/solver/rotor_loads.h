@@ -15,8 +15,9 @@ class StateArchive;
 // the shaft must supply (positive for a power-absorbing rotor); moments are body-axis roll (right
 // side down) and pitch (nose up) moments of the aerodynamic forces about the hub.
 struct RotorForces {
-  double thrust_n = 0.0;
-  double torque_n_m = 0.0;
+  double thrust_n() const { return hub_force_n.z(); }
+  // The torque the shaft supplies (positive when the rotor absorbs power), its two parts.
+  double torque_n_m() const { return induced_torque_n_m + profile_torque_n_m; }
   double induced_torque_n_m = 0.0;  // from lift tilted by the inflow angle (L sin φ)
   double profile_torque_n_m = 0.0;  // from section drag (D cos φ)
   double roll_moment_n_m = 0.0;
