@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "run_schema.h"
@@ -297,8 +298,9 @@ IoStatus RunWriters::WriteWake(const RunDirectory& dir, const solver::Simulation
 
 // Each blade's lifting line: a polyline through its sections' bound-vortex mid-points (the
 // quarter chord, where the section loads act), flapped and at its azimuth, in the wake files'
-// z-up frame, with the section values of spanwise.csv per point. Listed in wake.pvd as the part
-// after the rotors' wakes, so ParaView shows blades and wake of a snapshot together.
+// z-up frame, with the section values of spanwise.csv per point; then the blade surfaces. Listed in
+// wake.pvd as the part after the rotors' wakes, so ParaView shows blades and wake of a snapshot
+// together.
 IoStatus RunWriters::WriteBladeLines(const RunDirectory& dir, const solver::Simulation& sim,
                                      int rotor, double time_s) {
   const solver::Case& c = sim.case_definition();
@@ -331,6 +333,33 @@ IoStatus RunWriters::WriteBladeLines(const RunDirectory& dir, const solver::Simu
     blade.values.push_back(static_cast<double>(k + 1));
     psi.values.push_back(WrapDeg(b.azimuth_rad));
     beta.values.push_back(b.flap_rad * kRadToDeg);
+  }
+  // The blade surfaces: per section a flat quadrilateral from leading to trailing edge across
+  // the panel's width, at its chord and pitch, carrying the section's values.
+  for (std::size_t k = 0; k < blades.size(); ++k) {
+    const solver::BladeOutput& b = blades[k];
+    const Eigen::Affine3d to_wake =
+        wake_from_hub * solver::HubFromBladeTransform(sim.mount(rotor), b.azimuth_rad, b.flap_rad);
+    for (const solver::SectionOutput& s : b.sections) {
+      pd.polygons.push_back(VtkPolyData::PointRange{pd.points.size(), 4});
+      const double r = s.r_over_radius * radius, half = 0.5 * s.width_m;
+      for (const auto& [span, chordwise] :
+           {std::pair{r - half, 0.25}, std::pair{r + half, 0.25}, std::pair{r + half, -0.75},
+            std::pair{r - half, -0.75}}) {
+        const Eigen::Vector3d p =
+            to_wake * solver::BladeSectionPoint(span, chordwise * s.chord_m, s.pitch_rad);
+        pd.points.push_back({p.x(), -p.y(), -p.z()});
+        r_r.values.push_back(s.r_over_radius);
+        gamma.values.push_back(s.gamma_m2_s);
+        cl.values.push_back(s.cl);
+        alpha.values.push_back(s.alpha_rad * kRadToDeg);
+        inflow.values.push_back(s.inflow_m_s);
+        normal.values.push_back(s.normal_force_n_m);
+      }
+      blade.values.push_back(static_cast<double>(k + 1));
+      psi.values.push_back(WrapDeg(b.azimuth_rad));
+      beta.values.push_back(b.flap_rad * kRadToDeg);
+    }
   }
   pd.point_data = {r_r, gamma, cl, alpha, inflow, normal};
   pd.cell_data = {blade, psi, beta};

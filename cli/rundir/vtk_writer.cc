@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstring>
 #include <string_view>
+#include <tuple>
 #include <utility>
 
 #include "atomic_file.h"
@@ -159,13 +160,16 @@ IoStatus ValidateArrays(std::string_view kind, const std::vector<VtkArray>& arra
 
 IoStatus ValidatePolyData(const VtkPolyData& data) {
   const std::size_t num_points = data.points.size();
-  for (std::size_t i = 0; i < data.polylines.size(); ++i) {
-    const VtkPolyData::PointRange& line = data.polylines[i];
-    if (line.count == 0 || line.first > num_points || line.count > num_points - line.first) {
-      return IoStatus::Error(StrCat("polyline ", std::to_string(i), " [",
-                                    std::to_string(line.first), ", +", std::to_string(line.count),
-                                    ") is empty or exceeds the ", std::to_string(num_points),
-                                    " points"));
+  for (const auto& [cells, kind, least] : {std::tuple{&data.polylines, "polyline", std::size_t{1}},
+                                           std::tuple{&data.polygons, "polygon", std::size_t{3}}}) {
+    for (std::size_t i = 0; i < cells->size(); ++i) {
+      const VtkPolyData::PointRange& cell = (*cells)[i];
+      if (cell.count < least || cell.first > num_points || cell.count > num_points - cell.first) {
+        return IoStatus::Error(StrCat(kind, " ", std::to_string(i), " [",
+                                      std::to_string(cell.first), ", +", std::to_string(cell.count),
+                                      ") has too few or exceeds the ", std::to_string(num_points),
+                                      " points"));
+      }
     }
   }
   for (std::size_t i = 0; i < data.vertices.size(); ++i) {
@@ -178,7 +182,8 @@ IoStatus ValidatePolyData(const VtkPolyData& data) {
   if (IoStatus status = ValidateArrays("point", data.point_data, num_points); !status.ok()) {
     return status;
   }
-  return ValidateArrays("cell", data.cell_data, data.vertices.size() + data.polylines.size());
+  return ValidateArrays("cell", data.cell_data,
+                        data.vertices.size() + data.polylines.size() + data.polygons.size());
 }
 
 namespace {
@@ -252,7 +257,8 @@ IoStatus WriteVtp(const std::filesystem::path& path, const VtkPolyData& data,
   AppendHead("PolyData", "", data.time_s, encoding, &xml);
   xml += "    <Piece NumberOfPoints=\"" + std::to_string(data.points.size()) +
          "\" NumberOfVerts=\"" + std::to_string(data.vertices.size()) + "\" NumberOfLines=\"" +
-         std::to_string(data.polylines.size()) + "\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n";
+         std::to_string(data.polylines.size()) + "\" NumberOfStrips=\"0\" NumberOfPolys=\"" +
+         std::to_string(data.polygons.size()) + "\">\n";
   AppendAttributeArrays("PointData", data.point_data, encoding, &xml);
   AppendAttributeArrays("CellData", data.cell_data, encoding, &xml);
   AppendPoints(data.points, encoding, &xml);
@@ -266,16 +272,18 @@ IoStatus WriteVtp(const std::filesystem::path& path, const VtkPolyData& data,
     }
     AppendCells("Verts", connectivity, offsets, encoding, &xml);
   }
-  if (!data.polylines.empty()) {
+  for (const auto& [cells, tag] :
+       {std::pair{&data.polylines, "Lines"}, std::pair{&data.polygons, "Polys"}}) {
+    if (cells->empty()) continue;
     connectivity.clear();
     offsets.clear();
-    for (const VtkPolyData::PointRange& line : data.polylines) {
-      for (std::size_t k = 0; k < line.count; ++k) {
-        connectivity.push_back(static_cast<std::int64_t>(line.first + k));
+    for (const VtkPolyData::PointRange& cell : *cells) {
+      for (std::size_t k = 0; k < cell.count; ++k) {
+        connectivity.push_back(static_cast<std::int64_t>(cell.first + k));
       }
       offsets.push_back(static_cast<std::int64_t>(connectivity.size()));
     }
-    AppendCells("Lines", connectivity, offsets, encoding, &xml);
+    AppendCells(tag, connectivity, offsets, encoding, &xml);
   }
   xml += "    </Piece>\n";
   xml += "  </PolyData>\n";

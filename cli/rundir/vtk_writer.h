@@ -52,9 +52,10 @@ struct VtkPolyData {
 
   std::vector<std::array<double, 3>> points;  // x, y, z in metres
   std::vector<PointRange> polylines;          // "Lines" cells
+  std::vector<PointRange> polygons;           // "Polys" cells of consecutive points, ≥ 3 each
   std::vector<std::size_t> vertices;          // point indices drawn as one-point "Verts" cells
   std::vector<VtkArray> point_data;           // one tuple per point
-  // One tuple per cell, in VTK's cell order: all vertices first, then all polylines.
+  // One tuple per cell, in VTK's cell order: vertices, then polylines, then polygons.
   std::vector<VtkArray> cell_data;
   // Written as the FieldData array "TimeValue", so a lone .vtp opened in ParaView shows its time.
   std::optional<double> time_s;

@@ -7,8 +7,11 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "base64.h"
@@ -141,6 +144,38 @@ IoStatus DecodeArray(std::string_view format, bool compressed, std::string_view 
   return IoStatus::Ok();
 }
 
+// The cells of a Lines or Polys section as point ranges; each must list consecutive points.
+IoStatus ConsecutiveRanges(std::string_view tag, std::string_view kind,
+                           const std::vector<std::int64_t>& connectivity,
+                           const std::vector<std::int64_t>& offsets, std::size_t points,
+                           std::vector<VtkPolyData::PointRange>* out) {
+  const auto num_points = static_cast<std::int64_t>(points);
+  std::int64_t start = 0;
+  for (std::size_t cell = 0; cell < offsets.size(); ++cell) {
+    const std::int64_t end = offsets[cell];
+    if (end <= start || end > static_cast<std::int64_t>(connectivity.size())) {
+      return IoStatus::Error(StrCat("bad ", tag, " offsets"));
+    }
+    // Checked before the indices that follow it are compared with first + 1, first + 2, …
+    const std::int64_t first = connectivity[start];
+    if (first < 0 || first >= num_points) {
+      return IoStatus::Error(StrCat(tag, " connectivity[", std::to_string(start), "] (", kind, " ",
+                                    std::to_string(cell), ") is point ", std::to_string(first),
+                                    ", expected an index below the ", std::to_string(num_points),
+                                    " points"));
+    }
+    for (std::int64_t k = start; k < end; ++k) {
+      if (connectivity[k] != first + (k - start)) {
+        return IoStatus::Error(
+            StrCat(kind, " with non-consecutive points (not written by rotorwake)"));
+      }
+    }
+    out->push_back({static_cast<std::size_t>(first), static_cast<std::size_t>(end - start)});
+    start = end;
+  }
+  return IoStatus::Ok();
+}
+
 }  // namespace
 
 IoStatus ParseVtp(std::string_view xml, std::string_view source_name, VtkPolyData* data) {
@@ -159,7 +194,8 @@ IoStatus ParseVtp(std::string_view xml, std::string_view source_name, VtkPolyDat
     return fail("header_type must be UInt64");
   }
   std::string section;
-  std::vector<std::int64_t> line_connectivity, line_offsets, vert_connectivity, vert_offsets;
+  // Connectivity and offsets of each cell section.
+  std::map<std::string, std::pair<std::vector<std::int64_t>, std::vector<std::int64_t>>> cells;
   std::size_t cursor = 0;
   while (true) {
     const std::size_t open = xml.find('<', cursor);
@@ -168,7 +204,8 @@ IoStatus ParseVtp(std::string_view xml, std::string_view source_name, VtkPolyDat
     if (close == std::string_view::npos) return fail("unterminated tag");
     const std::string_view tag = xml.substr(open, close - open + 1);
     cursor = close + 1;
-    for (const char* name : {"PointData", "CellData", "Points", "Lines", "Verts", "FieldData"}) {
+    for (const char* name :
+         {"PointData", "CellData", "Points", "Lines", "Verts", "Polys", "FieldData"}) {
       if (tag.starts_with(StrCat("<", name, ">")) || tag.starts_with(StrCat("<", name, " "))) {
         section = name;
       }
@@ -198,11 +235,11 @@ IoStatus ParseVtp(std::string_view xml, std::string_view source_name, VtkPolyDat
       if (IoStatus s = DecodeArray(format, compressed, body, &values); !s.ok()) {
         return fail(StrCat(where(), s.message()));
       }
-      const bool is_lines = section == "Lines";
-      if (section != "Lines" && section != "Verts")
+      if (section != "Lines" && section != "Verts" && section != "Polys") {
         return fail(StrCat(where(), "Int64 outside cells"));
-      if (name == "connectivity") (is_lines ? line_connectivity : vert_connectivity) = values;
-      if (name == "offsets") (is_lines ? line_offsets : vert_offsets) = values;
+      }
+      if (name == "connectivity") cells[section].first = values;
+      if (name == "offsets") cells[section].second = values;
       continue;
     }
     if (type != "Float64") return fail(StrCat(where(), "type '", type, "' unsupported"));
@@ -223,31 +260,16 @@ IoStatus ParseVtp(std::string_view xml, std::string_view source_name, VtkPolyDat
       data->time_s = array.values[0];
     }
   }
-  // Cells: polylines must be consecutive point ranges (what the writer produces).
-  const auto num_points = static_cast<std::int64_t>(data->points.size());
-  std::int64_t start = 0;
-  for (std::size_t line = 0; line < line_offsets.size(); ++line) {
-    const std::int64_t end = line_offsets[line];
-    if (end <= start || end > static_cast<std::int64_t>(line_connectivity.size())) {
-      return fail("bad Lines offsets");
+  // Cells: polylines and polygons must be consecutive point ranges (what the writer produces).
+  for (const auto& [tag, kind, out] : {std::tuple{"Lines", "polyline", &data->polylines},
+                                       std::tuple{"Polys", "polygon", &data->polygons}}) {
+    const auto& [connectivity, offsets] = cells[tag];
+    if (IoStatus s = ConsecutiveRanges(tag, kind, connectivity, offsets, data->points.size(), out);
+        !s.ok()) {
+      return fail(s.message());
     }
-    // Checked before the indices that follow it are compared with first + 1, first + 2, …
-    const std::int64_t first = line_connectivity[start];
-    if (first < 0 || first >= num_points) {
-      return fail(StrCat("Lines connectivity[", std::to_string(start), "] (polyline ",
-                         std::to_string(line), ") is point ", std::to_string(first),
-                         ", expected an index below the ", std::to_string(num_points), " points"));
-    }
-    for (std::int64_t k = start; k < end; ++k) {
-      if (line_connectivity[k] != first + (k - start)) {
-        return fail("polyline with non-consecutive points (not written by rotorwake)");
-      }
-    }
-    data->polylines.push_back(
-        {static_cast<std::size_t>(first), static_cast<std::size_t>(end - start)});
-    start = end;
   }
-  for (const std::int64_t index : vert_connectivity) {
+  for (const std::int64_t index : cells["Verts"].first) {
     data->vertices.push_back(static_cast<std::size_t>(index));
   }
   if (IoStatus s = ValidatePolyData(*data); !s.ok()) return fail(s.message());

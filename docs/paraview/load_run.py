@@ -100,6 +100,7 @@ def show(wake, probes, time_s, tubes):
     display.SetScalarBarVisibility(view, True)
     bar = pv.GetScalarBar(pv.GetColorTransferFunction("age_deg"), view)
     bar.Title, bar.ComponentTitle = "wake age", "[deg]"
+    bar.TitleFontSize, bar.LabelFontSize, bar.RangeLabelFormat = 14, 12, "%-#6.0f"
     for reader in probes.values():
         probe = pv.Show(reader, view)
         pv.ColorBy(probe, ("POINTS", "velocity_m_s", "Magnitude"))

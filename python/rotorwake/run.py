@@ -128,6 +128,32 @@ def read_vtp(path):
     return filaments
 
 
+def read_vtp_polygons(path):
+    """The polygons of a .vtp file (the blade surfaces of blade_lines/): "points" (n, k, 3), the
+    k corners of each of the n polygons (metres, z up), every point-data array as (n, k), and the
+    cell data per polygon in "cell" (VTK's cell order: vertices, lines, then polygons)."""
+    root, array, time_s = _vtk_file(path)
+    piece = root.find("PolyData/Piece")
+    polys = piece.find("Polys")
+    if polys is None:
+        return {"points": np.zeros((0, 0, 3)), "time_s": time_s, "cell": {}}
+    cells = {a.get("Name"): array(a) for a in polys.findall("DataArray")}
+    offsets, connectivity = cells["offsets"], cells["connectivity"]
+    corners = np.diff(np.concatenate(([0], offsets)))
+    if len(set(corners)) > 1:
+        raise ValueError(f"{path}: polygons with different corner counts {sorted(set(corners))}")
+    k = int(corners[0])
+    index = connectivity.reshape(-1, k)
+    first = sum(len(array(a)) for section in ("Verts", "Lines") if piece.find(section) is not None
+                for a in piece.find(section).findall("DataArray") if a.get("Name") == "offsets")
+    out = {"points": array(piece.find("Points/DataArray"))[index], "time_s": time_s,
+           "cell": {a.get("Name"): array(a)[first:first + len(index)]
+                    for a in piece.findall("CellData/DataArray")}}
+    for a in piece.findall("PointData/DataArray"):
+        out[a.get("Name")] = array(a)[index]
+    return out
+
+
 class Run:
     """One run directory. Tables are read on first use."""
 
@@ -197,6 +223,15 @@ class Run:
         line (its sections' quarter-chord points, z up), the section values per point (r_R,
         gamma_m2_s, Cl, alpha_deg, inflow_m_s, Fn_N_m) and "blade" 1 … N_b."""
         return self._snapshot("blade_lines", step)
+
+    def blade_surfaces(self, step):
+        """{rotor: read_vtp_polygons} at snapshot `step`: one quadrilateral per blade section from
+        leading to trailing edge, at its chord and pitch, with the section's values ("r_R",
+        "gamma_m2_s", "Cl", …, per corner) and cell["blade"] 1 … N_b."""
+        out = {}
+        for p in sorted((self.directory / "blade_lines").glob(f"*_{step:06d}.vtp")):
+            out[p.stem.rsplit("_", 1)[0]] = read_vtp_polygons(p)
+        return out
 
     def plane_probe(self, name, step):
         """The plane probe `name` at snapshot `step` (read_vts): its grid of points and

@@ -42,6 +42,13 @@ def main(directory):
     assert [line["blade"] for line in lines] == [1, 2], [line["blade"] for line in lines]
     stations = run.spanwise.query("step == @run.wake_steps[-1] and blade == 1")["r_R"].to_numpy()
     assert np.allclose(lines[0]["r_R"], stations), (lines[0]["r_R"], stations)
+    # The blade surfaces in the same files: a quadrilateral per section, its span and chord.
+    surface = run.blade_surfaces(run.wake_steps[-1])["main"]
+    assert surface["points"].shape == (2 * len(stations), 4, 3), surface["points"].shape
+    assert np.allclose(surface["r_R"][:len(stations), 0], stations)
+    assert list(surface["cell"]["blade"][:len(stations)]) == [1] * len(stations)
+    chord = np.linalg.norm(surface["points"][:, 3] - surface["points"][:, 0], axis=1)
+    assert np.allclose(chord, run.manifest["case"]["rotors"][0]["chord_m"]), chord
     assert filaments[0]["trailer"] == 0
     assert abs(filaments[0]["time_s"] - run.history["time_s"].iloc[-1]) < 1e-9
     # The integer step column joins the per-step files with the snapshots: one history row per

@@ -312,6 +312,7 @@ void Simulation::SolveBlades(double t_s, const PerBlade& flap_rad, const PerBlad
           BladePitchRad(ctrl, m.psi_rad, 0.0) - rs.blade.options().reference_pitch_rad);
       gamma_next[r].push_back(gamma);
       if (final_solve) {
+        outputs_[r].blades[k].control_pitch_rad = BladePitchRad(ctrl, m.psi_rad, 0.0);
         BladeLoads(static_cast<int>(r), static_cast<int>(k), t_s, m, gamma,
                    RelativeVelocity(m, bound[r][k], at_bound[r][k], body), at_bound[r][k],
                    &forces);
@@ -442,6 +443,9 @@ void Simulation::BladeLoads(int r, int k, double t_s, const BladeMotion& m,
     SectionOutput& so = bo.sections[i];
     so.r_over_radius = at_b.x() / radius;
     so.width_m = dr;
+    so.chord_m = plan.mid_chord_m[i];
+    so.pitch_rad = bo.control_pitch_rad + wb.lattice().control_point_pitch_rad[i] -
+                   wb.options().reference_pitch_rad;
     so.alpha_rad = sl.alpha_effective_rad;
     so.cl = sl.cl;
     so.cl_mach2 = sl.cl * sf.mach * sf.mach;

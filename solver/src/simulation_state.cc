@@ -32,12 +32,12 @@ void Visit(StateArchive& a, FlapHarmonics& h) {
 }
 
 void Visit(StateArchive& a, SectionOutput& s) {
-  VisitAll(a, s.r_over_radius, s.width_m, s.alpha_rad, s.cl, s.cl_mach2, s.gamma_m2_s, s.inflow_m_s,
-           s.normal_force_n_m, s.chordwise_force_n_m, s.cd, s.cm);
+  VisitAll(a, s.r_over_radius, s.width_m, s.chord_m, s.pitch_rad, s.alpha_rad, s.cl, s.cl_mach2,
+           s.gamma_m2_s, s.inflow_m_s, s.normal_force_n_m, s.chordwise_force_n_m, s.cd, s.cm);
 }
 
 void Visit(StateArchive& a, BladeOutput& b) {
-  VisitAll(a, b.azimuth_rad, b.flap_rad, b.flap_rate_rad_s, b.root_shear_n,
+  VisitAll(a, b.azimuth_rad, b.control_pitch_rad, b.flap_rad, b.flap_rate_rad_s, b.root_shear_n,
            b.root_flap_moment_n_m, b.root_lag_moment_n_m, b.sections);
 }
 

@@ -84,6 +84,8 @@ TEST_F(ParaViewScriptTest, ParaViewReadsACompressedRunAsRotorwakeWroteIt) {
   for (const char* name : {"blade", "trailer"}) EXPECT_TRUE(Has(w["cell_arrays"], name)) << name;
   const nlohmann::json& b = s["wake_blocks"][1];
   EXPECT_EQ(b["points"], lines.points.size());
+  EXPECT_EQ(b["cells"], lines.polylines.size() + lines.polygons.size());
+  EXPECT_EQ(lines.polygons.size(), 2u * 6u);  // a surface quadrilateral per section
   EXPECT_TRUE(Has(b["point_arrays"], "Cl"));
   EXPECT_TRUE(Has(b["cell_arrays"], "psi_deg"));
   EXPECT_EQ(s["probes"]["disk"]["points"], 15);  // nu × nv = 5 × 3

@@ -417,7 +417,8 @@ TEST_F(RunCommandTest, WakePvdListsExistingVtpFilesWithOnePolylinePerBlade) {
     (wake ? files : blade_files).push_back((*it)[3]);
   }
   // output-files.md: each snapshot's blade lifting lines, one polyline per blade through its
-  // sections (spanwise.csv's r_R), at the same time as the wake.
+  // sections (spanwise.csv's r_R), then a surface quadrilateral (4 points) per section, at the
+  // same time as the wake.
   ASSERT_EQ(blade_files,
             (std::vector<std::string>{"blade_lines/main_000000.vtp", "blade_lines/main_000009.vtp",
                                       "blade_lines/main_000018.vtp"}))
@@ -427,17 +428,20 @@ TEST_F(RunCommandTest, WakePvdListsExistingVtpFilesWithOnePolylinePerBlade) {
     SCOPED_TRACE(file);
     const std::string vtp = ReadText(Out() / file);
     EXPECT_EQ(Attribute(vtp, "NumberOfLines"), kBlades);
-    EXPECT_EQ(Attribute(vtp, "NumberOfPoints"), kBlades * kPanels);
+    EXPECT_EQ(Attribute(vtp, "NumberOfPolys"), kBlades * kPanels);
+    EXPECT_EQ(Attribute(vtp, "NumberOfPoints"), kBlades * kPanels * 5);
     const std::map<std::string, std::string> point_data = SectionArrays(vtp, "PointData");
     ASSERT_TRUE(point_data.count("r_R"));
     const std::vector<double> r = DecodeArray<double>(point_data.at("r_R"));
-    ASSERT_EQ(r.size(), static_cast<std::size_t>(kBlades * kPanels));
+    ASSERT_EQ(r.size(), static_cast<std::size_t>(kBlades * kPanels * 5));
     for (int k = 0; k < kBlades; ++k) {
       for (int i = 1; i < kPanels; ++i) EXPECT_GT(r[k * kPanels + i], r[k * kPanels + i - 1]);
     }
     const std::map<std::string, std::string> cells = SectionArrays(vtp, "CellData");
     ASSERT_TRUE(cells.count("blade"));
-    EXPECT_EQ(DecodeArray<double>(cells.at("blade")), (std::vector<double>{1.0, 2.0}));
+    std::vector<double> blades = {1.0, 2.0};  // the lines, then the quadrilaterals blade by blade
+    for (int k = 0; k < kBlades; ++k) blades.insert(blades.end(), kPanels, k + 1.0);
+    EXPECT_EQ(DecodeArray<double>(cells.at("blade")), blades);
   }
   // output-files.md: one DataSet per snapshot, wake/<rotor>_<step 6 digits>.vtp, relative to DIR.
   ASSERT_EQ(files, (std::vector<std::string>{"wake/main_000000.vtp", "wake/main_000009.vtp",

@@ -22,10 +22,11 @@ TEST_P(VtpEncodingTest, RoundTripsWhatTheWriterWrites) {
   VtkPolyData data;
   data.points = {{0.1, 0.2, 0.3}, {1.0 / 3.0, -2.5, 1e-300}, {4, 5, 6}, {7, 8, 9}, {-1, -2, -3}};
   data.polylines = {{0, 3}, {3, 2}};
+  data.polygons = {{1, 4}};
   data.vertices = {4};
   data.point_data = {{"age_deg", 1, {0, 10, 20, 0, 10}},
                      {"vel", 3, {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15}}};
-  data.cell_data = {{"gamma_m2_s", 1, {9.5, 1.25, -3.0}}};
+  data.cell_data = {{"gamma_m2_s", 1, {9.5, 1.25, -3.0, 0.5}}};  // vertex, lines, polygon
   data.time_s = 0.125;
   const auto path = dir() / "main_000003.vtp";
   ASSERT_TRUE(WriteVtp(path, data, GetParam()).ok());
@@ -37,6 +38,9 @@ TEST_P(VtpEncodingTest, RoundTripsWhatTheWriterWrites) {
   EXPECT_EQ(back.polylines[1].first, 3u);
   EXPECT_EQ(back.polylines[1].count, 2u);
   EXPECT_EQ(back.vertices, data.vertices);
+  ASSERT_EQ(back.polygons.size(), 1u);
+  EXPECT_EQ(back.polygons[0].first, 1u);
+  EXPECT_EQ(back.polygons[0].count, 4u);
   ASSERT_EQ(back.point_data.size(), 2u);
   EXPECT_EQ(back.point_data[1].name, "vel");
   EXPECT_EQ(back.point_data[1].components, 3);

@@ -38,6 +38,8 @@ class StateArchive;
 struct SectionOutput {
   double r_over_radius = 0.0;
   double width_m = 0.0;    // panel width: Σ F dr over the sections is the blade's force
+  double chord_m = 0.0;
+  double pitch_rad = 0.0;  // geometric pitch θ: controls at the blade's azimuth + twist
   double alpha_rad = 0.0;  // effective (unsteady) angle of attack
   double cl = 0.0;
   double cl_mach2 = 0.0;             // C_l M²
@@ -53,6 +55,7 @@ struct SectionOutput {
 
 struct BladeOutput {
   double azimuth_rad = 0.0;  // ψ_k, unwrapped
+  double control_pitch_rad = 0.0;  // θ0 + θ1c cos ψ + θ1s sin ψ (seed eq. 2.22 without twist)
   double flap_rad = 0.0;     // β_k
   double flap_rate_rad_s = 0.0;
   // Blade root loads from the aerodynamic section forces (inertia excluded), at the flap hinge:
