@@ -315,50 +315,47 @@ IoStatus RunWriters::WriteBladeLines(const RunDirectory& dir, const solver::Simu
            beta = array(schema::kBladeFlap);
   const Eigen::Affine3d wake_from_hub = sim.WakeFromHub(rotor);
   const std::vector<solver::BladeOutput>& blades = sim.rotors()[rotor].blades;
-  for (std::size_t k = 0; k < blades.size(); ++k) {
-    const solver::BladeOutput& b = blades[k];
-    const Eigen::Affine3d to_wake =
-        wake_from_hub * solver::HubFromBladeTransform(sim.mount(rotor), b.azimuth_rad, b.flap_rad);
-    pd.polylines.push_back(VtkPolyData::PointRange{pd.points.size(), b.sections.size()});
-    for (const solver::SectionOutput& s : b.sections) {
-      const Eigen::Vector3d p = to_wake * Eigen::Vector3d(s.r_over_radius * radius, 0.0, 0.0);
-      pd.points.push_back({p.x(), -p.y(), -p.z()});
-      r_r.values.push_back(s.r_over_radius);
-      gamma.values.push_back(s.gamma_m2_s);
-      cl.values.push_back(s.cl);
-      alpha.values.push_back(s.alpha_rad * kRadToDeg);
-      inflow.values.push_back(s.inflow_m_s);
-      normal.values.push_back(s.normal_force_n_m);
-    }
+  // A point (blade frame) carrying the section's values; a cell carrying the blade's.
+  const auto add_point = [&](const Eigen::Affine3d& to_wake, const Eigen::Vector3d& at_b,
+                             const solver::SectionOutput& s) {
+    const Eigen::Vector3d p = to_wake * at_b;
+    pd.points.push_back({p.x(), -p.y(), -p.z()});
+    r_r.values.push_back(s.r_over_radius);
+    gamma.values.push_back(s.gamma_m2_s);
+    cl.values.push_back(s.cl);
+    alpha.values.push_back(s.alpha_rad * kRadToDeg);
+    inflow.values.push_back(s.inflow_m_s);
+    normal.values.push_back(s.normal_force_n_m);
+  };
+  const auto add_cell = [&](std::size_t k) {
     blade.values.push_back(static_cast<double>(k + 1));
-    psi.values.push_back(WrapDeg(b.azimuth_rad));
-    beta.values.push_back(b.flap_rad * kRadToDeg);
+    psi.values.push_back(WrapDeg(blades[k].azimuth_rad));
+    beta.values.push_back(blades[k].flap_rad * kRadToDeg);
+  };
+  const auto to_wake = [&](const solver::BladeOutput& b) {
+    return wake_from_hub *
+           solver::HubFromBladeTransform(sim.mount(rotor), b.azimuth_rad, b.flap_rad);
+  };
+  for (std::size_t k = 0; k < blades.size(); ++k) {
+    pd.polylines.push_back(VtkPolyData::PointRange{pd.points.size(), blades[k].sections.size()});
+    for (const solver::SectionOutput& s : blades[k].sections) {
+      add_point(to_wake(blades[k]), Eigen::Vector3d(s.r_over_radius * radius, 0.0, 0.0), s);
+    }
+    add_cell(k);
   }
   // The blade surfaces: per section a flat quadrilateral from leading to trailing edge across
   // the panel's width, at its chord and pitch, carrying the section's values.
   for (std::size_t k = 0; k < blades.size(); ++k) {
-    const solver::BladeOutput& b = blades[k];
-    const Eigen::Affine3d to_wake =
-        wake_from_hub * solver::HubFromBladeTransform(sim.mount(rotor), b.azimuth_rad, b.flap_rad);
-    for (const solver::SectionOutput& s : b.sections) {
+    for (const solver::SectionOutput& s : blades[k].sections) {
       pd.polygons.push_back(VtkPolyData::PointRange{pd.points.size(), 4});
       const double r = s.r_over_radius * radius, half = 0.5 * s.width_m;
       for (const auto& [span, chordwise] :
            {std::pair{r - half, 0.25}, std::pair{r + half, 0.25}, std::pair{r + half, -0.75},
             std::pair{r - half, -0.75}}) {
-        const Eigen::Vector3d p =
-            to_wake * solver::BladeSectionPoint(span, chordwise * s.chord_m, s.pitch_rad);
-        pd.points.push_back({p.x(), -p.y(), -p.z()});
-        r_r.values.push_back(s.r_over_radius);
-        gamma.values.push_back(s.gamma_m2_s);
-        cl.values.push_back(s.cl);
-        alpha.values.push_back(s.alpha_rad * kRadToDeg);
-        inflow.values.push_back(s.inflow_m_s);
-        normal.values.push_back(s.normal_force_n_m);
+        add_point(to_wake(blades[k]),
+                  solver::BladeSectionPoint(span, chordwise * s.chord_m, s.pitch_rad), s);
       }
-      blade.values.push_back(static_cast<double>(k + 1));
-      psi.values.push_back(WrapDeg(b.azimuth_rad));
-      beta.values.push_back(b.flap_rad * kRadToDeg);
+      add_cell(k);
     }
   }
   pd.point_data = {r_r, gamma, cl, alpha, inflow, normal};
