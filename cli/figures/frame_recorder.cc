@@ -96,6 +96,11 @@ struct FrameRecorder::State {
   std::unique_ptr<solver::ProbeSet> probes;
   int plane = -1;
   double speed_max_m_s = 0.0;
+
+  // The blades' sections into their ψ bins, C_T into the history: every step.
+  void Accumulate(const solver::Simulation& sim, double now_s);
+  // The canvas as DIR/figures/<stem>_<step>.png, with the case, figure and time in its text.
+  IoStatus WritePng(Group& g, long step, long march_step, double time_s, double rev);
 };
 
 FrameRecorder::FrameRecorder() = default;
@@ -213,71 +218,142 @@ void FrameRecorder::VisitState(solver::StateArchive& a) {
   if (st.probes) solver::Visit(a, *st.probes);
 }
 
-IoStatus FrameRecorder::Record(const solver::Simulation& sim, long march_step, double time_s) {
-  if (!state_) return IoStatus::Ok();
-  State& st = *state_;
+namespace {
+
+// The live simulation as `render --what wake` draws a snapshot: every rotor's tip vortices
+// (blade k's first far-wake filament) coloured by age, its blades' planforms (root cut-out to
+// tip, ± half the local chord) at ψ_k, β_k, its disk, the ground and image wake.
+render::WakeScene LiveWakeScene(const solver::Simulation& sim, const std::string& case_name,
+                                FrameView view, double age_max_deg, bool banks, double time_s,
+                                double rev) {
   const solver::Case& c = sim.case_definition();
-  // Accumulate: the blades' sections into their ψ bins, C_T into the history.
-  for (std::size_t r = 0; r < sim.rotors().size() && r < st.lift.size(); ++r) {
-    LiftBuffer& b = st.lift[r];
+  render::WakeScene scene;
+  for (std::size_t r = 0; r < c.rotors.size(); ++r) {
+    // The tip vortices, blade k's first far-wake filament (as render --what wake draws).
+    for (int k = 0; k < c.rotors[r].blades; ++k) {
+      const int f = sim.first_filament(static_cast<int>(r)) + k * sim.filaments_per_blade();
+      const solver::VortexFilament& fil = sim.wake().filaments()[f];
+      render::WakeFilamentPoints points;
+      for (std::size_t j = 0; j < fil.markers(); ++j) {
+        points.points_m.push_back(Output(fil.position_m[j]));
+        points.values.push_back(fil.age_s[j] * c.rotors[r].omega_rad_s * kRadToDeg);
+      }
+      scene.filaments.push_back(std::move(points));
+    }
+    // Blades: the planform (root cut-out to tip, ± half the local chord) at ψ_k, β_k.
+    const Eigen::Affine3d wake_from_hub = sim.WakeFromHub(static_cast<int>(r));
+    const double radius = c.rotors[r].radius_m;
+    for (const solver::BladeOutput& b : sim.rotors()[r].blades) {
+      const Eigen::Affine3d t =
+          wake_from_hub *
+          solver::HubFromBladeTransform(sim.mount(static_cast<int>(r)), b.azimuth_rad, b.flap_rad);
+      const double r0 = c.rotors[r].root_cutout * radius;
+      const double c0 = 0.5 * solver::ChordAt(c.rotors[r], c.rotors[r].root_cutout);
+      const double c1 = 0.5 * solver::ChordAt(c.rotors[r], 1.0);
+      scene.blades.push_back({{Output(t * Eigen::Vector3d(r0, -c0, 0.0)),
+                               Output(t * Eigen::Vector3d(radius, -c1, 0.0)),
+                               Output(t * Eigen::Vector3d(radius, c1, 0.0)),
+                               Output(t * Eigen::Vector3d(r0, c0, 0.0))}});
+    }
+    scene.rotors.push_back({Output(wake_from_hub.translation()),
+                            Output(wake_from_hub.linear() * Eigen::Vector3d::UnitZ()), radius});
+  }
+  scene.title = case_name + " — tip vortices, " + std::string(EnumName(view)) + " view";
+  scene.scalar_min = 0.0;
+  scene.scalar_max = age_max_deg;
+  scene.time_s = time_s;
+  scene.rev = rev;
+  if (banks) scene.bank_deg = sim.flight_state().attitude.roll_rad * kRadToDeg;
+  scene.ground = GroundFromSimulation(sim);  // and the image wake (seed §3.2)
+  return scene;
+}
+
+// C_l M² over the disk from the last revolution's ψ bins of one rotor.
+render::DiskMap LiftDiskMap(const LiftBuffer& b, double dpsi_deg, const solver::RotorCase& rotor,
+                            const std::string& case_name, double rev) {
+  render::DiskMap map;
+  for (int k = 0; k < b.bins; ++k) map.psi_deg.push_back(k * dpsi_deg);
+  map.r_R = b.r_R;
+  map.values = b.values;
+  map.rotation_sign = solver::RotationSign(rotor.rotation);
+  char title[160];
+  std::snprintf(title, sizeof(title), "%s — %s: C_l M² over the last revolution, rev %.2f",
+                case_name.c_str(), rotor.name.c_str(), rev);
+  map.title = title;
+  return map;
+}
+
+// Every rotor's C_T against time so far, on the whole march's time axis.
+render::Chart ThrustHistoryChart(const solver::Case& c, const std::string& case_name,
+                                 double march_s, const std::vector<double>& time_s,
+                                 const std::vector<std::vector<double>>& ct) {
+  render::Chart chart;
+  chart.title = case_name + " — Thrust coefficient";
+  chart.x_label = "time [s]";
+  chart.y_label = "C_T [-]";
+  chart.x_min = 0.0;
+  chart.x_max = march_s;
+  for (std::size_t r = 0; r < c.rotors.size(); ++r) {
+    chart.series.push_back(
+        {run_schema::RotorColumn(c.rotors[r].name, run_schema::kThrustCoefficient),
+         time_s,
+         ct[r],
+         {},
+         2.5});
+  }
+  return chart;
+}
+
+}  // namespace
+
+void FrameRecorder::State::Accumulate(const solver::Simulation& sim, double now_s) {
+  for (std::size_t r = 0; r < sim.rotors().size() && r < lift.size(); ++r) {
+    LiftBuffer& b = lift[r];
     for (const solver::BladeOutput& blade : sim.rotors()[r].blades) {
       const double psi_deg =
           std::fmod(std::fmod(blade.azimuth_rad * kRadToDeg, 360.0) + 360.0, 360.0);
-      const long bin = std::lround(psi_deg / st.dpsi_deg) % b.bins;
+      const long bin = std::lround(psi_deg / dpsi_deg) % b.bins;
       for (std::size_t j = 0; j < blade.sections.size() && j < b.r_R.size(); ++j) {
         b.values[bin * b.r_R.size() + j] = blade.sections[j].cl_mach2;
       }
     }
-    st.ct[r].push_back(sim.rotors()[r].loads.ct);
+    ct[r].push_back(sim.rotors()[r].loads.ct);
   }
-  st.time_s.push_back(time_s);
+  time_s.push_back(now_s);
+}
 
+IoStatus FrameRecorder::State::WritePng(Group& g, long step, long march_step, double time_s,
+                                        double rev) {
+  render::Image image;
+  if (render::RenderStatus s = canvas->Render(&image); !s.ok) {
+    return IoStatus::Error("output.frames: " + s.message);
+  }
+  char name[96];
+  std::snprintf(name, sizeof(name), "%s_%06ld.png", g.stem.c_str(), step);
+  const fs::path path = figures / name;
+  const std::map<std::string, std::string> text =
+      PngMetadata(case_name, std::string(EnumName(g.def.what)), time_s);
+  if (const render::PngResult r = render::WritePng(path.string(), image, text); !r.ok) {
+    return IoStatus::Error(r.message);
+  }
+  g.pngs.push_back(path);
+  spdlog::info("frame {} (step {}, rev {:.2f})", path.filename().string(), march_step, rev);
+  return IoStatus::Ok();
+}
+
+IoStatus FrameRecorder::Record(const solver::Simulation& sim, long march_step, double time_s) {
+  if (!state_) return IoStatus::Ok();
+  State& st = *state_;
+  const solver::Case& c = sim.case_definition();
+  st.Accumulate(sim, time_s);
   const double rev = time_s * c.rotors.front().omega_rad_s / (2.0 * std::numbers::pi);
   for (State::Group& g : st.groups) {
     if (march_step % g.every_steps != 0) continue;
     st.canvas->Clear();
     switch (g.def.what) {
       case FigureKind::kWake: {
-        render::WakeScene scene;
-        for (std::size_t r = 0; r < c.rotors.size(); ++r) {
-          // The tip vortices, blade k's first far-wake filament (as render --what wake draws).
-          for (int k = 0; k < c.rotors[r].blades; ++k) {
-            const int f = sim.first_filament(static_cast<int>(r)) + k * sim.filaments_per_blade();
-            const solver::VortexFilament& fil = sim.wake().filaments()[f];
-            render::WakeFilamentPoints points;
-            for (std::size_t j = 0; j < fil.markers(); ++j) {
-              points.points_m.push_back(Output(fil.position_m[j]));
-              points.values.push_back(fil.age_s[j] * c.rotors[r].omega_rad_s * kRadToDeg);
-            }
-            scene.filaments.push_back(std::move(points));
-          }
-          // Blades: the planform (root cut-out to tip, ± half the local chord) at ψ_k, β_k.
-          const Eigen::Affine3d wake_from_hub = sim.WakeFromHub(static_cast<int>(r));
-          const double radius = c.rotors[r].radius_m;
-          for (const solver::BladeOutput& b : sim.rotors()[r].blades) {
-            const Eigen::Affine3d t =
-                wake_from_hub * solver::HubFromBladeTransform(sim.mount(static_cast<int>(r)),
-                                                              b.azimuth_rad, b.flap_rad);
-            const double r0 = c.rotors[r].root_cutout * radius;
-            const double c0 = 0.5 * solver::ChordAt(c.rotors[r], c.rotors[r].root_cutout);
-            const double c1 = 0.5 * solver::ChordAt(c.rotors[r], 1.0);
-            scene.blades.push_back({{Output(t * Eigen::Vector3d(r0, -c0, 0.0)),
-                                     Output(t * Eigen::Vector3d(radius, -c1, 0.0)),
-                                     Output(t * Eigen::Vector3d(radius, c1, 0.0)),
-                                     Output(t * Eigen::Vector3d(r0, c0, 0.0))}});
-          }
-          scene.rotors.push_back({Output(wake_from_hub.translation()),
-                                  Output(wake_from_hub.linear() * Eigen::Vector3d::UnitZ()),
-                                  radius});
-        }
-        scene.title =
-            st.case_name + " — tip vortices, " + std::string(EnumName(g.def.view)) + " view";
-        scene.scalar_min = 0.0;
-        scene.scalar_max = st.age_max_deg;
-        scene.time_s = time_s;
-        scene.rev = rev;
-        if (st.banks) scene.bank_deg = sim.flight_state().attitude.roll_rad * kRadToDeg;
-        scene.ground = GroundFromSimulation(sim);  // and the image wake (seed §3.2)
+        const render::WakeScene scene =
+            LiveWakeScene(sim, st.case_name, g.def.view, st.age_max_deg, st.banks, time_s, rev);
         // The first frame follows the trim, so its wake is fully grown: fitting the scale to it
         // (with 15 % to spare) keeps the whole wake in view at one scale for the whole video.
         if (!g.extent_m) {
@@ -290,38 +366,15 @@ IoStatus FrameRecorder::Record(const solver::Simulation& sim, long march_step, d
         render::DrawWakeScene(scene, camera, render::WakeStyle{}, st.canvas.get());
         break;
       }
-      case FigureKind::kLift: {
-        const LiftBuffer& b = st.lift[g.rotor];
-        render::DiskMap map;
-        for (int k = 0; k < b.bins; ++k) map.psi_deg.push_back(k * st.dpsi_deg);
-        map.r_R = b.r_R;
-        map.values = b.values;
-        map.rotation_sign = solver::RotationSign(c.rotors[g.rotor].rotation);
-        char title[160];
-        std::snprintf(title, sizeof(title), "%s — %s: C_l M² over the last revolution, rev %.2f",
-                      st.case_name.c_str(), c.rotors[g.rotor].name.c_str(), rev);
-        map.title = title;
-        render::DrawDiskMap(map, st.canvas.get());
+      case FigureKind::kLift:
+        render::DrawDiskMap(
+            LiftDiskMap(st.lift[g.rotor], st.dpsi_deg, c.rotors[g.rotor], st.case_name, rev),
+            st.canvas.get());
         break;
-      }
-      case FigureKind::kHistory: {
-        render::Chart chart;
-        chart.title = st.case_name + " — Thrust coefficient";
-        chart.x_label = "time [s]";
-        chart.y_label = "C_T [-]";
-        chart.x_min = 0.0;
-        chart.x_max = st.march_s;
-        for (std::size_t r = 0; r < c.rotors.size(); ++r) {
-          chart.series.push_back(
-              {run_schema::RotorColumn(c.rotors[r].name, run_schema::kThrustCoefficient),
-               st.time_s,
-               st.ct[r],
-               {},
-               2.5});
-        }
-        render::DrawChart(chart, render::ChartStyle{}, st.canvas.get());
+      case FigureKind::kHistory:
+        render::DrawChart(ThrustHistoryChart(c, st.case_name, st.march_s, st.time_s, st.ct),
+                          render::ChartStyle{}, st.canvas.get());
         break;
-      }
       case FigureKind::kFlow: {
         st.probes->Sample(sim, true, false);
         const std::size_t p = static_cast<std::size_t>(st.plane);
@@ -361,20 +414,7 @@ IoStatus FrameRecorder::Record(const solver::Simulation& sim, long march_step, d
         return IoStatus::Error(
             StrCat("output.frames: ", EnumName(g.def.what), " cannot be drawn during a run"));
     }
-    render::Image image;
-    if (render::RenderStatus s = st.canvas->Render(&image); !s.ok) {
-      return IoStatus::Error("output.frames: " + s.message);
-    }
-    char name[96];
-    std::snprintf(name, sizeof(name), "%s_%06ld.png", g.stem.c_str(), sim.step());
-    const fs::path path = st.figures / name;
-    const std::map<std::string, std::string> text =
-        PngMetadata(st.case_name, std::string(EnumName(g.def.what)), time_s);
-    if (const render::PngResult r = render::WritePng(path.string(), image, text); !r.ok) {
-      return IoStatus::Error(r.message);
-    }
-    g.pngs.push_back(path);
-    spdlog::info("frame {} (step {}, rev {:.2f})", path.filename().string(), march_step, rev);
+    if (IoStatus s = st.WritePng(g, sim.step(), march_step, time_s, rev); !s.ok()) return s;
   }
   return IoStatus::Ok();
 }
