@@ -185,6 +185,49 @@ std::string RevNeeds(const fs::path& dir) {
                 schema::kRev, " column in ", Quoted(dir));
 }
 
+// The snapshots to draw: all of them for --all or a video, else --step, --rev or the last.
+int SelectWakeSteps(Context& c, const std::map<std::int64_t, std::vector<fs::path>>& steps,
+                    std::vector<std::int64_t>* selected) {
+  if (c.options.all || !c.options.video.empty()) {
+    for (const auto& [step, files] : steps) selected->push_back(step);
+  } else if (c.options.step) {
+    if (!steps.contains(*c.options.step)) {
+      return Fail(c, kExitBadInput,
+                  "no wake snapshot at step " + std::to_string(*c.options.step) + " (steps " +
+                      std::to_string(steps.begin()->first) + "…" +
+                      std::to_string(steps.rbegin()->first) + ")");
+    }
+    selected->push_back(*c.options.step);
+  } else if (c.options.rev) {
+    const std::optional<std::int64_t> step = StepNearestRev(c.dir, *c.options.rev);
+    if (!step) return Fail(c, kExitBadInput, RevNeeds(c.dir));
+    selected->push_back(*step);
+  } else {
+    selected->push_back(steps.rbegin()->first);
+  }
+  return kExitOk;
+}
+
+// --video FILE: the encoder for the frames (none without --video).
+int OpenWakeVideo(Context& c, std::unique_ptr<render::VideoEncoder>* video) {
+  if (c.options.video.empty()) return kExitOk;
+  render::VideoOptions video_options;
+  video_options.width_px = c.options.width_px;
+  video_options.height_px = c.options.height_px;
+  video_options.frames_per_second = c.options.frames_per_second;
+  if (video_options.width_px % 2 != 0 || video_options.height_px % 2 != 0) {
+    return Fail(c, kExitBadInput,
+                "--video needs an even --width and --height (H.264 in yuv420p), got " +
+                    std::to_string(video_options.width_px) + " x " +
+                    std::to_string(video_options.height_px));
+  }
+  if (render::RenderStatus s = render::VideoEncoder::Open(c.options.video, video_options, video);
+      !s.ok) {
+    return Fail(c, s.unavailable ? kExitBadInput : kExitRunFailed, s.message);
+  }
+  return kExitOk;
+}
+
 int RenderWake(Context& c) {
   const auto steps = RunReader(c.dir).WakeSnapshots();
   if (steps.empty()) return Fail(c, kExitBadInput, "no wake/*.vtp files in " + Quoted(c.dir));
@@ -198,24 +241,7 @@ int RenderWake(Context& c) {
     return Fail(c, kExitBadInput, "--color-by must be age, gamma, core or strain");
 
   std::vector<std::int64_t> selected;
-  const bool all = c.options.all || !c.options.video.empty();
-  if (all) {
-    for (const auto& [step, files] : steps) selected.push_back(step);
-  } else if (c.options.step) {
-    if (!steps.contains(*c.options.step)) {
-      return Fail(c, kExitBadInput,
-                  "no wake snapshot at step " + std::to_string(*c.options.step) + " (steps " +
-                      std::to_string(steps.begin()->first) + "…" +
-                      std::to_string(steps.rbegin()->first) + ")");
-    }
-    selected.push_back(*c.options.step);
-  } else if (c.options.rev) {
-    const std::optional<std::int64_t> step = StepNearestRev(c.dir, *c.options.rev);
-    if (!step) return Fail(c, kExitBadInput, RevNeeds(c.dir));
-    selected.push_back(*step);
-  } else {
-    selected.push_back(steps.rbegin()->first);
-  }
+  if (int code = SelectWakeSteps(c, steps, &selected); code != kExitOk) return code;
 
   // Read every selected frame first: the colour range and world scale are fixed over them so a
   // video neither flickers nor zooms.
@@ -240,22 +266,7 @@ int RenderWake(Context& c) {
   if (c.options.color_by == "age") value_min = 0.0;
 
   std::unique_ptr<render::VideoEncoder> video;
-  if (!c.options.video.empty()) {
-    render::VideoOptions video_options;
-    video_options.width_px = c.options.width_px;
-    video_options.height_px = c.options.height_px;
-    video_options.frames_per_second = c.options.frames_per_second;
-    if (video_options.width_px % 2 != 0 || video_options.height_px % 2 != 0) {
-      return Fail(c, kExitBadInput,
-                  "--video needs an even --width and --height (H.264 in yuv420p), got " +
-                      std::to_string(video_options.width_px) + " x " +
-                      std::to_string(video_options.height_px));
-    }
-    if (render::RenderStatus s = render::VideoEncoder::Open(c.options.video, video_options, &video);
-        !s.ok) {
-      return Fail(c, s.unavailable ? kExitBadInput : kExitRunFailed, s.message);
-    }
-  }
+  if (int code = OpenWakeVideo(c, &video); code != kExitOk) return code;
   const RevLookup revs(c.dir);
   const render::WorldAxes axes;
   // In ground effect: the plane and the image wake at each frame's time; the camera framed on
