@@ -6,6 +6,7 @@
 // the script's screenshot is a PNG of a drawn view. Skipped when pvpython is not installed.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -93,10 +94,13 @@ TEST_F(ParaViewScriptTest, ParaViewReadsACompressedRunAsRotorwakeWroteIt) {
 
   if (!Installed("xvfb-run")) GTEST_SKIP() << "no xvfb-run to draw the view (Debian: xvfb)";
   const std::string png = (dir() / "wake.png").string();
+  // A display number of this process's own: `xvfb-run -a` alone starts at :99, and two test
+  // processes starting together (a build's suite beside a sanitizer build's) took the same one.
+  const std::string display = std::to_string(100 + getpid() % 800);
   ASSERT_EQ(
-      Exit(std::system(("xvfb-run -a -s '-screen 0 1280x1024x24' pvpython " + ShellQuote(script) +
-                        " " + ShellQuote(run) + " --tubes --screenshot " + ShellQuote(png) + " >" +
-                        ShellQuote(log) + " 2>&1")
+      Exit(std::system(("xvfb-run -a -n " + display + " -s '-screen 0 1280x1024x24' pvpython " +
+                        ShellQuote(script) + " " + ShellQuote(run) + " --tubes --screenshot " +
+                        ShellQuote(png) + " >" + ShellQuote(log) + " 2>&1")
                            .c_str())),
       0)
       << ReadText(log);
