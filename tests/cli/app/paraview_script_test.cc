@@ -94,16 +94,20 @@ TEST_F(ParaViewScriptTest, ParaViewReadsACompressedRunAsRotorwakeWroteIt) {
 
   if (!Installed("xvfb-run")) GTEST_SKIP() << "no xvfb-run to draw the view (Debian: xvfb)";
   const std::string png = (dir() / "wake.png").string();
-  // A display number of this process's own: `xvfb-run -a` alone starts at :99, and two test
-  // processes starting together (a build's suite beside a sanitizer build's) took the same one.
-  const std::string display = std::to_string(100 + getpid() % 800);
-  ASSERT_EQ(
-      Exit(std::system(("xvfb-run -a -n " + display + " -s '-screen 0 1280x1024x24' pvpython " +
-                        ShellQuote(script) + " " + ShellQuote(run) + " --tubes --screenshot " +
-                        ShellQuote(png) + " >" + ShellQuote(log) + " 2>&1")
-                           .c_str())),
-      0)
-      << ReadText(log);
+  // A display number of this process's own (`xvfb-run -a` alone starts at :99 for everyone), and
+  // up to three tries: beside loaded sanitizer tests ParaView sometimes finds no X server on a
+  // display that Xvfb has just announced ("bad X server connection"); any other failure fails.
+  int status = -1;
+  for (int attempt = 0; attempt < 3 && status != 0; ++attempt) {
+    const std::string display = std::to_string(100 + (getpid() + 97 * attempt) % 800);
+    status =
+        Exit(std::system(("xvfb-run -a -n " + display + " -s '-screen 0 1280x1024x24' pvpython " +
+                          ShellQuote(script) + " " + ShellQuote(run) + " --tubes --screenshot " +
+                          ShellQuote(png) + " >" + ShellQuote(log) + " 2>&1")
+                             .c_str()));
+    if (ReadText(log).find("bad X server connection") == std::string::npos) break;
+  }
+  ASSERT_EQ(status, 0) << ReadText(log);
   const std::string image = ReadText(png);
   ASSERT_GT(image.size(), 8u);
   EXPECT_EQ(image.substr(1, 3), "PNG");
