@@ -316,9 +316,9 @@ IoStatus RunWriters::WriteBladeLines(const RunDirectory& dir, const solver::Simu
   const Eigen::Affine3d wake_from_hub = sim.WakeFromHub(rotor);
   const std::vector<solver::BladeOutput>& blades = sim.rotors()[rotor].blades;
   // A point (blade frame) carrying the section's values; a cell carrying the blade's.
-  const auto add_point = [&](const Eigen::Affine3d& to_wake, const Eigen::Vector3d& at_b,
+  const auto add_point = [&](const Eigen::Affine3d& blade_to_wake, const Eigen::Vector3d& at_b,
                              const solver::SectionOutput& s) {
-    const Eigen::Vector3d p = to_wake * at_b;
+    const Eigen::Vector3d p = blade_to_wake * at_b;
     pd.points.push_back({p.x(), -p.y(), -p.z()});
     r_r.values.push_back(s.r_over_radius);
     gamma.values.push_back(s.gamma_m2_s);
@@ -332,14 +332,15 @@ IoStatus RunWriters::WriteBladeLines(const RunDirectory& dir, const solver::Simu
     psi.values.push_back(WrapDeg(blades[k].azimuth_rad));
     beta.values.push_back(blades[k].flap_rad * kRadToDeg);
   };
-  const auto to_wake = [&](const solver::BladeOutput& b) {
-    return wake_from_hub *
-           solver::HubFromBladeTransform(sim.mount(rotor), b.azimuth_rad, b.flap_rad);
-  };
+  std::vector<Eigen::Affine3d> to_wake;  // blade k's frame → the wake files' frame
+  for (const solver::BladeOutput& b : blades) {
+    to_wake.push_back(wake_from_hub *
+                      solver::HubFromBladeTransform(sim.mount(rotor), b.azimuth_rad, b.flap_rad));
+  }
   for (std::size_t k = 0; k < blades.size(); ++k) {
     pd.polylines.push_back(VtkPolyData::PointRange{pd.points.size(), blades[k].sections.size()});
     for (const solver::SectionOutput& s : blades[k].sections) {
-      add_point(to_wake(blades[k]), Eigen::Vector3d(s.r_over_radius * radius, 0.0, 0.0), s);
+      add_point(to_wake[k], Eigen::Vector3d(s.r_over_radius * radius, 0.0, 0.0), s);
     }
     add_cell(k);
   }
@@ -352,8 +353,8 @@ IoStatus RunWriters::WriteBladeLines(const RunDirectory& dir, const solver::Simu
       for (const auto& [span, chordwise] :
            {std::pair{r - half, 0.25}, std::pair{r + half, 0.25}, std::pair{r + half, -0.75},
             std::pair{r - half, -0.75}}) {
-        add_point(to_wake(blades[k]),
-                  solver::BladeSectionPoint(span, chordwise * s.chord_m, s.pitch_rad), s);
+        add_point(to_wake[k], solver::BladeSectionPoint(span, chordwise * s.chord_m, s.pitch_rad),
+                  s);
       }
       add_cell(k);
     }
