@@ -26,20 +26,29 @@ double MomentumInflow(double ct, double mu, double lambda_climb) {
   return li;
 }
 
-// Far-wake segments as the blades see them: every wake segment except those younger than the
-// near wake. Within near_wake_deg of its blade a tip vortex is the rolled-up part of the near-wake
-// trailers, which the blades' lattices already carry (seed §2.3: the near wake "comprises" the
-// first 30°, the far wake the rest); counting both doubles the tip induction there.
-SegmentArrays FarWakeSegments(const WakeMarcher& wake, double near_wake_age_s) {
+// Far-wake segments as the blades see them: every wake segment from the age at which the
+// blade's near-wake lattice stops carrying that filament's vorticity (seen_from_age_s, per
+// filament; Simulation::FarWakeSeenFromAge). Younger than that, a trailer is the rolled-up part
+// of the near-wake arcs, which the blades' lattices already carry (seed §2.3: the near wake
+// "comprises" the first 30°, the far wake the rest); counting both doubles the induction there.
+// The segment the cut passes through is seen from the cut point on, so that the cut does not
+// move with Δζ.
+SegmentArrays FarWakeSegments(const WakeMarcher& wake, const std::vector<double>& seen_from_age_s) {
   SegmentArrays out;
   wake.AppendExtension(&out);
-  for (const VortexFilament& f : wake.filaments()) {
+  const std::vector<VortexFilament>& filaments = wake.filaments();
+  for (std::size_t i = 0; i < filaments.size(); ++i) {
+    const VortexFilament& f = filaments[i];
+    const double cut_s = f.kind == FilamentKind::kTrailing ? seen_from_age_s[i] : 0.0;
     for (std::size_t s = 0; s < f.segments(); ++s) {
-      if (f.kind == FilamentKind::kTrailing && f.age_s[f.tail(s)] < near_wake_age_s - 1e-12) {
-        continue;
+      const double tail_age = f.age_s[f.tail(s)], head_age = f.age_s[f.head(s)];
+      Eigen::Vector3d tail = f.position_m[f.tail(s)];
+      const Eigen::Vector3d& head = f.position_m[f.head(s)];
+      if (tail_age < cut_s - 1e-12) {
+        if (head_age <= cut_s + 1e-12) continue;
+        tail += (cut_s - tail_age) / (head_age - tail_age) * (head - tail);
       }
-      out.push_back(f.position_m[f.tail(s)], f.position_m[f.head(s)], f.gamma_m2_s[s],
-                    f.core_radius_m[s]);
+      out.push_back(tail, head, f.gamma_m2_s[s], f.core_radius_m[s]);
     }
   }
   return out;
@@ -181,6 +190,38 @@ SegmentArrays Simulation::BladeVortices(const Transforms& transforms) const {
     }
   }
   return out;
+}
+
+// A blade's near-wake arcs leave the trailing edge, φ_TE = atan(0.75 c cos θ / r) behind the bound
+// vortex about the rotor axis, and end near_wake_deg later; its far-wake filaments start on the
+// bound vortex. The tip vortex rolls up from the tip arcs, so the blades see it from the age of
+// their ends, near_wake_deg + φ_TE(R): from near_wake_deg its first φ_TE would be counted beside
+// the arcs (docs/rotor-coupling.md). An inboard trailer lumps edges whose φ_TE ranges over tens of
+// degrees near the root; it is seen from near_wake_deg.
+std::vector<double> Simulation::FarWakeSeenFromAge() const {
+  std::vector<double> out(wake_.filaments().size(), 0.0);
+  for (const RotorState& rs : rotors_) {
+    const double omega = std::abs(rs.def.omega_rad_s);
+    const double near_wake_s = case_.numerics.near_wake_deg * kDegToRad / omega;
+    // The tip edge's polyline: bound-vortex end, trailing edge, then the arc (weissinger.h).
+    const std::vector<Eigen::Vector3d>& tip_edge = rs.blade.lattice().edge_polyline_m.back();
+    const Eigen::Vector3d &bound = tip_edge[0], &trailing_edge = tip_edge[1];
+    const double phi_te_rad = std::remainder(
+        std::atan2(bound.y(), bound.x()) - std::atan2(trailing_edge.y(), trailing_edge.x()),
+        2.0 * kPi);
+    const double tip_s = near_wake_s + std::max(0.0, phi_te_rad) / omega;
+    const int per_blade = rs.far_wake.filaments();
+    for (std::size_t k = 0; k < rs.blades.size(); ++k) {
+      const std::size_t first = rs.first_filament + k * per_blade;
+      std::fill_n(out.begin() + first, per_blade, near_wake_s);
+      out[first] = tip_s;  // filament 0 of a blade is its tip vortex (far_wake.h)
+    }
+  }
+  return out;
+}
+
+SegmentArrays Simulation::FarWakeAsBladesSeeIt() const {
+  return FarWakeSegments(wake_, FarWakeSeenFromAge());
 }
 
 Simulation::BladeMotion Simulation::MotionOfBlade(int r, int k, double t_s,
@@ -573,9 +614,7 @@ SimulationStatus Simulation::Step() {
 
   // Blade circulation at the new time in the old wake: sets the shed strength and the lattice
   // the wake feels at the new level.
-  const double near_wake_age_s = case_.numerics.near_wake_deg * kDegToRad /
-                                 rotors_.front().def.omega_rad_s;
-  SegmentArrays wake_segments = FarWakeSegments(wake_, near_wake_age_s);
+  SegmentArrays wake_segments = FarWakeAsBladesSeeIt();
   AppendBladeFieldImages(time_s_, blade_vortices_now_, &wake_segments);
   auto wake_field = [&](const PointArrays& pts, VelocityArrays* v) {
     EvaluateInducedVelocity(wake_segments, pts, core, case_.numerics.biot_savart, v);
@@ -610,7 +649,7 @@ SimulationStatus Simulation::Step() {
   WakeStatus ws = wake_.Step(input);
   if (!ws.ok()) return {false, "wake: " + ws.message};
   if (wake_old) {
-    wake_segments = FarWakeSegments(wake_, near_wake_age_s);
+    wake_segments = FarWakeAsBladesSeeIt();
     AppendBladeFieldImages(t1, blade_vortices_next, &wake_segments);
     SolveBlades(t1, beta_pred, rate_pred, wake_field, false);
     blade_vortices_next = BladeVortices(next);
@@ -622,7 +661,7 @@ SimulationStatus Simulation::Step() {
   }
 
   // Final blade solution in the new wake: loads, flap moments, indicial states.
-  wake_segments = FarWakeSegments(wake_, near_wake_age_s);
+  wake_segments = FarWakeAsBladesSeeIt();
   AppendBladeFieldImages(t1, blade_vortices_next, &wake_segments);
   SolveBlades(t1, beta_pred, rate_pred, wake_field, true);
 

@@ -1,6 +1,7 @@
 #pragma once
 // What simulation.cc (the march) and simulation_setup.cc (Create) share.
 #include <numbers>
+#include <vector>
 
 #include "rotorwake/solver/biot_savart.h"
 #include "rotorwake/solver/wake_marcher.h"
@@ -15,8 +16,8 @@ inline constexpr double kLiftSlope = 2.0 * kPi;  // a of the Lock number and of 
 // (Glauert: λ_i = C_T / (2 sqrt(μ² + (λ_c + λ_i)²)), fixed-point iteration with damping).
 double MomentumInflow(double ct, double mu, double lambda_climb);
 
-// Far-wake segments as the blades see them: every wake segment except those younger than the
-// near wake (simulation.cc).
-SegmentArrays FarWakeSegments(const WakeMarcher& wake, double near_wake_age_s);
+// Far-wake segments as the blades see them: every wake segment older than its filament's
+// seen_from_age_s (simulation.cc).
+SegmentArrays FarWakeSegments(const WakeMarcher& wake, const std::vector<double>& seen_from_age_s);
 
 }  // namespace rotorwake::solver::internal

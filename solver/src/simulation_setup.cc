@@ -401,9 +401,7 @@ void Simulation::AppendInitialHelix(std::size_t r, const WakeOptions& wopt, doub
 // The state at t = 0 with the real wake: loads, flap moments, indicial states from rest.
 void Simulation::SolveInInitialWake(const PerBlade& flap, const PerBlade& rate) {
   const Case& c = case_;
-  const double omega = c.rotors.front().omega_rad_s;
-  const double near_wake_age_s = c.numerics.near_wake_deg * kDegToRad / omega;
-  SegmentArrays wake_segments = internal::FarWakeSegments(wake_, near_wake_age_s);
+  SegmentArrays wake_segments = FarWakeAsBladesSeeIt();
   AppendBladeFieldImages(0.0, BladeVortices(BladeGeometry(0.0, flap)), &wake_segments);
   auto wake_field = [&](const PointArrays& pts, VelocityArrays* v) {
     EvaluateInducedVelocity(wake_segments, pts, c.numerics.core.model, c.numerics.biot_savart, v);

@@ -14,6 +14,9 @@
 
 namespace rotorwake::solver::testing {
 
+// kNone: F = 1, annulus momentum theory for infinitely many blades of the same planform.
+enum class TipLoss { kPrandtl, kNone };
+
 struct BemtResult {
   double ct = 0.0;
   double cpi = 0.0;  // Σ λ dC_T
@@ -21,7 +24,7 @@ struct BemtResult {
 };
 
 inline BemtResult HoverBemt(const RotorCase& rotor, double collective_deg, double sound_m_s,
-                            int annuli = 400) {
+                            TipLoss loss = TipLoss::kPrandtl, int annuli = 400) {
   constexpr double kPi = std::numbers::pi;
   const BeddoesAirfoil airfoil;
   const double sigma = rotor.blades * rotor.chord_m / (kPi * rotor.radius_m);
@@ -39,7 +42,7 @@ inline BemtResult HoverBemt(const RotorCase& rotor, double collective_deg, doubl
       const AirfoilCoefficients a = airfoil.Coefficients(theta - phi, tip_mach * std::sqrt(u2));
       *dct = 0.5 * sigma * u2 * (a.cl * std::cos(phi) - a.cd * std::sin(phi)) * dr;
       const double f = 0.5 * rotor.blades * (1.0 - r) / (r * std::max(phi, 1e-9));
-      const double tip_loss = 2.0 / kPi * std::acos(std::exp(-f));
+      const double tip_loss = loss == TipLoss::kNone ? 1.0 : 2.0 / kPi * std::acos(std::exp(-f));
       return *dct - 4.0 * tip_loss * lambda * lambda * r * dr;
     };
     double lo = 0.0, hi = 0.5, dct = 0.0;

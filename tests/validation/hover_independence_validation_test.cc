@@ -82,11 +82,11 @@ void ExpectNearWakeIndependence(double near_wake_deg) {
 
 TEST(HoverIndependence, NearWake30To60Degrees) { ExpectNearWakeIndependence(60.0); }
 
-// Open gap (docs/validation.md "Open gaps"): with a 15° near wake the thrust falls by 3.2 %
-// (κ 1.275 against 1.22). Cause measured: the first φ_TE = atan(0.75 c/R) = 7° of the tip vortex
-// lies beside the tip arcs that already carry it (docs/rotor-coupling.md); seen from the arcs'
-// ends the change is −0.5 %, but κ of the 5° point then falls below 0.97 κ_BEMT.
-TEST(HoverIndependence, DISABLED_NearWake15To30Degrees) { ExpectNearWakeIndependence(15.0); }
+// A 15° near wake: the tip arcs end φ_TE = atan(0.75 c/R) = 7° further behind the blade than
+// the near wake's nominal length, and the blades see the tip vortex from there
+// (Simulation::FarWakeSeenFromAge); seen from near_wake_deg, its first 7° lay beside the arcs
+// that already carry it and the thrust fell by 3.2 % from 30° to 15°.
+TEST(HoverIndependence, NearWake15To30Degrees) { ExpectNearWakeIndependence(15.0); }
 
 // The far wake's inboard sheet in the default 3 trailers (4 with the tip vortex) against 7: the
 // lumping's error at the blades, 30° and more behind them, is below the 2 % bound.
@@ -124,8 +124,8 @@ double GammaMax(const testing::HoverMean& m) {
 // Spanwise Γ is smooth: a spike (a panel's Γ set by a numerical cut-off or by the lumping, not by
 // the flow) does not converge as the panels are refined, a smooth distribution does. Criterion:
 // Γ of the 24-panel blade, interpolated linearly in r onto the 48-panel blade's stations, is
-// within 5 % of Γ_max of the 48-panel Γ from 0.3 R to the 24-panel blade's tip panel (the root
-// region is an open gap, below; measured 4.4 % there); and outboard of the peak Γ falls
+// within 5 % of Γ_max of the 48-panel Γ from 0.3 R to the 24-panel blade's tip panel (from the
+// root: below); and outboard of the peak Γ falls
 // monotonically to the tip on 12, 24 and 48 panels (the tip panel's Γ below its neighbour's: with
 // a lattice cut-off wider than the tip panel it was 1.6–1.7 times it).
 TEST(HoverIndependence, SpanwiseCirculationIsSmoothAndConvergesWithPanels) {
@@ -145,11 +145,11 @@ TEST(HoverIndependence, SpanwiseCirculationIsSmoothAndConvergesWithPanels) {
   EXPECT_LT(d, 0.05 * GammaMax(runs[48]));
 }
 
-// Open gap (docs/validation.md "Open gaps"): between the root cut-out (0.1 R) and 0.3 R the
-// 24-panel Γ lies 25 % above the 48-panel one (0.28 m²/s, 6.5 % of Γ_max): the innermost
-// trailer lumps the strong root edge with the sheet of the first span interval, and where it
-// sits relative to the inboard control points changes with the panels.
-TEST(HoverIndependence, DISABLED_RootCirculationConvergesWithPanels) {
+// The same criterion from the root cut-out (0.1 R): the innermost trailer lumps the strong root
+// edge with the sheet of the first span interval, and where it sits relative to the inboard
+// control points changes with the panels. With the tip vortex counted twice near the blade
+// (above) the 24-panel Γ lay 25 % above the 48-panel one there (6.6 % of Γ_max).
+TEST(HoverIndependence, RootCirculationConvergesWithPanels) {
   const double d = MaxGammaDifference(Reference(), WithPanels(48), 0.0);
   std::printf("max |Gamma_24 - Gamma_48| from the root: %.1f %% of Gamma_max\n",
               100.0 * d / GammaMax(WithPanels(48)));

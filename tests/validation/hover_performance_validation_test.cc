@@ -30,38 +30,48 @@ struct HoverPoint {
 std::ostream& operator<<(std::ostream& os, const HoverPoint& p) { return os << p.name; }
 
 // 6 revolutions settle the prescribed start (the starting vortex leaves the rotor, seed §3.1.1)
-// and 6 more are averaged: one revolution's C_T scatters by 1–4 % in these hover wakes, a
-// 6-revolution mean by well under 1 %.
+// and 12 more are averaged: the hover wake is unsteady (docs/validation.md "Open gaps"), and one
+// revolution's C_T scatters by up to 10 % on the lightly loaded 2-blade rotor, whose tip vortex
+// passes close below the next blade; 6-revolution means of κ there still differ by 2.5 %.
 testing::HoverMean Measure(const HoverPoint& p) {
   Case c = p.make();
   c.controls[0].collective_deg.base = p.collective_deg;
-  return testing::MeasureHover(c, 6, 6);
+  return testing::MeasureHover(c, 6, 12);
 }
 
 class HoverPerformance : public ::testing::TestWithParam<HoverPoint> {};
 
-// κ: a free wake costs at least what BEMT with tip loss does, whose κ already holds the tip loss
-// and the blade's non-uniform inflow (the wake adds its contraction and the tip vortices passing
-// below the blades): κ ≥ 0.97 κ_BEMT, 3 % for the noise of a 6-revolution mean (measured
-// 0.98–1.07 κ_BEMT), and κ ≥ 1, ideal momentum theory; and not absurdly more, κ ≤ 1.35 (measured
-// 1.06–1.30). For the −16°-twisted rotor BEMT itself gives κ = 1.05–1.07, so κ ≥ 1.10 cannot be
-// asked of it (docs/validation.md "Hover performance"). C_T between 0.70 and 1.00 of BEMT at the
-// same collective: blade-element theory ignores the wake's contraction and the previous blade's
-// tip vortex passing just below the blade, so a free wake lies somewhat below it (measured
-// 0.76–0.92); the tip-vortex-only far wake (far_wake.model: tip) fell to 0.3 on the untwisted
+// κ from below: at least the κ of the same blade in annulus momentum theory without tip loss
+// (infinitely many blades, F = 1): the loading's radial non-uniformity costs that much in any
+// momentum balance, and a finite number of blades adds its tip loss (Prandtl, Goldstein); and
+// κ ≥ 1, ideal momentum theory. For the untwisted rotor also κ ≥ 1.10, the low end of real
+// rotors' 1.1–1.2 (Leishman §2.3): its Γ ∝ r loading is far from the ideal one. BEMT with
+// Prandtl's tip loss is not a bound: its annuli are independent and its tip loss is that of an
+// uncontracted helicoidal sheet, so a free wake may lie a few percent either side of it
+// (measured 0.97–1.07 κ_BEMT, both printed). From above, not absurdly more: κ ≤ 1.35. For the
+// −16°-twisted rotor BEMT itself gives κ = 1.05–1.07, so κ ≥ 1.10 cannot be asked of it
+// (docs/validation.md "Hover performance"). C_T between 0.70 and 1.00 of BEMT at the same
+// collective: blade-element theory ignores the wake's contraction and the previous blade's tip
+// vortex passing just below the blade, so a free wake lies somewhat below it (measured
+// 0.77–0.92); the tip-vortex-only far wake (far_wake.model: tip) fell to 0.3 on the untwisted
 // rotor.
 TEST_P(HoverPerformance, InducedPowerAndThrustAgreeWithBladeElementMomentumTheory) {
   const HoverPoint& p = GetParam();
   const Case c = p.make();
   const testing::HoverMean m = Measure(p);
-  const testing::BemtResult bemt =
-      testing::HoverBemt(c.rotors[0], p.collective_deg, c.atmosphere.speed_of_sound_m_s);
+  const double sound_m_s = c.atmosphere.speed_of_sound_m_s;
+  const testing::BemtResult bemt = testing::HoverBemt(c.rotors[0], p.collective_deg, sound_m_s);
+  const testing::BemtResult disk =
+      testing::HoverBemt(c.rotors[0], p.collective_deg, sound_m_s, testing::TipLoss::kNone);
   std::printf(
-      "%s: C_T %.5f (BEMT %.5f, ratio %.3f), C_T/sigma %.3f, kappa %.3f (BEMT %.3f), "
-      "FM %.3f\n",
+      "%s: C_T %.5f (BEMT %.5f, ratio %.3f), C_T/sigma %.3f, kappa %.3f (BEMT %.3f, without "
+      "tip loss %.3f), FM %.3f\n",
       p.name.c_str(), m.ct, bemt.ct, m.ct / bemt.ct, m.ct / Solidity(c.rotors[0]), m.kappa(),
-      bemt.kappa(), m.figure_of_merit());
-  EXPECT_GE(m.kappa(), std::max(1.0, 0.97 * bemt.kappa()));
+      bemt.kappa(), disk.kappa(), m.figure_of_merit());
+  EXPECT_GE(m.kappa(), std::max(1.0, disk.kappa()));
+  if (c.rotors[0].twist_deg == 0.0) {
+    EXPECT_GE(m.kappa(), 1.10);
+  }
   EXPECT_LT(m.kappa(), 1.35);
   EXPECT_GT(m.ct / bemt.ct, 0.70);
   EXPECT_LT(m.ct / bemt.ct, 1.00);

@@ -206,6 +206,10 @@ class Simulation {
   // eq. 2.66: every vortex element induces on the markers); the rigid near-wake lattice is the
   // blades' own picture of it and would count it twice (docs/rotor-coupling.md).
   SegmentArrays BladeVortices(const Transforms& transforms) const;
+  // The wake segments the blades see beside their own lattices (internal::FarWakeSegments).
+  SegmentArrays FarWakeAsBladesSeeIt() const;
+  // Per wake filament, the age from which the blades see it: where their near-wake arcs end.
+  std::vector<double> FarWakeSeenFromAge() const;
   // Where blade k of rotor r is at t: its blade→wake transform and the transforms ±h_s apart
   // whose difference is the velocity of its points.
   struct BladeMotion {
