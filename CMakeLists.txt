@@ -76,6 +76,7 @@ include(GNUInstallDirs)
 # Where an installed rotorwake keeps its data (the gallery), relative to the install prefix.
 set(ROTORWAKE_INSTALL_DATADIR "${CMAKE_INSTALL_DATADIR}/rotorwake")
 include(cmake/RotorwakeModule.cmake)
+add_subdirectory(common)
 add_subdirectory(solver)
 add_subdirectory(render)
 add_subdirectory(analysis)

@@ -2,7 +2,8 @@
 #   P/bin/rotorwake                         the executable; it finds P/share/rotorwake/gallery
 #   P/share/rotorwake/gallery/              the gallery's manifest, cases and tables
 #   P/share/man/man1/rotorwake.1            the man page
-#   P/include/rotorwake/{solver,render,analysis}/, P/lib/librotorwake_*.a
+#   P/include/rotorwake/{solver,render,analysis}/, P/include/rotorwake/status.h,
+#   P/lib/librotorwake_*.a
 #   P/lib/cmake/rotorwake/                  find_package(rotorwake) → rotorwake::solver, ::render,
 #                                           ::analysis
 # and `cpack -G DEB` (in build/) a .deb of the same.
@@ -12,8 +13,9 @@ install(TARGETS rotorwake RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/gallery/ DESTINATION ${ROTORWAKE_INSTALL_DATADIR}/gallery)
 install(FILES ${CMAKE_SOURCE_DIR}/docs/rotorwake.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 
-# The physics libraries: the solver, the renderer and the identification, each with its headers.
-set(rotorwake_exported solver render analysis)
+# The physics libraries: the solver, the renderer and the identification, each with its headers,
+# and the header-only common module they share (status.h).
+set(rotorwake_exported common solver render analysis)
 foreach(module ${rotorwake_exported})
   set_target_properties(rotorwake_${module} PROPERTIES EXPORT_NAME ${module})
   install(TARGETS rotorwake_${module} EXPORT rotorwakeTargets

@@ -1,7 +1,8 @@
-# rotorwake::render — off-screen figures of plain data (Eigen). Depends on no other module; OSMesa/EGL,
-# FreeType and libpng stay private (docs/design.md §3): public headers expose plain data and Eigen.
+# rotorwake::render — off-screen figures of plain data (Eigen). Depends only on rotorwake::common;
+# OSMesa/EGL, FreeType and libpng stay private (docs/design.md §3): public headers expose plain
+# data and Eigen.
 rotorwake_add_module(render SOURCES src INCLUDE include HEADERS_PRIVATE src
-  PUBLIC Eigen3::Eigen PRIVATE PNG::PNG Freetype::Freetype PkgConfig::OSMESA)
+  PUBLIC rotorwake::common Eigen3::Eigen PRIVATE PNG::PNG Freetype::Freetype PkgConfig::OSMESA)
 if(ROTORWAKE_WITH_EGL)
   target_link_libraries(rotorwake_render PRIVATE PkgConfig::EGL)
   target_compile_definitions(rotorwake_render PRIVATE ROTORWAKE_WITH_EGL)

@@ -1,7 +1,7 @@
-# rotorwake::solver — the free-vortex wake physics. Depends on no other rotorwake module and on
+# rotorwake::solver — the free-vortex wake physics. Depends only on rotorwake::common and on
 # nothing that touches files, YAML, OpenGL or Ceres (docs/design.md §1).
 rotorwake_add_module(solver SOURCES src INCLUDE include HEADERS_PRIVATE src
-  PUBLIC Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX)
+  PUBLIC rotorwake::common Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX)
 # sqrt without errno lets the Biot–Savart inner loop vectorise (docs/PERFORMANCE.md); the solver
 # checks its results for finiteness itself and never reads errno.
 target_compile_options(rotorwake_solver PRIVATE -fno-math-errno)

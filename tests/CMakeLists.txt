@@ -36,8 +36,9 @@ endforeach()
 
 # Test directory → the libraries its tests link: unit tests beside the module they test,
 # tests/validation (labels validation and slow) across the physics modules.
-set(test_dirs solver render analysis cli/rundir cli/casefile cli/figures cli/gallery cli/app
+set(test_dirs common solver render analysis cli/rundir cli/casefile cli/figures cli/gallery cli/app
   fuzz validation)
+set(libs_common rotorwake::common)
 set(libs_solver rotorwake::solver)
 set(libs_render rotorwake::render)
 set(libs_analysis rotorwake::analysis)

@@ -475,8 +475,8 @@ IdentificationResult IdentifyInflowModel(std::span<const InflowSeries> runs,
   double lambda_sum = 0.0, ct_sum = 0.0;
   long count = 0;
   for (std::size_t j = 0; j < runs.size(); ++j) {
-    const SeriesStatus valid = ValidateSeries(runs[j], moments);
-    if (!valid.ok) return Fail(r, "run " + std::to_string(j + 1) + ": " + valid.message);
+    const Status valid = ValidateSeries(runs[j], moments);
+    if (!valid.ok()) return Fail(r, "run " + std::to_string(j + 1) + ": " + valid.message());
     if (runs[j].size() < min_samples) {
       return Fail(r, "run " + std::to_string(j + 1) + ": " + std::to_string(runs[j].size()) +
                          " samples, the fit needs at least " + std::to_string(min_samples));
@@ -509,9 +509,9 @@ ValidationResult ValidateInflowModel(const IdentificationResult& fit, const Infl
     v.message = "the model was not identified";
     return v;
   }
-  const SeriesStatus valid = ValidateSeries(run, fit.model == InflowModel::kPittPeters);
-  if (!valid.ok || run.size() < 2) {
-    v.message = valid.ok ? "the validation run holds fewer than 2 samples" : valid.message;
+  const Status valid = ValidateSeries(run, fit.model == InflowModel::kPittPeters);
+  if (!valid.ok() || run.size() < 2) {
+    v.message = valid.ok() ? "the validation run holds fewer than 2 samples" : valid.message();
     return v;
   }
   const RunData d = MakeRunData(fit.model, run, fit.options);

@@ -18,11 +18,11 @@ std::vector<NamedColumn> Columns(const InflowSeries& s) {
           {"cmy", &s.cmy, true}, {"lambda1c", &s.lambda1c, true}, {"lambda1s", &s.lambda1s, true}};
 }
 
-SeriesStatus Fail(const std::string& message) { return {false, message}; }
+Status Fail(const std::string& message) { return Status::InvalidInput(message); }
 
 }  // namespace
 
-SeriesStatus ValidateSeries(const InflowSeries& series, bool require_moments) {
+Status ValidateSeries(const InflowSeries& series, bool require_moments) {
   const std::size_t n = series.time_s.size();
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(series.time_s[i])) return Fail("time_s holds a non-finite value");
@@ -44,10 +44,10 @@ SeriesStatus ValidateSeries(const InflowSeries& series, bool require_moments) {
         return Fail(std::string("column ") + c.name + " holds a non-finite value");
     }
   }
-  return {};
+  return Status::Ok();
 }
 
-SeriesStatus SelectWindow(const InflowSeries& series, double t0_s, double t1_s, InflowSeries* out) {
+Status SelectWindow(const InflowSeries& series, double t0_s, double t1_s, InflowSeries* out) {
   *out = InflowSeries();
   if (series.time_s.empty()) return Fail("the series holds no samples");
   if (!(t1_s > t0_s)) return Fail("the window end must be after its start");
@@ -74,7 +74,7 @@ SeriesStatus SelectWindow(const InflowSeries& series, double t0_s, double t1_s, 
   copy_if(series.lambda1c, &out->lambda1c);
   copy_if(series.lambda1s, &out->lambda1s);
   if (out->time_s.empty()) return Fail("no samples inside the window");
-  return {};
+  return Status::Ok();
 }
 
 std::vector<double> MovingAverage(const std::vector<double>& time_s,

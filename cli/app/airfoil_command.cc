@@ -49,7 +49,7 @@ int RunAirfoil(const AirfoilOptions& options, std::ostream& out, std::ostream& e
     out << text;
     return kExitOk;
   }
-  if (IoStatus s = WriteFileAtomically(options.out_path, text); !s.ok()) {
+  if (Status s = WriteFileAtomically(options.out_path, text); !s.ok()) {
     err << "airfoil: " << s.message() << '\n';
     return kExitRunFailed;
   }

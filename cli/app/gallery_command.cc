@@ -181,8 +181,8 @@ std::string CollectOutputs(const CaseWork& w, const GalleryManifest& m, const fs
     fs::copy_file(chosen, target, fs::copy_options::overwrite_existing, ec);
     if (ec) return "figure " + f.id + ": cannot copy " + chosen.string() + ": " + ec.message();
     render::Image image;
-    if (const render::PngResult r = render::ReadPng(target.string(), &image); !r.ok) {
-      return "figure " + f.id + ": " + r.message;
+    if (const Status r = render::ReadPng(target.string(), &image); !r.ok()) {
+      return "figure " + f.id + ": " + r.message();
     }
     if (image.width != m.width_px || image.height != m.height_px) {
       return fmt::format("figure {}: {} x {} px, expected {} x {}", f.id, image.width, image.height,
@@ -384,7 +384,7 @@ int RunGallery(const GalleryOptions& options, std::ostream& out, std::ostream& e
   pool.on_finish = [&](std::size_t i, const ProcessJobResult& result) {
     const CaseWork& w = *mine[i];
     GalleryCaseRecord record = FinishedRecord(w, process_jobs[i], result, manifest, options);
-    if (IoStatus s = WriteGalleryRecord(w.dir / kRecordFile, record); !s.ok()) {
+    if (Status s = WriteGalleryRecord(w.dir / kRecordFile, record); !s.ok()) {
       record.status = "failed";
       record.message = s.message();
     }
@@ -415,7 +415,7 @@ int RunGallery(const GalleryOptions& options, std::ostream& out, std::ostream& e
   }
   // A selected case without a complete record failed (some before they could write one).
   const int total_failed = static_cast<int>(work.size()) - complete;
-  if (IoStatus s = WriteGalleryPage(manifest, records, gallery_dir); !s.ok()) {
+  if (Status s = WriteGalleryPage(manifest, records, gallery_dir); !s.ok()) {
     return Fail(err, kExitRunFailed, s.message());
   }
   spdlog::info("gallery: {} case(s) complete ({} unchanged), {} failed", complete, cached,

@@ -51,31 +51,31 @@ struct Window {
   double t0_s = 0.0, t1_s = 0.0;
 };
 
-IoStatus ParseWindow(const std::string& text, Window* window) {
-  if (text.empty()) return IoStatus::Ok();
+Status ParseWindow(const std::string& text, Window* window) {
+  if (text.empty()) return Status::Ok();
   const std::size_t colon = text.find(':');
   if (colon == std::string::npos) {
-    return IoStatus::Error(StrCat("--window '", text, "': expected t0:t1 in seconds"));
+    return Status::Error(StrCat("--window '", text, "': expected t0:t1 in seconds"));
   }
   const std::string a = text.substr(0, colon), b = text.substr(colon + 1);
   window->has_start = !a.empty();
   window->has_end = !b.empty();
   if ((window->has_start && !ParseDouble(a, &window->t0_s)) ||
       (window->has_end && !ParseDouble(b, &window->t1_s))) {
-    return IoStatus::Error(StrCat("--window '", text, "': t0 and t1 must be numbers (s)"));
+    return Status::Error(StrCat("--window '", text, "': t0 and t1 must be numbers (s)"));
   }
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
 // Ω, N_b and rotation sense of `rotor` from the run's case (manifest.json, read as a case
 // file): *found false without a manifest or without that rotor; an error when the case is
 // not valid.
-IoStatus RotorFromRunCase(const std::filesystem::path& dir, const std::string& rotor,
-                          LoadedRun* run, bool* found) {
+Status RotorFromRunCase(const std::filesystem::path& dir, const std::string& rotor, LoadedRun* run,
+                        bool* found) {
   *found = false;
-  if (!std::filesystem::exists(RunDirectory(dir).manifest_json())) return IoStatus::Ok();
+  if (!std::filesystem::exists(RunDirectory(dir).manifest_json())) return Status::Ok();
   const LoadedCase loaded = LoadRunCase(dir);
-  if (!loaded.ok()) return IoStatus::Error(FormatCaseError(loaded.errors.front()));
+  if (!loaded.ok()) return Status::Error(FormatCaseError(loaded.errors.front()));
   for (const solver::RotorCase& r : loaded.resolved.rotors) {
     if (r.name != rotor) continue;
     run->omega_rad_s = r.omega_rad_s;
@@ -83,15 +83,15 @@ IoStatus RotorFromRunCase(const std::filesystem::path& dir, const std::string& r
     run->rotation_sign = r.rotation == solver::Rotation::kCw ? -1 : 1;
     *found = true;
   }
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
-IoStatus LoadRun(const std::filesystem::path& dir, const IdentifyOptions& options,
-                 InflowModel model, LoadedRun* run) {
+Status LoadRun(const std::filesystem::path& dir, const IdentifyOptions& options, InflowModel model,
+               LoadedRun* run) {
   const RunDirectory directory(dir);
   const std::filesystem::path csv = directory.history_csv();
   CsvTable table;
-  if (IoStatus s = CsvTable::Read(csv, &table); !s.ok()) return s;
+  if (Status s = CsvTable::Read(csv, &table); !s.ok()) return s;
   run->dir = dir;
   run->rotor = options.rotor;
   if (run->rotor.empty()) {
@@ -103,7 +103,7 @@ IoStatus LoadRun(const std::filesystem::path& dir, const IdentifyOptions& option
       }
     }
     if (run->rotor.empty()) {
-      return IoStatus::Error(
+      return Status::Error(
           StrCat(Quoted(csv), ": no column <rotor>", suffix, ", so no rotor to fit"));
     }
   }
@@ -125,22 +125,20 @@ IoStatus LoadRun(const std::filesystem::path& dir, const IdentifyOptions& option
   }
   for (const Wanted& w : wanted) {
     if (!table.HasColumn(w.column)) {
-      return IoStatus::Error(StrCat(
-          Quoted(csv), ": missing column '", w.column, "' (the ",
-          model == InflowModel::kPittPeters ? "pitt_peters" : "first_order", " model needs it)"));
+      return Status::Error(StrCat(Quoted(csv), ": missing column '", w.column, "' (the ",
+                                  model == InflowModel::kPittPeters ? "pitt_peters" : "first_order",
+                                  " model needs it)"));
     }
-    if (IoStatus s = table.Column(w.column, w.values); !s.ok()) return s;
+    if (Status s = table.Column(w.column, w.values); !s.ok()) return s;
   }
-  if (const analysis::SeriesStatus v =
-          analysis::ValidateSeries(all, model == InflowModel::kPittPeters);
-      !v.ok) {
-    return IoStatus::Error(StrCat(Quoted(csv), ": ", v.message));
+  if (const Status v = analysis::ValidateSeries(all, model == InflowModel::kPittPeters); !v.ok()) {
+    return Status::Error(StrCat(Quoted(csv), ": ", v.message()));
   }
-  if (all.size() < 2) return IoStatus::Error(StrCat(Quoted(csv), ": fewer than 2 rows"));
+  if (all.size() < 2) return Status::Error(StrCat(Quoted(csv), ": fewer than 2 rows"));
 
   // Ω from the manifest; without one, from the rev column (the first rotor's revolutions).
   bool found = false;
-  if (IoStatus s = RotorFromRunCase(dir, r, run, &found); !s.ok()) return s;
+  if (Status s = RotorFromRunCase(dir, r, run, &found); !s.ok()) return s;
   if (!found) {
     std::vector<double> rev;
     if (table.HasColumn(schema::kRev) && table.Column(schema::kRev, &rev).ok() &&
@@ -148,35 +146,33 @@ IoStatus LoadRun(const std::filesystem::path& dir, const IdentifyOptions& option
       run->omega_rad_s = 2.0 * std::numbers::pi * (rev.back() - rev.front()) /
                          (all.time_s.back() - all.time_s.front());
     } else {
-      return IoStatus::Error(StrCat(Quoted(directory.manifest_json()), ": no rotor '", r,
-                                    "' with omega_rad_s, and ", Quoted(csv),
-                                    " has no usable 'rev' column to infer Ω from"));
+      return Status::Error(StrCat(Quoted(directory.manifest_json()), ": no rotor '", r,
+                                  "' with omega_rad_s, and ", Quoted(csv),
+                                  " has no usable 'rev' column to infer Ω from"));
     }
   }
   if (options.smooth) {
     if (run->blades <= 0) {
-      return IoStatus::Error(
+      return Status::Error(
           StrCat("--smooth needs the blade count from ", Quoted(directory.manifest_json())));
     }
     // One blade passage, 1/N_b rev.
     all = analysis::SmoothSeries(all, 2.0 * std::numbers::pi / (run->blades * run->omega_rad_s));
   }
   Window window;
-  if (IoStatus s = ParseWindow(options.window, &window); !s.ok()) return s;
+  if (Status s = ParseWindow(options.window, &window); !s.ok()) return s;
   run->t0_s = window.has_start ? window.t0_s : all.time_s.front();
   run->t1_s = window.has_end ? window.t1_s : all.time_s.back();
-  if (const analysis::SeriesStatus w =
-          analysis::SelectWindow(all, run->t0_s, run->t1_s, &run->series);
-      !w.ok) {
-    return IoStatus::Error(StrCat(Quoted(csv), ": ", w.message));
+  if (const Status w = analysis::SelectWindow(all, run->t0_s, run->t1_s, &run->series); !w.ok()) {
+    return Status::Error(StrCat(Quoted(csv), ": ", w.message()));
   }
   const std::size_t needed = static_cast<std::size_t>(analysis::MinimumSamples(model));
   if (run->series.size() < needed) {
-    return IoStatus::Error(StrCat(Quoted(csv), ": ", std::to_string(run->series.size()),
-                                  " samples in the window, the fit needs at least ",
-                                  std::to_string(needed)));
+    return Status::Error(StrCat(Quoted(csv), ": ", std::to_string(run->series.size()),
+                                " samples in the window, the fit needs at least ",
+                                std::to_string(needed)));
   }
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
 Json Quality(const std::vector<analysis::OutputSeries>& outputs) {
@@ -242,7 +238,7 @@ Json ResultJson(const IdentificationResult& r, const std::vector<LoadedRun>& run
   return j;
 }
 
-IoStatus WriteFit(const RunDirectory& dir, const analysis::RunSeries& series) {
+Status WriteFit(const RunDirectory& dir, const analysis::RunSeries& series) {
   std::vector<FitColumns> outputs;
   for (const auto& o : series.outputs) outputs.push_back({o.name, &o.data, &o.model});
   return WriteIdentifyFit(dir, series.outputs.front().time_s, outputs);
@@ -298,7 +294,7 @@ int RunIdentify(const IdentifyOptions& options, std::ostream& out, std::ostream&
     if (const std::string note = RunReader(options.run_dirs[k]).IncompleteNote(); !note.empty()) {
       err << "warning: " << note << "\n";
     }
-    if (IoStatus s = LoadRun(options.run_dirs[k], options, model, &runs[k]); !s.ok()) {
+    if (Status s = LoadRun(options.run_dirs[k], options, model, &runs[k]); !s.ok()) {
       err << "error: " << s.message() << "\n";
       return kExitBadInput;
     }
@@ -327,7 +323,7 @@ int RunIdentify(const IdentifyOptions& options, std::ostream& out, std::ostream&
   std::unique_ptr<analysis::ValidationResult> validation;
   if (!options.validate_dir.empty()) {
     LoadedRun v;
-    if (IoStatus s = LoadRun(options.validate_dir, options, model, &v); !s.ok()) {
+    if (Status s = LoadRun(options.validate_dir, options, model, &v); !s.ok()) {
       err << "error: --validate: " << s.message() << "\n";
       return kExitBadInput;
     }
@@ -342,11 +338,11 @@ int RunIdentify(const IdentifyOptions& options, std::ostream& out, std::ostream&
   const Json json = ResultJson(result, runs, options.model, validation.get(), options.validate_dir);
   // Paths that are not UTF-8 are written with U+FFFD, not refused by the JSON writer.
   const std::string text = json.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
-  if (IoStatus s = WriteFileAtomically(first.identify_json(), text); !s.ok()) {
+  if (Status s = WriteFileAtomically(first.identify_json(), text); !s.ok()) {
     err << "error: " << s.message() << "\n";
     return kExitRunFailed;
   }
-  if (IoStatus s = WriteFit(first, result.runs.front()); !s.ok()) {
+  if (Status s = WriteFit(first, result.runs.front()); !s.ok()) {
     err << "error: " << s.message() << "\n";
     return kExitRunFailed;
   }

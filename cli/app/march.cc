@@ -30,9 +30,9 @@ long CheckpointEvery(const solver::Case& c, int steps_per_revolution) {
   return revs > 0.0 ? std::max(1L, std::lround(revs * steps_per_revolution)) : 0;
 }
 
-IoStatus SaveCheckpoint(const MarchContext& m, MarchState* state) {
+Status SaveCheckpoint(const MarchContext& m, MarchState* state) {
   const auto start = std::chrono::steady_clock::now();
-  if (IoStatus s = m.writers->Flush(); !s.ok()) return s;
+  if (Status s = m.writers->Flush(); !s.ok()) return s;
   solver::StateArchive run = solver::StateArchive::ForSaving();
   m.writers->SaveCursor(run);
   m.frames->VisitState(run);
@@ -44,7 +44,7 @@ IoStatus SaveCheckpoint(const MarchContext& m, MarchState* state) {
   checkpoint.simulation_state = m.sim->SaveState();
   checkpoint.run_state = run.bytes();
   const std::size_t bytes = checkpoint.simulation_state.size() + checkpoint.run_state.size();
-  IoStatus written = WriteCheckpoint(m.dir->checkpoint(), std::move(checkpoint));
+  Status written = WriteCheckpoint(m.dir->checkpoint(), std::move(checkpoint));
   const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
   spdlog::debug("checkpoint after march step {}: {:.1f} MB in {:.3f} s", state->done, bytes / 1e6,
                 took.count());
@@ -61,12 +61,12 @@ int InterruptMarch(const MarchContext& m, MarchState* state) {
   spdlog::warn("{}", message);
   if (!m.writes) return ExitCodeForSignal(signal_number);
   bool checkpoint = true;
-  if (IoStatus s = SaveCheckpoint(m, state); !s.ok()) {
+  if (Status s = SaveCheckpoint(m, state); !s.ok()) {
     spdlog::error("{}", s.message());
     message += "; no checkpoint: " + s.message();
     checkpoint = false;
   }
-  if (IoStatus s = m.writers->Close(); !s.ok()) {
+  if (Status s = m.writers->Close(); !s.ok()) {
     spdlog::error("{}", s.message());
     message += "; " + s.message();
   }
@@ -77,7 +77,7 @@ int InterruptMarch(const MarchContext& m, MarchState* state) {
   end.message = message;
   end.interruption = Interruption{state->done, time_s, SignalName(signal_number), checkpoint};
   end.summary = state->summary;
-  if (IoStatus s = WriteManifestEnd(m.dir->manifest_json(), end); !s.ok()) {
+  if (Status s = WriteManifestEnd(m.dir->manifest_json(), end); !s.ok()) {
     spdlog::error("{}", s.message());
   }
   return ExitCodeForSignal(signal_number);
@@ -143,18 +143,18 @@ void AccumulateMeans(const solver::Simulation& sim, MarchState* state) {
 }
 
 int CompleteRun(const MarchContext& m, MarchState* state) {
-  auto write = [&](auto&& io) -> IoStatus { return m.writes ? io() : IoStatus::Ok(); };
-  if (IoStatus s = write([&] { return m.writers->Close(); }); !s.ok()) {
+  auto write = [&](auto&& io) -> Status { return m.writes ? io() : Status::Ok(); };
+  if (Status s = write([&] { return m.writers->Close(); }); !s.ok()) {
     return FailRun(*m.dir, m.writers, s.message(), state->summary);
   }
-  if (IoStatus s = write([&] { return m.frames->Finish(); }); !s.ok()) {
+  if (Status s = write([&] { return m.frames->Finish(); }); !s.ok()) {
     return FailRun(*m.dir, nullptr, s.message(), state->summary);
   }
   Summarise(m, state);
   ManifestEnd end;
   end.status = RunStatus::kComplete;
   end.summary = state->summary;
-  if (IoStatus s = write([&] { return WriteManifestEnd(m.dir->manifest_json(), end); }); !s.ok()) {
+  if (Status s = write([&] { return WriteManifestEnd(m.dir->manifest_json(), end); }); !s.ok()) {
     spdlog::error("{}", s.message());
     return kExitRunFailed;
   }
@@ -221,7 +221,7 @@ int FailRun(const RunDirectory& dir, RunWriters* writers, const std::string& mes
   end.status = RunStatus::kFailed;
   end.message = message;
   end.summary = std::move(summary);
-  if (IoStatus s = WriteManifestEnd(dir.manifest_json(), end); !s.ok()) {
+  if (Status s = WriteManifestEnd(dir.manifest_json(), end); !s.ok()) {
     spdlog::error("{}", s.message());
   }
   return kExitRunFailed;
@@ -239,7 +239,7 @@ int InterruptTrim(const RunDirectory& dir, nlohmann::json summary) {
   end.message = message;
   end.interruption = Interruption{0, 0.0, SignalName(signal_number), false};
   end.summary = std::move(summary);
-  if (IoStatus s = WriteManifestEnd(dir.manifest_json(), end); !s.ok()) {
+  if (Status s = WriteManifestEnd(dir.manifest_json(), end); !s.ok()) {
     spdlog::error("{}", s.message());
   }
   return ExitCodeForSignal(signal_number);
@@ -252,9 +252,9 @@ int RunMarch(const MarchContext& m, MarchState* state) {
   const long spanwise_every = StepsPer(c.output.spanwise_every_deg, dpsi);
   const long checkpoint_every = CheckpointEvery(c, m.sim->steps_per_revolution());
   state->mean.resize(m.sim->rotors().size(), std::array<double, 5>{});
-  auto write = [&](auto&& io) -> IoStatus {
+  auto write = [&](auto&& io) -> Status {
     const solver::LocalEvaluationScope local;
-    return m.writes ? io() : IoStatus::Ok();
+    return m.writes ? io() : Status::Ok();
   };
   Progress progress(state->steps, "march");
   progress.Update(state->done);
@@ -263,10 +263,10 @@ int RunMarch(const MarchContext& m, MarchState* state) {
     if (InterruptSignal()) return InterruptMarch(m, state);
     const long n = state->done + 1;
     const auto step_start = std::chrono::steady_clock::now();
-    const solver::SimulationStatus st = m.sim->Step();
-    if (st.interrupted) return InterruptMarch(m, state);
-    if (!st.ok) {
-      return FailRun(*m.dir, m.writers, "march step " + std::to_string(n) + ": " + st.message,
+    const Status st = m.sim->Step();
+    if ((st.code() == Status::Code::kInterrupted)) return InterruptMarch(m, state);
+    if (!st.ok()) {
+      return FailRun(*m.dir, m.writers, "march step " + std::to_string(n) + ": " + st.message(),
                      state->summary);
     }
     state->done = n;
@@ -274,18 +274,18 @@ int RunMarch(const MarchContext& m, MarchState* state) {
     LogStep(*m.sim, *state,
             std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start).count());
     const double time_s = m.sim->time_s() - state->start_time_s;
-    if (IoStatus s = write([&] {
+    if (Status s = write([&] {
           return m.writers->WriteStep(*m.dir, *m.sim, time_s, n % every == 0,
                                       n % spanwise_every == 0);
         });
         !s.ok()) {
       return FailRun(*m.dir, m.writers, s.message(), state->summary);
     }
-    if (IoStatus s = write([&] { return m.frames->Record(*m.sim, n, time_s); }); !s.ok()) {
+    if (Status s = write([&] { return m.frames->Record(*m.sim, n, time_s); }); !s.ok()) {
       return FailRun(*m.dir, m.writers, s.message(), state->summary);
     }
     if (checkpoint_every > 0 && n % checkpoint_every == 0 && n < state->steps) {
-      if (IoStatus s = write([&] { return SaveCheckpoint(m, state); }); !s.ok()) {
+      if (Status s = write([&] { return SaveCheckpoint(m, state); }); !s.ok()) {
         return FailRun(*m.dir, m.writers, s.message(), state->summary);
       }
     }

@@ -156,8 +156,8 @@ int WritePng(Context& c, const fs::path& path, const render::Image& image,
              const std::map<std::string, std::string>& text) {
   std::error_code ec;
   if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
-  if (const render::PngResult r = render::WritePng(path.string(), image, text); !r.ok) {
-    return Fail(c, kExitRunFailed, r.message);
+  if (const Status r = render::WritePng(path.string(), image, text); !r.ok()) {
+    return Fail(c, kExitRunFailed, r.message());
   }
   c.out << path.string() << '\n';
   return kExitOk;
@@ -221,9 +221,9 @@ int OpenWakeVideo(Context& c, std::unique_ptr<render::VideoEncoder>* video) {
                     std::to_string(video_options.width_px) + " x " +
                     std::to_string(video_options.height_px));
   }
-  if (render::RenderStatus s = render::VideoEncoder::Open(c.options.video, video_options, video);
-      !s.ok) {
-    return Fail(c, s.unavailable ? kExitBadInput : kExitRunFailed, s.message);
+  if (Status s = render::VideoEncoder::Open(c.options.video, video_options, video); !s.ok()) {
+    return Fail(c, (s.code() == Status::Code::kUnavailable) ? kExitBadInput : kExitRunFailed,
+                s.message());
   }
   return kExitOk;
 }
@@ -252,7 +252,7 @@ int RenderWake(Context& c) {
     std::vector<VtkPolyData> rotors;
     for (const fs::path& file : steps.at(step)) {
       VtkPolyData data;
-      if (IoStatus s = ReadVtp(file, &data); !s.ok()) return Fail(c, kExitBadInput, s.message());
+      if (Status s = ReadVtp(file, &data); !s.ok()) return Fail(c, kExitBadInput, s.message());
       rotors.push_back(std::move(data));
     }
     SnapshotGeometry geometry;
@@ -272,7 +272,7 @@ int RenderWake(Context& c) {
   // In ground effect: the plane and the image wake at each frame's time; the camera framed on
   // the ground at the march start, as frames during the run are.
   RunGround ground;
-  if (IoStatus s = RunGround::Read(c.dir, &ground); !s.ok()) {
+  if (Status s = RunGround::Read(c.dir, &ground); !s.ok()) {
     return Fail(c, kExitBadInput, s.message());
   }
   // One scale for every frame, wide enough for the longest wake (at most 3 rotor extents).
@@ -297,8 +297,8 @@ int RenderWake(Context& c) {
     c.canvas->Clear();
     render::DrawWakeScene(scene, camera, render::WakeStyle{}, c.canvas.get());
     render::Image image;
-    if (render::RenderStatus s = c.canvas->Render(&image); !s.ok) {
-      return Fail(c, kExitRunFailed, s.message);
+    if (Status s = c.canvas->Render(&image); !s.ok()) {
+      return Fail(c, kExitRunFailed, s.message());
     }
     char stem[64];
     std::snprintf(stem, sizeof(stem), "wake_%s_%06lld", c.options.view.c_str(),
@@ -310,13 +310,13 @@ int RenderWake(Context& c) {
       return code;
     }
     if (video) {
-      if (render::RenderStatus s = video->AddFrame(image); !s.ok) {
-        return Fail(c, kExitRunFailed, s.message);
+      if (Status s = video->AddFrame(image); !s.ok()) {
+        return Fail(c, kExitRunFailed, s.message());
       }
     }
   }
   if (video) {
-    if (render::RenderStatus s = video->Close(); !s.ok) return Fail(c, kExitRunFailed, s.message);
+    if (Status s = video->Close(); !s.ok()) return Fail(c, kExitRunFailed, s.message());
     c.out << c.options.video << '\n';
   }
   return kExitOk;
@@ -374,14 +374,14 @@ int RenderHistory(Context& c) {
        ColumnScope::kBlade},
   };
   CsvTable history, blades;
-  if (IoStatus s = run.History(&history); !s.ok()) return Fail(c, kExitBadInput, s.message());
+  if (Status s = run.History(&history); !s.ok()) return Fail(c, kExitBadInput, s.message());
   (void)CsvTable::Read(run.dir().blades_csv(), &blades);  // optional for this figure set
   int written = 0;
   for (const HistoryPanel& panel : panels) {
     const CsvTable& table = panel.scope == ColumnScope::kBlade ? blades : history;
     if (table.column_names().empty()) continue;
     std::vector<double> time_s;
-    if (IoStatus s = table.Column(schema::kTime, &time_s); !s.ok()) {
+    if (Status s = table.Column(schema::kTime, &time_s); !s.ok()) {
       return Fail(c, kExitBadInput, s.message());
     }
     render::Chart chart;
@@ -394,7 +394,7 @@ int RenderHistory(Context& c) {
         render::ChartSeries series;
         series.label = column;
         series.x = time_s;
-        if (IoStatus s = table.Column(column, &series.y); !s.ok()) {
+        if (Status s = table.Column(column, &series.y); !s.ok()) {
           return Fail(c, kExitBadInput, s.message());
         }
         chart.series.push_back(std::move(series));
@@ -404,8 +404,8 @@ int RenderHistory(Context& c) {
     c.canvas->Clear();
     render::DrawChart(chart, render::ChartStyle{}, c.canvas.get());
     render::Image image;
-    if (render::RenderStatus s = c.canvas->Render(&image); !s.ok) {
-      return Fail(c, kExitRunFailed, s.message);
+    if (Status s = c.canvas->Render(&image); !s.ok()) {
+      return Fail(c, kExitRunFailed, s.message());
     }
     if (int code = WritePng(c, OutputPath(c, panel.stem, false), image,
                             PngMetadata(c.case_name, panel.stem, std::nullopt));
@@ -425,11 +425,11 @@ int RenderHistory(Context& c) {
 // (written by `rotorwake identify`): columns "<output>.data" and "<output>.model".
 int RenderIdentifyFit(Context& c) {
   CsvTable table;
-  if (IoStatus s = CsvTable::Read(RunDirectory(c.dir).identify_fit_csv(), &table); !s.ok()) {
+  if (Status s = CsvTable::Read(RunDirectory(c.dir).identify_fit_csv(), &table); !s.ok()) {
     return Fail(c, kExitBadInput, s.message() + " (run `rotorwake identify` first)");
   }
   std::vector<double> time_s;
-  if (IoStatus s = table.Column(schema::kTime, &time_s); !s.ok()) {
+  if (Status s = table.Column(schema::kTime, &time_s); !s.ok()) {
     return Fail(c, kExitBadInput, s.message());
   }
   int written = 0;
@@ -444,7 +444,7 @@ int RenderIdentifyFit(Context& c) {
       render::ChartSeries series;
       series.label = part == schema::kFitData ? "free wake" : "identified model";
       series.x = time_s;
-      if (IoStatus s = table.Column(output + std::string(part), &series.y); !s.ok()) {
+      if (Status s = table.Column(output + std::string(part), &series.y); !s.ok()) {
         return Fail(c, kExitBadInput, s.message());
       }
       chart.series.push_back(std::move(series));
@@ -452,8 +452,8 @@ int RenderIdentifyFit(Context& c) {
     c.canvas->Clear();
     render::DrawChart(chart, render::ChartStyle{}, c.canvas.get());
     render::Image image;
-    if (render::RenderStatus s = c.canvas->Render(&image); !s.ok) {
-      return Fail(c, kExitRunFailed, s.message);
+    if (Status s = c.canvas->Render(&image); !s.ok()) {
+      return Fail(c, kExitRunFailed, s.message());
     }
     const std::string stem = "identify_" + output;
     if (int code = WritePng(c, OutputPath(c, stem, false), image,
@@ -483,7 +483,7 @@ double RotationSign(const fs::path& dir, const std::string& rotor) {
 // every row when it has none), averaged per (ψ, r/R) station: one figure per rotor.
 int RenderLift(Context& c) {
   CsvTable table;
-  if (IoStatus s = CsvTable::Read(RunDirectory(c.dir).spanwise_csv(), &table); !s.ok()) {
+  if (Status s = CsvTable::Read(RunDirectory(c.dir).spanwise_csv(), &table); !s.ok()) {
     return Fail(c, kExitBadInput, s.message());
   }
   std::vector<double> time_s, psi_deg, r_R, value;
@@ -491,10 +491,9 @@ int RenderLift(Context& c) {
   for (const auto& [name, column] :
        {std::pair{schema::kTime, &time_s}, std::pair{schema::kAzimuth, &psi_deg},
         std::pair{schema::kRadialStation, &r_R}, std::pair{schema::kLiftMach2, &value}}) {
-    if (IoStatus s = table.Column(name, column); !s.ok())
-      return Fail(c, kExitBadInput, s.message());
+    if (Status s = table.Column(name, column); !s.ok()) return Fail(c, kExitBadInput, s.message());
   }
-  if (IoStatus s = table.TextColumn(schema::kRotorName, &rotor); !s.ok()) {
+  if (Status s = table.TextColumn(schema::kRotorName, &rotor); !s.ok()) {
     return Fail(c, kExitBadInput, s.message());
   }
   if (time_s.empty())
@@ -544,8 +543,8 @@ int RenderLift(Context& c) {
     c.canvas->Clear();
     render::DrawDiskMap(map, c.canvas.get());
     render::Image image;
-    if (render::RenderStatus s = c.canvas->Render(&image); !s.ok) {
-      return Fail(c, kExitRunFailed, s.message);
+    if (Status s = c.canvas->Render(&image); !s.ok()) {
+      return Fail(c, kExitRunFailed, s.message());
     }
     if (int code =
             WritePng(c, OutputPath(c, "lift_" + name, rotors.size() == 1), image,
@@ -567,15 +566,15 @@ int RenderFlow(Context& c) {
   if (const auto wake = RunReader(c.dir).WakeSnapshots(); !wake.empty())
     request.first_step = wake.begin()->first;
   std::vector<FlowFigure> figures;
-  if (IoStatus s = LoadFlowFigures(c.dir, request, c.case_name, &figures); !s.ok()) {
+  if (Status s = LoadFlowFigures(c.dir, request, c.case_name, &figures); !s.ok()) {
     return Fail(c, kExitBadInput, s.message());
   }
   for (const FlowFigure& figure : figures) {
     c.canvas->Clear();
     render::DrawFlowPlane(figure.plane, render::FlowStyle{}, c.canvas.get());
     render::Image image;
-    if (render::RenderStatus s = c.canvas->Render(&image); !s.ok) {
-      return Fail(c, kExitRunFailed, s.message);
+    if (Status s = c.canvas->Render(&image); !s.ok()) {
+      return Fail(c, kExitRunFailed, s.message());
     }
     if (int code = WritePng(
             c, OutputPath(c, figure.stem, figures.size() == 1), image,
@@ -596,7 +595,7 @@ int RenderDirectivity(Context& c) {
     if (!step) return Fail(c, kExitBadInput, RevNeeds(c.dir));
   }
   std::vector<DirectivityFigure> figures;
-  if (IoStatus s = LoadDirectivityFigures(c.dir, {step, c.options.all}, c.case_name, &figures);
+  if (Status s = LoadDirectivityFigures(c.dir, {step, c.options.all}, c.case_name, &figures);
       !s.ok()) {
     return Fail(c, kExitBadInput, s.message());
   }
@@ -606,8 +605,8 @@ int RenderDirectivity(Context& c) {
     c.canvas->Clear();
     render::DrawDirectivityMap(figure.map, c.canvas.get());
     render::Image image;
-    if (render::RenderStatus s = c.canvas->Render(&image); !s.ok) {
-      return Fail(c, kExitRunFailed, s.message);
+    if (Status s = c.canvas->Render(&image); !s.ok()) {
+      return Fail(c, kExitRunFailed, s.message());
     }
     if (int code =
             WritePng(c, OutputPath(c, figure.stem, figures.size() == 1), image,
@@ -626,12 +625,12 @@ int RenderProfile(Context& c) {
   request.probe = c.options.probe;
   request.frequency_hz = c.options.frequency_hz;
   ProfileFigure figure;
-  if (IoStatus s = LoadProfileFigure(c.dir, request, c.case_name, &figure); !s.ok()) {
+  if (Status s = LoadProfileFigure(c.dir, request, c.case_name, &figure); !s.ok()) {
     return Fail(c, kExitBadInput, s.message());
   }
   render::Image image;
-  if (render::RenderStatus s = DrawProfileFigure(figure, c.canvas->options(), &image); !s.ok) {
-    return Fail(c, kExitRunFailed, s.message);
+  if (Status s = DrawProfileFigure(figure, c.canvas->options(), &image); !s.ok()) {
+    return Fail(c, kExitRunFailed, s.message());
   }
   return WritePng(
       c, OutputPath(c, figure.stem, true), image,
@@ -664,8 +663,9 @@ int RunRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
   const auto backend = render::ParseGlBackend(options.backend);
   if (!backend) return Fail(c, kExitBadInput, "--backend must be osmesa or egl");
   canvas_options.backend = *backend;
-  if (render::RenderStatus s = render::Canvas::Create(canvas_options, &c.canvas); !s.ok) {
-    return Fail(c, s.unavailable ? kExitBadInput : kExitRunFailed, s.message);
+  if (Status s = render::Canvas::Create(canvas_options, &c.canvas); !s.ok()) {
+    return Fail(c, (s.code() == Status::Code::kUnavailable) ? kExitBadInput : kExitRunFailed,
+                s.message());
   }
   switch (*kind) {
     case FigureKind::kWake:

@@ -28,7 +28,7 @@ int Refuse(const std::string& message) {
 
 // The run's manifest, if it is one that can be resumed; *why otherwise.
 bool ResumableManifest(const RunDirectory& dir, nlohmann::json* manifest, std::string* why) {
-  if (IoStatus s = ReadManifest(dir.manifest_json(), manifest); !s.ok()) {
+  if (Status s = ReadManifest(dir.manifest_json(), manifest); !s.ok()) {
     *why = s.message();
     return false;
   }
@@ -61,14 +61,14 @@ int RunResume(const ResumeOptions& options) {
     return Refuse("resume runs in one process; start it without mpirun");
   }
   RunDirectory dir(options.dir);
-  if (IoStatus s = RunDirectory::OpenExisting(options.dir, &dir); !s.ok()) {
+  if (Status s = RunDirectory::OpenExisting(options.dir, &dir); !s.ok()) {
     return Refuse(s.message());
   }
   nlohmann::json manifest;
   std::string why;
   if (!ResumableManifest(dir, &manifest, &why)) return Refuse(why);
   Checkpoint checkpoint;
-  if (IoStatus s = ReadCheckpoint(dir.checkpoint(), &checkpoint); !s.ok()) {
+  if (Status s = ReadCheckpoint(dir.checkpoint(), &checkpoint); !s.ok()) {
     return Refuse(s.message());
   }
   const std::string source = dir.manifest_json().string();
@@ -89,7 +89,7 @@ int RunResume(const ResumeOptions& options) {
     return Refuse(StrCat(Quoted(dir.checkpoint()), ": ", error));
   }
   FrameRecorder frames;  // opened as at the start, then set to where the frames were
-  if (IoStatus s = frames.Open(dir.root(), *sim, loaded.frames); !s.ok()) {
+  if (Status s = frames.Open(dir.root(), *sim, loaded.frames); !s.ok()) {
     return Refuse(s.message());
   }
   RunWriters writers;
@@ -100,7 +100,7 @@ int RunResume(const ResumeOptions& options) {
     writers.CloseIncomplete();
     return Refuse(message);
   };
-  if (IoStatus s = writers.Resume(dir, *sim, run, WriterPid(manifest)); !s.ok()) {
+  if (Status s = writers.Resume(dir, *sim, run, WriterPid(manifest)); !s.ok()) {
     return abandon(StrCat(Quoted(dir.checkpoint()), ": ", s.message()));
   }
   frames.VisitState(run);
@@ -112,7 +112,7 @@ int RunResume(const ResumeOptions& options) {
   ManifestStart now;
   now.command_line = options.command_line;
   now.threads = omp_get_max_threads();
-  if (IoStatus s = WriteManifestResumed(dir.manifest_json(), now); !s.ok()) {
+  if (Status s = WriteManifestResumed(dir.manifest_json(), now); !s.ok()) {
     return abandon(s.message());
   }
   spdlog::info("resuming {} after march step {} of {}", dir.root().string(), state.done,

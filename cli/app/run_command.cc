@@ -87,7 +87,7 @@ int RunRun(const RunOptions& options) {
     return kExitBadInput;
   }
   RunCaseFiles case_files;  // DIR/case.yaml and its tables, read before DIR is replaced
-  if (IoStatus s = PrepareRunCase(c, loaded.frames, &case_files); !s.ok()) {
+  if (Status s = PrepareRunCase(c, loaded.frames, &case_files); !s.ok()) {
     spdlog::error("{}: {}", options.case_path, s.message());
     return kExitBadInput;
   }
@@ -100,8 +100,7 @@ int RunRun(const RunOptions& options) {
   RunDirectoryOptions dir_options;
   dir_options.bvi = c.output.bvi;
   dir_options.replace_previous_run = options.force;
-  if (IoStatus s =
-          writes ? RunDirectory::Create(options.out_dir, dir_options, &dir) : IoStatus::Ok();
+  if (Status s = writes ? RunDirectory::Create(options.out_dir, dir_options, &dir) : Status::Ok();
       !s.ok()) {
     spdlog::error("{}", s.message());
     return kExitBadInput;
@@ -111,12 +110,11 @@ int RunRun(const RunOptions& options) {
   start.resolved_case = CaseToJson(case_files.in_directory, loaded.frames);
   start.threads = threads;
   start.ranks = solver::Ranks();
-  if (IoStatus s = writes ? WriteManifestStart(dir.manifest_json(), start) : IoStatus::Ok();
-      !s.ok()) {
+  if (Status s = writes ? WriteManifestStart(dir.manifest_json(), start) : Status::Ok(); !s.ok()) {
     spdlog::error("{}", s.message());
     return kExitRunFailed;
   }
-  if (IoStatus s = writes ? WriteRunCase(dir, case_files) : IoStatus::Ok(); !s.ok()) {
+  if (Status s = writes ? WriteRunCase(dir, case_files) : Status::Ok(); !s.ok()) {
     spdlog::error("{}", s.message());
     return kExitRunFailed;
   }
@@ -162,7 +160,7 @@ int RunRun(const RunOptions& options) {
   state.summary = std::move(summary);
   if (writes) {
     const solver::LocalEvaluationScope local;
-    IoStatus s = writers.Open(dir, *sim);
+    Status s = writers.Open(dir, *sim);
     if (s.ok()) s = writers.WriteStep(dir, *sim, 0.0, true, true);
     if (s.ok()) s = frames.Open(dir.root(), *sim, loaded.frames);
     if (s.ok()) s = frames.Record(*sim, 0, 0.0);

@@ -117,15 +117,15 @@ bool ReadHeader(std::string_view header, std::string* title, std::array<int, 6>*
   return true;
 }
 
-IoStatus ReadBlock(Numbers& n, int n_mach, int n_alpha, std::string_view what,
-                   std::string_view source, solver::CoefficientTable* t) {
+Status ReadBlock(Numbers& n, int n_mach, int n_alpha, std::string_view what,
+                 std::string_view source, solver::CoefficientTable* t) {
   const std::size_t need = static_cast<std::size_t>(n_mach) * (n_alpha + 1) + n_alpha;
   if (n.value.size() - n.next < need) {
     const int line = n.line.empty() ? 1 : n.line.back();
-    return IoStatus::Error(StrCat(source, ":", std::to_string(line), ": the ", what,
-                                  " table ends early: ", std::to_string(n_mach),
-                                  " Mach numbers and ", std::to_string(n_alpha), " rows of ",
-                                  std::to_string(n_mach + 1), " numbers expected"));
+    return Status::Error(StrCat(source, ":", std::to_string(line), ": the ", what,
+                                " table ends early: ", std::to_string(n_mach), " Mach numbers and ",
+                                std::to_string(n_alpha), " rows of ", std::to_string(n_mach + 1),
+                                " numbers expected"));
   }
   t->mach.assign(n.value.begin() + n.next, n.value.begin() + n.next + n_mach);
   n.next += n_mach;
@@ -133,7 +133,7 @@ IoStatus ReadBlock(Numbers& n, int n_mach, int n_alpha, std::string_view what,
     t->alpha_deg.push_back(n.value[n.next++]);
     for (int j = 0; j < n_mach; ++j) t->values.push_back(n.value[n.next++]);
   }
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
 // v in exactly 7 characters with as many decimals as fit (at most `decimals`).
@@ -168,15 +168,15 @@ void AppendBlock(const solver::CoefficientTable& t, std::string* out) {
 
 }  // namespace
 
-IoStatus ParseC81(std::string_view text, std::string_view source, solver::AirfoilTable* table) {
+Status ParseC81(std::string_view text, std::string_view source, solver::AirfoilTable* table) {
   const std::size_t header_end = std::min(text.find('\n'), text.size());
   std::array<int, 6> counts{};
   std::string title;
   if (!ReadHeader(text.substr(0, header_end), &title, &counts)) {
-    return IoStatus::Error(StrCat(source,
-                                  ":1: expected a C81 header: the title (30 columns) and "
-                                  "six counts (Mach numbers and angles of the C_l, C_d "
-                                  "and C_m tables)"));
+    return Status::Error(StrCat(source,
+                                ":1: expected a C81 header: the title (30 columns) and "
+                                "six counts (Mach numbers and angles of the C_l, C_d "
+                                "and C_m tables)"));
   }
   Numbers numbers;
   int line_number = 1;
@@ -185,9 +185,8 @@ IoStatus ParseC81(std::string_view text, std::string_view source, solver::Airfoi
     const std::string_view line = text.substr(pos, end - pos);
     ++line_number;
     if (!LineNumbers(line, &numbers.value)) {
-      return IoStatus::Error(StrCat(source, ":", std::to_string(line_number),
-                                    ": expected numbers in 7-column fields, got '", Trim(line),
-                                    "'"));
+      return Status::Error(StrCat(source, ":", std::to_string(line_number),
+                                  ": expected numbers in 7-column fields, got '", Trim(line), "'"));
     }
     numbers.line.resize(numbers.value.size(), line_number);
     pos = end + 1;
@@ -197,19 +196,19 @@ IoStatus ParseC81(std::string_view text, std::string_view source, solver::Airfoi
   const std::array<std::pair<const char*, solver::CoefficientTable*>, 3> blocks = {
       {{"C_l", &t.cl}, {"C_d", &t.cd}, {"C_m", &t.cm}}};
   for (std::size_t b = 0; b < blocks.size(); ++b) {
-    IoStatus s = ReadBlock(numbers, counts[2 * b], counts[2 * b + 1], blocks[b].first, source,
-                           blocks[b].second);
+    Status s = ReadBlock(numbers, counts[2 * b], counts[2 * b + 1], blocks[b].first, source,
+                         blocks[b].second);
     if (!s.ok()) return s;
   }
   std::string error;
-  if (!t.IsValid(&error)) return IoStatus::Error(StrCat(source, ": ", error));
+  if (!t.IsValid(&error)) return Status::Error(StrCat(source, ": ", error));
   *table = std::move(t);
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
-IoStatus ReadC81File(const std::filesystem::path& path, solver::AirfoilTable* table) {
+Status ReadC81File(const std::filesystem::path& path, solver::AirfoilTable* table) {
   std::string text;
-  IoStatus s = ReadFileCapped(path, kMaxC81Bytes, "C81 airfoil table", &text);
+  Status s = ReadFileCapped(path, kMaxC81Bytes, "C81 airfoil table", &text);
   if (!s.ok()) return s;
   return ParseC81(text, path.string(), table);
 }

@@ -16,7 +16,7 @@
 #include <string>
 #include <string_view>
 
-#include "io_status.h"
+#include "message_text.h"
 #include "rotorwake/solver/airfoil_table.h"
 
 namespace rotorwake::cli {
@@ -24,8 +24,8 @@ namespace rotorwake::cli {
 inline constexpr std::size_t kMaxC81Bytes = 8u << 20;
 
 // `source` names the table in messages (a path); errors say which line and table failed.
-IoStatus ParseC81(std::string_view text, std::string_view source, solver::AirfoilTable* table);
-IoStatus ReadC81File(const std::filesystem::path& path, solver::AirfoilTable* table);
+Status ParseC81(std::string_view text, std::string_view source, solver::AirfoilTable* table);
+Status ReadC81File(const std::filesystem::path& path, solver::AirfoilTable* table);
 // The table in C81's fixed columns, each value to as many decimals as fit its 7 characters.
 std::string FormatC81(const solver::AirfoilTable& table);
 

@@ -183,7 +183,7 @@ void ReadAirfoilSection(MapReader& m, Context& ctx, bool in_list, solver::Airfoi
     if (m.Read("c81", &file)) {
       s->c81_file = AbsoluteInputPath(ctx.base_dir, file);
       solver::AirfoilTable table;
-      IoStatus status = ReadC81File(s->c81_file, &table);
+      Status status = ReadC81File(s->c81_file, &table);
       if (!status.ok()) {
         m.Error("c81", status.message());
       } else {
@@ -897,7 +897,7 @@ LoadedCase LoadRunCase(const fs::path& run_dir) {
   CaseDiagnostics diagnostics(source);
   LoadedCase loaded;
   std::string text;
-  if (IoStatus s = ReadFileCapped(path, kMaxCaseFileBytes, "manifest", &text); !s.ok()) {
+  if (Status s = ReadFileCapped(path, kMaxCaseFileBytes, "manifest", &text); !s.ok()) {
     diagnostics.ErrorAtLine(0, "", s.message() + " (not a run directory?)");
     loaded.errors = diagnostics.TakeErrors();
     return loaded;
@@ -957,7 +957,7 @@ LoadedCase LoadCaseFile(const fs::path& path, const std::vector<std::string>& se
     }
     return LoadCaseText(std::string_view(buffer.data(), read), "<stdin>", ".", set_arguments);
   }
-  if (IoStatus s = ReadFileCapped(path, kMaxCaseFileBytes, "case file", &text); !s.ok()) {
+  if (Status s = ReadFileCapped(path, kMaxCaseFileBytes, "case file", &text); !s.ok()) {
     return refuse(s.message());
   }
   return LoadCaseText(text, path.string(), path.parent_path(), set_arguments);

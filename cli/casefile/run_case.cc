@@ -43,12 +43,12 @@ std::string TableName(const std::filesystem::path& source, const std::set<std::s
 
 }  // namespace
 
-IoStatus PrepareRunCase(const solver::Case& resolved, const std::vector<FrameCase>& frames,
-                        RunCaseFiles* out) {
+Status PrepareRunCase(const solver::Case& resolved, const std::vector<FrameCase>& frames,
+                      RunCaseFiles* out) {
   solver::Case copy = resolved;
   std::map<std::string, std::string> renamed;  // source path → path below DIR
   std::set<std::string> names;
-  IoStatus status = IoStatus::Ok();
+  Status status = Status::Ok();
   // Copies a file the case reads to DIR/tables/ once and points *file there.
   auto copy_in = [&](std::string* file, std::size_t max_bytes, std::string_view what) {
     if (!status.ok()) return;
@@ -77,20 +77,20 @@ IoStatus PrepareRunCase(const solver::Case& resolved, const std::vector<FrameCas
   if (!status.ok()) return status;
   out->yaml = CaseToYaml(copy, frames);
   out->in_directory = std::move(copy);
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
-IoStatus WriteRunCase(const RunDirectory& dir, const RunCaseFiles& files) {
+Status WriteRunCase(const RunDirectory& dir, const RunCaseFiles& files) {
   if (!files.tables.empty()) {
     std::error_code error;
     std::filesystem::create_directories(dir.tables_dir(), error);
     if (error) {
-      return IoStatus::Error(
+      return Status::Error(
           StrCat("cannot create directory ", Quoted(dir.tables_dir()), ": ", error.message()));
     }
   }
   for (const auto& [relative, bytes] : files.tables) {
-    if (IoStatus s = WriteFileAtomically(dir.root() / relative, bytes); !s.ok()) return s;
+    if (Status s = WriteFileAtomically(dir.root() / relative, bytes); !s.ok()) return s;
   }
   return WriteFileAtomically(dir.case_yaml(), files.yaml);
 }

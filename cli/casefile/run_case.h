@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "frame_case.h"
-#include "io_status.h"
+#include "message_text.h"
 #include "rotorwake/solver/case.h"
 #include "run_directory.h"
 
@@ -23,9 +23,9 @@ struct RunCaseFiles {
 };
 
 // Reads the tables now: they may lie in the run directory that the run is about to replace.
-IoStatus PrepareRunCase(const solver::Case& resolved, const std::vector<FrameCase>& frames,
-                        RunCaseFiles* out);
+Status PrepareRunCase(const solver::Case& resolved, const std::vector<FrameCase>& frames,
+                      RunCaseFiles* out);
 // Writes case.yaml and the tables, each atomically.
-IoStatus WriteRunCase(const RunDirectory& dir, const RunCaseFiles& files);
+Status WriteRunCase(const RunDirectory& dir, const RunCaseFiles& files);
 
 }  // namespace rotorwake::cli

@@ -83,7 +83,7 @@ Schedule ReadTable(MapReader& p, const std::filesystem::path& base_dir) {
   s.file = AbsoluteInputPath(base_dir, s.file);
   const std::filesystem::path path = s.file;
   CsvTable csv;
-  IoStatus status = CsvTable::Read(path, &csv);
+  Status status = CsvTable::Read(path, &csv);
   if (status.ok()) status = FillTableSchedule(csv, path.string(), &s);
   if (!status.ok()) p.Error("file", status.message());
   return s;
@@ -98,15 +98,15 @@ std::string AbsoluteInputPath(const std::filesystem::path& base_dir, const std::
   return path.lexically_normal().string();
 }
 
-IoStatus FillTableSchedule(const CsvTable& csv, std::string_view source_name,
-                           solver::TableSchedule* table) {
-  if (IoStatus s = csv.Column(table->time_column, &table->time); !s.ok()) return s;
-  if (IoStatus s = csv.Column(table->column, &table->value); !s.ok()) return s;
+Status FillTableSchedule(const CsvTable& csv, std::string_view source_name,
+                         solver::TableSchedule* table) {
+  if (Status s = csv.Column(table->time_column, &table->time); !s.ok()) return s;
+  if (Status s = csv.Column(table->column, &table->value); !s.ok()) return s;
   std::string error;
   if (!solver::PrepareTable(table, &error)) {
-    return IoStatus::Error(StrCat(source_name, ": ", error));
+    return Status::Error(StrCat(source_name, ": ", error));
   }
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
 std::optional<Schedule> ReadScheduleKind(MapReader* map, const std::filesystem::path& base_dir) {

@@ -8,7 +8,7 @@
 #include <string_view>
 
 #include "csv_reader.h"
-#include "io_status.h"
+#include "message_text.h"
 #include "rotorwake/solver/schedule.h"
 #include "yaml_reader.h"
 
@@ -21,8 +21,8 @@ std::string AbsoluteInputPath(const std::filesystem::path& base_dir, const std::
 // The samples of a table schedule from its CSV: the columns `table->time_column` and
 // `table->column`, checked and prepared for interpolation (solver::PrepareTable). Errors name
 // `source_name` (the file), the line and what was expected.
-IoStatus FillTableSchedule(const CsvTable& csv, std::string_view source_name,
-                           solver::TableSchedule* table);
+Status FillTableSchedule(const CsvTable& csv, std::string_view source_name,
+                         solver::TableSchedule* table);
 
 // Reads the schedule kind key of `map` (its other keys are the caller's); reports a missing or a
 // second kind. `base_dir` resolves table files.

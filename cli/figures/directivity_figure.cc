@@ -24,13 +24,13 @@ struct RotorInfo {
   double rotation_sign = 1.0;
 };
 
-IoStatus RotorsFromManifest(const fs::path& dir, std::map<std::string, RotorInfo>* rotors) {
+Status RotorsFromManifest(const fs::path& dir, std::map<std::string, RotorInfo>* rotors) {
   const LoadedCase run_case = LoadRunCase(dir);
-  if (!run_case.ok()) return IoStatus::Error(FormatCaseError(run_case.errors.front()));
+  if (!run_case.ok()) return Status::Error(FormatCaseError(run_case.errors.front()));
   for (const solver::RotorCase& r : run_case.resolved.rotors) {
     (*rotors)[r.name] = {r.radius_m, r.rotation == solver::Rotation::kCw ? -1.0 : 1.0};
   }
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
 // The time of a file written by BviRecorder, from its units sidecar (present even when the file
@@ -49,29 +49,29 @@ struct Table {
   std::map<std::string, std::vector<double>> columns;
 };
 
-IoStatus ReadTable(const fs::path& path, const std::vector<std::string>& names, Table* table) {
+Status ReadTable(const fs::path& path, const std::vector<std::string>& names, Table* table) {
   CsvTable csv;
-  if (IoStatus s = CsvTable::Read(path, &csv); !s.ok()) return s;
-  if (IoStatus s = csv.TextColumn("rotor", &table->rotor); !s.ok()) return s;
+  if (Status s = CsvTable::Read(path, &csv); !s.ok()) return s;
+  if (Status s = csv.TextColumn("rotor", &table->rotor); !s.ok()) return s;
   for (const std::string& name : names) {
-    if (IoStatus s = csv.Column(name, &table->columns[name]); !s.ok()) return s;
+    if (Status s = csv.Column(name, &table->columns[name]); !s.ok()) return s;
   }
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
-IoStatus LoadStep(const fs::path& dir, std::int64_t step, const fs::path& bvi_path,
-                  const std::map<std::string, RotorInfo>& info, const std::string& case_name,
-                  std::vector<DirectivityFigure>* figures) {
+Status LoadStep(const fs::path& dir, std::int64_t step, const fs::path& bvi_path,
+                const std::map<std::string, RotorInfo>& info, const std::string& case_name,
+                std::vector<DirectivityFigure>* figures) {
   const RunDirectory run(dir);
   Table bvi, lines, focus;
-  if (IoStatus s = ReadTable(bvi_path, {"x_m", "y_m", "supersonic"}, &bvi); !s.ok()) return s;
-  if (IoStatus s =
+  if (Status s = ReadTable(bvi_path, {"x_m", "y_m", "supersonic"}, &bvi); !s.ok()) return s;
+  if (Status s =
           ReadTable(run.directivity_csv(step), {"line", "x_m", "y_m", "z_m", "source"}, &lines);
       !s.ok()) {
     return s;
   }
-  if (IoStatus s = ReadTable(run.directivity_focus_csv(step),
-                             {"ix", "iy", "x_m", "y_m", "cell_m", "count"}, &focus);
+  if (Status s = ReadTable(run.directivity_focus_csv(step),
+                           {"ix", "iy", "x_m", "y_m", "cell_m", "count"}, &focus);
       !s.ok()) {
     return s;
   }
@@ -133,17 +133,17 @@ IoStatus LoadStep(const fs::path& dir, std::int64_t step, const fs::path& bvi_pa
     map.title = case_name + " — " + name + ": BVI and acoustic lines" + plane;
     figures->push_back(std::move(figure));
   }
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
 }  // namespace
 
-IoStatus LoadDirectivityFigures(const fs::path& dir, const DirectivityRequest& request,
-                                const std::string& case_name,
-                                std::vector<DirectivityFigure>* figures) {
+Status LoadDirectivityFigures(const fs::path& dir, const DirectivityRequest& request,
+                              const std::string& case_name,
+                              std::vector<DirectivityFigure>* figures) {
   const std::map<std::int64_t, fs::path> steps = RunReader(dir).BviSnapshots();
   if (steps.empty()) {
-    return IoStatus::Error(
+    return Status::Error(
         StrCat("no bvi/*.csv files in ", Quoted(dir), " (run the case with output.bvi: true)"));
   }
   std::vector<std::int64_t> selected;
@@ -151,22 +151,22 @@ IoStatus LoadDirectivityFigures(const fs::path& dir, const DirectivityRequest& r
     for (const auto& [step, path] : steps) selected.push_back(step);
   } else if (request.step) {
     if (!steps.contains(*request.step)) {
-      return IoStatus::Error(StrCat("no bvi/ file at step ", std::to_string(*request.step),
-                                    " (steps ", std::to_string(steps.begin()->first), "…",
-                                    std::to_string(steps.rbegin()->first), ")"));
+      return Status::Error(StrCat("no bvi/ file at step ", std::to_string(*request.step),
+                                  " (steps ", std::to_string(steps.begin()->first), "…",
+                                  std::to_string(steps.rbegin()->first), ")"));
     }
     selected.push_back(*request.step);
   } else {
     selected.push_back(steps.rbegin()->first);
   }
   std::map<std::string, RotorInfo> info;
-  if (IoStatus s = RotorsFromManifest(dir, &info); !s.ok()) return s;
+  if (Status s = RotorsFromManifest(dir, &info); !s.ok()) return s;
   for (const std::int64_t step : selected) {
-    if (IoStatus s = LoadStep(dir, step, steps.at(step), info, case_name, figures); !s.ok()) {
+    if (Status s = LoadStep(dir, step, steps.at(step), info, case_name, figures); !s.ok()) {
       return s;
     }
   }
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
 }  // namespace rotorwake::cli

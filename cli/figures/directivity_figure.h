@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "io_status.h"
+#include "message_text.h"
 #include "rotorwake/render/directivity_map.h"
 
 namespace rotorwake::cli {
@@ -30,8 +30,8 @@ struct DirectivityRequest {
 // Figures of the requested steps (titles name `case_name`, the rotor and the observer plane).
 // Errors: no bvi/ files, no such step, a missing or malformed file or column, a rotor without
 // radius_m in the manifest.
-IoStatus LoadDirectivityFigures(const std::filesystem::path& dir, const DirectivityRequest& request,
-                                const std::string& case_name,
-                                std::vector<DirectivityFigure>* figures);
+Status LoadDirectivityFigures(const std::filesystem::path& dir, const DirectivityRequest& request,
+                              const std::string& case_name,
+                              std::vector<DirectivityFigure>* figures);
 
 }  // namespace rotorwake::cli

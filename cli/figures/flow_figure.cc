@@ -33,11 +33,11 @@ struct ProbeSample {
 };
 
 // Rows grouped by the key column ("time_s" or "rev"), in ascending key order.
-IoStatus ReadProbeSamples(const fs::path& path, std::string_view key,
-                          std::map<double, ProbeSample>* samples) {
+Status ReadProbeSamples(const fs::path& path, std::string_view key,
+                        std::map<double, ProbeSample>* samples) {
   namespace schema = run_schema;
   CsvTable table;
-  if (IoStatus s = CsvTable::Read(path, &table); !s.ok()) return s;
+  if (Status s = CsvTable::Read(path, &table); !s.ok()) return s;
   std::vector<double> k, i, j, x, y, z, u, v, w;
   for (const auto& [name, column] :
        {std::pair{key, &k}, std::pair{schema::kProbeI, &i}, std::pair{schema::kProbeJ, &j},
@@ -47,7 +47,7 @@ IoStatus ReadProbeSamples(const fs::path& path, std::string_view key,
         std::pair{schema::kProbeVelocity[0].name, &u},
         std::pair{schema::kProbeVelocity[1].name, &v},
         std::pair{schema::kProbeVelocity[2].name, &w}}) {
-    if (IoStatus s = table.Column(name, column); !s.ok()) return s;
+    if (Status s = table.Column(name, column); !s.ok()) return s;
   }
   std::map<double, std::vector<std::size_t>> rows;
   for (std::size_t r = 0; r < k.size(); ++r) rows[k[r]].push_back(r);
@@ -58,8 +58,7 @@ IoStatus ReadProbeSamples(const fs::path& path, std::string_view key,
       sample.nv = std::max(sample.nv, static_cast<int>(j[r]) + 1);
     }
     if (sample.nv < 2 || sample.nu < 2) {
-      return IoStatus::Error(
-          StrCat(Quoted(path), ": not a plane probe (its rows have j = 0 only)"));
+      return Status::Error(StrCat(Quoted(path), ": not a plane probe (its rows have j = 0 only)"));
     }
     const std::size_t n = static_cast<std::size_t>(sample.nu) * sample.nv;
     const Eigen::Vector3d nan = Eigen::Vector3d::Constant(std::nan(""));
@@ -73,13 +72,13 @@ IoStatus ReadProbeSamples(const fs::path& path, std::string_view key,
     }
     if (!sample.points_m[0].allFinite() || !sample.points_m[sample.nu - 1].allFinite() ||
         !sample.points_m[static_cast<std::size_t>(sample.nu) * (sample.nv - 1)].allFinite()) {
-      return IoStatus::Error(StrCat(Quoted(path), ": plane corners missing at ", key, " = ",
-                                    std::to_string(key_value)));
+      return Status::Error(StrCat(Quoted(path), ": plane corners missing at ", key, " = ",
+                                  std::to_string(key_value)));
     }
     (*samples)[key_value] = std::move(sample);
   }
-  if (samples->empty()) return IoStatus::Error(StrCat(Quoted(path), " has no rows"));
-  return IoStatus::Ok();
+  if (samples->empty()) return Status::Error(StrCat(Quoted(path), " has no rows"));
+  return Status::Ok();
 }
 
 std::string Join(const std::vector<std::string>& names) {
@@ -159,10 +158,10 @@ void AddSurroundings(const FlowSurroundings& s, solver::ProbeFrame frame,
   }
 }
 
-IoStatus LoadFlowFigures(const fs::path& dir, const FlowFigureRequest& request,
-                         const std::string& case_name, std::vector<FlowFigure>* figures) {
+Status LoadFlowFigures(const fs::path& dir, const FlowFigureRequest& request,
+                       const std::string& case_name, std::vector<FlowFigure>* figures) {
   const LoadedCase run_case = LoadRunCase(dir);
-  if (!run_case.ok()) return IoStatus::Error(FormatCaseError(run_case.errors.front()));
+  if (!run_case.ok()) return Status::Error(FormatCaseError(run_case.errors.front()));
   const solver::Case& c = run_case.resolved;
   std::vector<std::string> planes, all;
   for (const solver::ProbeCase& p : c.output.probes) {
@@ -170,22 +169,22 @@ IoStatus LoadFlowFigures(const fs::path& dir, const FlowFigureRequest& request,
     if (p.type == solver::ProbeType::kPlane) planes.push_back(p.name);
   }
   if (planes.empty()) {
-    return IoStatus::Error(StrCat("--what flow: the run in ", Quoted(dir),
-                                  " has no plane probe (output.probes: ", Join(all), ")"));
+    return Status::Error(StrCat("--what flow: the run in ", Quoted(dir),
+                                " has no plane probe (output.probes: ", Join(all), ")"));
   }
   const std::string name = request.probe.empty() ? planes.front() : request.probe;
   const auto probe = std::find_if(c.output.probes.begin(), c.output.probes.end(),
                                   [&](const solver::ProbeCase& p) { return p.name == name; });
   if (probe == c.output.probes.end() || probe->type != solver::ProbeType::kPlane) {
-    return IoStatus::Error(StrCat(
+    return Status::Error(StrCat(
         "--probe ", name, ": no plane probe of that name (plane probes: ", Join(planes), ")"));
   }
   const fs::path mean_csv = RunDirectory(dir).probe_mean_csv(name);
   const fs::path csv = RunDirectory(dir).probe_csv(name);
   const bool use_mean = !request.step && !request.all && fs::exists(mean_csv);
   std::map<double, ProbeSample> samples;
-  if (IoStatus s = ReadProbeSamples(use_mean ? mean_csv : csv,
-                                    use_mean ? run_schema::kRev : run_schema::kTime, &samples);
+  if (Status s = ReadProbeSamples(use_mean ? mean_csv : csv,
+                                  use_mean ? run_schema::kRev : run_schema::kTime, &samples);
       !s.ok()) {
     return s;
   }
@@ -203,10 +202,10 @@ IoStatus LoadFlowFigures(const fs::path& dir, const FlowFigureRequest& request,
       if (step_of(key) == *request.step) chosen.push_back({key, &sample});
     }
     if (chosen.empty()) {
-      return IoStatus::Error(StrCat("--step ", std::to_string(*request.step), ": ", Quoted(csv),
-                                    " has no snapshot at that step (steps ",
-                                    std::to_string(step_of(samples.begin()->first)), "…",
-                                    std::to_string(step_of(samples.rbegin()->first)), ")"));
+      return Status::Error(StrCat("--step ", std::to_string(*request.step), ": ", Quoted(csv),
+                                  " has no snapshot at that step (steps ",
+                                  std::to_string(step_of(samples.begin()->first)), "…",
+                                  std::to_string(step_of(samples.rbegin()->first)), ")"));
     }
   } else {
     chosen.push_back({samples.rbegin()->first, &samples.rbegin()->second});
@@ -245,7 +244,7 @@ IoStatus LoadFlowFigures(const fs::path& dir, const FlowFigureRequest& request,
     (*figures)[k].plane.speed_min_m_s = lo;
     (*figures)[k].plane.speed_max_m_s = hi;
   }
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
 }  // namespace rotorwake::cli

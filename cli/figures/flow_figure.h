@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "io_status.h"
+#include "message_text.h"
 #include "rotorwake/render/flow_plane.h"
 #include "rotorwake/solver/case.h"
 
@@ -63,7 +63,7 @@ struct FlowFigureRequest {
 // the last revolution of the mean file when there is one, else the latest snapshot; `step` or
 // `all` pick instantaneous snapshots. Every figure shares one speed range. Errors name the file
 // (and the available plane probes when the run has none or not the one asked for).
-IoStatus LoadFlowFigures(const std::filesystem::path& dir, const FlowFigureRequest& request,
-                         const std::string& case_name, std::vector<FlowFigure>* figures);
+Status LoadFlowFigures(const std::filesystem::path& dir, const FlowFigureRequest& request,
+                       const std::string& case_name, std::vector<FlowFigure>* figures);
 
 }  // namespace rotorwake::cli

@@ -100,7 +100,7 @@ struct FrameRecorder::State {
   // The blades' sections into their ψ bins, C_T into the history: every step.
   void Accumulate(const solver::Simulation& sim, double now_s);
   // The canvas as DIR/figures/<stem>_<step>.png, with the case, figure and time in its text.
-  IoStatus WritePng(Group& g, long step, long march_step, double time_s, double rev);
+  Status WritePng(Group& g, long step, long march_step, double time_s, double rev);
 };
 
 FrameRecorder::FrameRecorder() = default;
@@ -114,16 +114,16 @@ std::size_t FrameRecorder::frames_written() const {
   return n;
 }
 
-IoStatus FrameRecorder::Check(const solver::Case& c, const std::vector<FrameCase>& frames) {
+Status FrameRecorder::Check(const solver::Case& c, const std::vector<FrameCase>& frames) {
   const std::vector<solver::CaseIssue> issues = ValidateOutputFrames(c, frames);
-  return issues.empty() ? IoStatus::Ok() : IoStatus::Error(solver::FormatCaseIssues(issues));
+  return issues.empty() ? Status::Ok() : Status::Error(solver::FormatCaseIssues(issues));
 }
 
-IoStatus FrameRecorder::Open(const fs::path& run_root, const solver::Simulation& sim,
-                             const std::vector<FrameCase>& frames) {
+Status FrameRecorder::Open(const fs::path& run_root, const solver::Simulation& sim,
+                           const std::vector<FrameCase>& frames) {
   const solver::Case& c = sim.case_definition();
-  if (frames.empty()) return IoStatus::Ok();
-  if (IoStatus s = Check(c, frames); !s.ok()) return s;
+  if (frames.empty()) return Status::Ok();
+  if (Status s = Check(c, frames); !s.ok()) return s;
   state_ = std::make_unique<State>();
   State& st = *state_;
   st.figures = RunDirectory(run_root).figures_dir();
@@ -180,18 +180,18 @@ IoStatus FrameRecorder::Open(const fs::path& run_root, const solver::Simulation&
                   [](const State::Group& g) { return g.def.what == FigureKind::kFlow; })) {
     std::string error;
     auto probes = solver::ProbeSet::Create(c, sim.steps_per_revolution(), &error);
-    if (!probes) return IoStatus::Error("output.probes: " + error);
+    if (!probes) return Status::Error("output.probes: " + error);
     st.probes = std::make_unique<solver::ProbeSet>(std::move(*probes));
     st.plane = FirstPlaneProbe(c);
   }
   render::CanvasOptions options;  // the figures' default 1600 × 1200
-  if (render::RenderStatus s = render::Canvas::Create(options, &st.canvas); !s.ok) {
-    return IoStatus::Error("output.frames: " + s.message);
+  if (Status s = render::Canvas::Create(options, &st.canvas); !s.ok()) {
+    return Status::Error("output.frames: " + s.message());
   }
   std::error_code ec;
   fs::create_directories(st.figures, ec);
   spdlog::info("frames: {} group(s) into {}", st.groups.size(), st.figures.string());
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
 void FrameRecorder::VisitState(solver::StateArchive& a) {
@@ -322,27 +322,27 @@ void FrameRecorder::State::Accumulate(const solver::Simulation& sim, double now_
   time_s.push_back(now_s);
 }
 
-IoStatus FrameRecorder::State::WritePng(Group& g, long step, long march_step, double time_s,
-                                        double rev) {
+Status FrameRecorder::State::WritePng(Group& g, long step, long march_step, double time_s,
+                                      double rev) {
   render::Image image;
-  if (render::RenderStatus s = canvas->Render(&image); !s.ok) {
-    return IoStatus::Error("output.frames: " + s.message);
+  if (Status s = canvas->Render(&image); !s.ok()) {
+    return Status::Error("output.frames: " + s.message());
   }
   char name[96];
   std::snprintf(name, sizeof(name), "%s_%06ld.png", g.stem.c_str(), step);
   const fs::path path = figures / name;
   const std::map<std::string, std::string> text =
       PngMetadata(case_name, std::string(EnumName(g.def.what)), time_s);
-  if (const render::PngResult r = render::WritePng(path.string(), image, text); !r.ok) {
-    return IoStatus::Error(r.message);
+  if (const Status r = render::WritePng(path.string(), image, text); !r.ok()) {
+    return Status::Error(r.message());
   }
   g.pngs.push_back(path);
   spdlog::info("frame {} (step {}, rev {:.2f})", path.filename().string(), march_step, rev);
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
-IoStatus FrameRecorder::Record(const solver::Simulation& sim, long march_step, double time_s) {
-  if (!state_) return IoStatus::Ok();
+Status FrameRecorder::Record(const solver::Simulation& sim, long march_step, double time_s) {
+  if (!state_) return Status::Ok();
   State& st = *state_;
   const solver::Case& c = sim.case_definition();
   st.Accumulate(sim, time_s);
@@ -400,10 +400,10 @@ IoStatus FrameRecorder::Record(const solver::Simulation& sim, long march_step, d
         std::vector<DirectivityFigure> figures;
         DirectivityRequest request;
         request.step = sim.step();
-        if (IoStatus s =
+        if (Status s =
                 LoadDirectivityFigures(st.figures.parent_path(), request, st.case_name, &figures);
             !s.ok()) {
-          return IoStatus::Error("output.frames (directivity): " + s.message());
+          return Status::Error("output.frames (directivity): " + s.message());
         }
         render::DrawDirectivityMap(figures.front().map, st.canvas.get());
         break;
@@ -411,21 +411,21 @@ IoStatus FrameRecorder::Record(const solver::Simulation& sim, long march_step, d
       case FigureKind::kIdentify:
       case FigureKind::kProfile:
         // Refused by the loader (DrawnDuringRun): they need the finished run's files.
-        return IoStatus::Error(
+        return Status::Error(
             StrCat("output.frames: ", EnumName(g.def.what), " cannot be drawn during a run"));
     }
-    if (IoStatus s = st.WritePng(g, sim.step(), march_step, time_s, rev); !s.ok()) return s;
+    if (Status s = st.WritePng(g, sim.step(), march_step, time_s, rev); !s.ok()) return s;
   }
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
-IoStatus FrameRecorder::Finish() {
-  if (!state_) return IoStatus::Ok();
+Status FrameRecorder::Finish() {
+  if (!state_) return Status::Ok();
   State& st = *state_;
   if (render::FindExecutable("ffmpeg").empty()) {
     spdlog::warn("frames: ffmpeg not found on PATH; kept the {} PNG frames, no MP4 written",
                  frames_written());
-    return IoStatus::Ok();
+    return Status::Ok();
   }
   for (const State::Group& g : st.groups) {
     if (g.pngs.empty()) continue;
@@ -434,20 +434,20 @@ IoStatus FrameRecorder::Finish() {
     options.width_px = st.canvas->width_px();
     options.height_px = st.canvas->height_px();
     std::unique_ptr<render::VideoEncoder> video;
-    if (render::RenderStatus s = render::VideoEncoder::Open(mp4.string(), options, &video); !s.ok) {
-      return IoStatus::Error(s.message);
+    if (Status s = render::VideoEncoder::Open(mp4.string(), options, &video); !s.ok()) {
+      return Status::Error(s.message());
     }
     for (const fs::path& png : g.pngs) {
       render::Image image;
-      if (const render::PngResult r = render::ReadPng(png.string(), &image); !r.ok) {
-        return IoStatus::Error(r.message);
+      if (const Status r = render::ReadPng(png.string(), &image); !r.ok()) {
+        return Status::Error(r.message());
       }
-      if (render::RenderStatus s = video->AddFrame(image); !s.ok) return IoStatus::Error(s.message);
+      if (Status s = video->AddFrame(image); !s.ok()) return Status::Error(s.message());
     }
-    if (render::RenderStatus s = video->Close(); !s.ok) return IoStatus::Error(s.message);
+    if (Status s = video->Close(); !s.ok()) return Status::Error(s.message());
     spdlog::info("frames: {} ({} frames)", mp4.string(), g.pngs.size());
   }
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
 }  // namespace rotorwake::cli

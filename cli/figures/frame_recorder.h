@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "frame_case.h"
-#include "io_status.h"
+#include "message_text.h"
 #include "rotorwake/solver/case.h"
 
 namespace rotorwake::render {
@@ -36,17 +36,17 @@ class FrameRecorder {
   // Whether the run has the data each frame needs (directivity: output.bvi; flow: a plane
   // probe); the error names output.frames[i].what and what is missing. The case loader runs the
   // same checks (ValidateOutputFrames).
-  static IoStatus Check(const solver::Case& c, const std::vector<FrameCase>& frames);
+  static Status Check(const solver::Case& c, const std::vector<FrameCase>& frames);
 
   // At the start of the march (after the trim): fixes the world scale and the colour ranges,
   // creates the canvas. No-op without frames.
-  IoStatus Open(const std::filesystem::path& run_root, const solver::Simulation& sim,
-                const std::vector<FrameCase>& frames);
+  Status Open(const std::filesystem::path& run_root, const solver::Simulation& sim,
+              const std::vector<FrameCase>& frames);
   // After march step `march_step` (0: the initial state): accumulates the lift and history
   // data and renders the entries due at this step.
-  IoStatus Record(const solver::Simulation& sim, long march_step, double time_s);
+  Status Record(const solver::Simulation& sim, long march_step, double time_s);
   // Encodes each group's PNGs into an MP4 (when ffmpeg is present).
-  IoStatus Finish();
+  Status Finish();
 
   std::size_t frames_written() const;
 

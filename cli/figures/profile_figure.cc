@@ -64,22 +64,22 @@ std::string Join(const std::vector<std::string>& names) {
 
 }  // namespace
 
-IoStatus FitSpanwiseHarmonic(std::span<const double> time_s,
-                             const std::vector<std::vector<double>>& inflow_m_s,
-                             std::span<const double> station, const Excitation& excitation,
-                             double earliest_s, SpanwiseHarmonic* out) {
+Status FitSpanwiseHarmonic(std::span<const double> time_s,
+                           const std::vector<std::vector<double>>& inflow_m_s,
+                           std::span<const double> station, const Excitation& excitation,
+                           double earliest_s, SpanwiseHarmonic* out) {
   *out = SpanwiseHarmonic();
   if (inflow_m_s.size() != station.size() || inflow_m_s.empty()) {
-    return IoStatus::Error("one signal per station is needed");
+    return Status::Error("one signal per station is needed");
   }
-  if (!(excitation.frequency_hz > 0.0)) return IoStatus::Error("the frequency must be positive");
-  if (time_s.empty()) return IoStatus::Error("no samples");
+  if (!(excitation.frequency_hz > 0.0)) return Status::Error("the frequency must be positive");
+  if (time_s.empty()) return Status::Error("no samples");
   // The last whole periods of the data: they are the furthest from the excitation's start-up.
   const double period_s = 1.0 / excitation.frequency_hz;
   const int periods = static_cast<int>(std::floor((time_s.back() - earliest_s) / period_s + 1e-9));
   if (periods < 1) {
-    return IoStatus::Error(StrCat("less than one period (", F(period_s), " s) of data after t = ",
-                                  F(earliest_s), " s (the data end at ", F(time_s.back()), " s)"));
+    return Status::Error(StrCat("less than one period (", F(period_s), " s) of data after t = ",
+                                F(earliest_s), " s (the data end at ", F(time_s.back()), " s)"));
   }
   const double start_s = std::max(earliest_s, time_s.back() - periods * period_s);
   // FitFirstHarmonic gives s ≈ c0 + A cos(ωt − φ); the input sin(ω (t − t0) + φ0) is
@@ -90,13 +90,13 @@ IoStatus FitSpanwiseHarmonic(std::span<const double> time_s,
   std::vector<double> lag_deg;
   for (std::size_t k = 0; k < station.size(); ++k) {
     if (inflow_m_s[k].size() != time_s.size()) {
-      return IoStatus::Error(StrCat("station ", std::to_string(k), " has ",
-                                    std::to_string(inflow_m_s[k].size()),
-                                    " samples, the time axis ", std::to_string(time_s.size())));
+      return Status::Error(StrCat("station ", std::to_string(k), " has ",
+                                  std::to_string(inflow_m_s[k].size()), " samples, the time axis ",
+                                  std::to_string(time_s.size())));
     }
     const analysis::HarmonicFit fit =
         analysis::FitFirstHarmonic(time_s, inflow_m_s[k], excitation.frequency_hz, start_s);
-    if (!fit.ok) return IoStatus::Error(StrCat("station ", std::to_string(k), ": ", fit.message));
+    if (!fit.ok) return Status::Error(StrCat("station ", std::to_string(k), ": ", fit.message));
     out->station.push_back(station[k]);
     out->amplitude_m_s.push_back(fit.amplitude);
     lag_deg.push_back((fit.phase_rad - input_rad) * 180.0 / kPi);
@@ -113,14 +113,14 @@ IoStatus FitSpanwiseHarmonic(std::span<const double> time_s,
   }
   out->lag_deg = std::move(lag_deg);
   out->fit_start_s = start_s;
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
-IoStatus LoadProfileFigure(const fs::path& dir, const ProfileRequest& request,
-                           const std::string& case_name, ProfileFigure* figure) {
+Status LoadProfileFigure(const fs::path& dir, const ProfileRequest& request,
+                         const std::string& case_name, ProfileFigure* figure) {
   const fs::path manifest_path = RunDirectory(dir).manifest_json();
   const LoadedCase run_case = LoadRunCase(dir);
-  if (!run_case.ok()) return IoStatus::Error(FormatCaseError(run_case.errors.front()));
+  if (!run_case.ok()) return Status::Error(FormatCaseError(run_case.errors.front()));
   const solver::Case& c = run_case.resolved;
   // The line probe.
   std::vector<std::string> lines;
@@ -131,11 +131,11 @@ IoStatus LoadProfileFigure(const fs::path& dir, const ProfileRequest& request,
     if (probe == nullptr && (request.probe.empty() || request.probe == p.name)) probe = &p;
   }
   if (probe == nullptr) {
-    return IoStatus::Error(StrCat("--what profile: the run in ", Quoted(dir),
-                                  request.probe.empty()
-                                      ? std::string(" has no line probe")
-                                      : " has no line probe '" + request.probe + "'",
-                                  " (line probes in output.probes: ", Join(lines), ")"));
+    return Status::Error(StrCat("--what profile: the run in ", Quoted(dir),
+                                request.probe.empty()
+                                    ? std::string(" has no line probe")
+                                    : " has no line probe '" + request.probe + "'",
+                                " (line probes in output.probes: ", Join(lines), ")"));
   }
   const std::string& name = probe->name;
   const bool hub_frame = probe->frame == solver::ProbeFrame::kHub;
@@ -151,20 +151,20 @@ IoStatus LoadProfileFigure(const fs::path& dir, const ProfileRequest& request,
   if (request.frequency_hz) {
     excitation.frequency_hz = *request.frequency_hz;
   } else if (!FirstHarmonic(c)) {
-    return IoStatus::Error(StrCat(Quoted(manifest_path),
-                                  ": the case has no harmonic schedule (maneuver or controls); "
-                                  "give the excitation with --frequency-hz"));
+    return Status::Error(StrCat(Quoted(manifest_path),
+                                ": the case has no harmonic schedule (maneuver or controls); "
+                                "give the excitation with --frequency-hz"));
   }
   if (!(excitation.frequency_hz > 0.0)) {
-    return IoStatus::Error(StrCat("--what profile: the excitation frequency must be positive (",
-                                  F(excitation.frequency_hz), " Hz)"));
+    return Status::Error(StrCat("--what profile: the excitation frequency must be positive (",
+                                F(excitation.frequency_hz), " Hz)"));
   }
 
   // The samples: a row per station per time step.
   namespace schema = run_schema;
   const fs::path csv = RunDirectory(dir).probe_csv(name);
   CsvTable table;
-  if (IoStatus s = CsvTable::Read(csv, &table); !s.ok()) return s;
+  if (Status s = CsvTable::Read(csv, &table); !s.ok()) return s;
   std::vector<double> time_s, point, x, y, z, w;
   for (const auto& [column, values] :
        {std::pair{schema::kTime, &time_s}, std::pair{schema::kProbePoint, &point},
@@ -172,10 +172,10 @@ IoStatus LoadProfileFigure(const fs::path& dir, const ProfileRequest& request,
         std::pair{schema::kProbePosition[1].name, &y},
         std::pair{schema::kProbePosition[2].name, &z},
         std::pair{schema::kProbeVelocity[2].name, &w}}) {
-    if (IoStatus s = table.Column(column, values); !s.ok()) return s;
+    if (Status s = table.Column(column, values); !s.ok()) return s;
   }
   const int n = probe->n;
-  if (n < 1) return IoStatus::Error(StrCat(Quoted(manifest_path), ": probe ", name, " has no n"));
+  if (n < 1) return Status::Error(StrCat(Quoted(manifest_path), ": probe ", name, " has no n"));
   std::vector<double> times;
   std::vector<std::vector<double>> inflow(static_cast<std::size_t>(n));
   std::vector<double> station(static_cast<std::size_t>(n), NAN);
@@ -183,7 +183,7 @@ IoStatus LoadProfileFigure(const fs::path& dir, const ProfileRequest& request,
   for (std::size_t i = 0; i < time_s.size(); ++i) {
     const long k = std::lround(point[i]);
     if (k < 0 || k >= n) {
-      return IoStatus::Error(
+      return Status::Error(
           StrCat(Quoted(csv), ": point ", F(point[i]), " outside 0…", std::to_string(n - 1)));
     }
     if (k == 0) times.push_back(time_s[i]);
@@ -199,24 +199,24 @@ IoStatus LoadProfileFigure(const fs::path& dir, const ProfileRequest& request,
   const double earliest_s =
       excitation.start_s +
       (omega_rad_s > 0.0 ? request.transient_revs * 2.0 * kPi / omega_rad_s : 0.0);
-  if (IoStatus s =
+  if (Status s =
           FitSpanwiseHarmonic(times, inflow, station, excitation, earliest_s, &figure->harmonic);
       !s.ok()) {
-    return IoStatus::Error(StrCat(Quoted(csv), ": ", s.message()));
+    return Status::Error(StrCat(Quoted(csv), ": ", s.message()));
   }
   char title[200];
   std::snprintf(title, sizeof(title), "%s — inflow at %.4g Hz, probe %s", case_name.c_str(),
                 excitation.frequency_hz, name.c_str());
   figure->title = title;
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
-render::RenderStatus DrawProfileFigure(const ProfileFigure& figure,
-                                       const render::CanvasOptions& options, render::Image* image) {
+Status DrawProfileFigure(const ProfileFigure& figure, const render::CanvasOptions& options,
+                         render::Image* image) {
   render::CanvasOptions panel_options = options;
   panel_options.height_px = options.height_px / 2;
   std::unique_ptr<render::Canvas> canvas;
-  if (render::RenderStatus s = render::Canvas::Create(panel_options, &canvas); !s.ok) return s;
+  if (Status s = render::Canvas::Create(panel_options, &canvas); !s.ok()) return s;
   // Fonts as large as on a full-height chart: the style scales with the panel's height.
   render::ChartStyle style;
   for (double* size : {&style.title_size_px, &style.label_size_px, &style.tick_size_px}) {
@@ -246,32 +246,32 @@ render::RenderStatus DrawProfileFigure(const ProfileFigure& figure,
     canvas->Clear();
     render::DrawChart(*chart, style, canvas.get());
     render::Image panel;
-    if (render::RenderStatus s = canvas->Render(&panel); !s.ok) return s;
+    if (Status s = canvas->Render(&panel); !s.ok()) return s;
     std::copy(panel.rgba.begin(), panel.rgba.end(),
               out.rgba.begin() + static_cast<std::ptrdiff_t>(row) * options.width_px * 4);
     row += panel.height;
   }
   *image = std::move(out);
-  return render::RenderStatus::Ok();
+  return Status::Ok();
 }
 
-IoStatus RenderProfileFigure(const fs::path& dir, const ProfileRequest& request,
-                             const std::string& case_name, const render::CanvasOptions& options,
-                             const fs::path& out_png) {
+Status RenderProfileFigure(const fs::path& dir, const ProfileRequest& request,
+                           const std::string& case_name, const render::CanvasOptions& options,
+                           const fs::path& out_png) {
   ProfileFigure figure;
-  if (IoStatus s = LoadProfileFigure(dir, request, case_name, &figure); !s.ok()) return s;
+  if (Status s = LoadProfileFigure(dir, request, case_name, &figure); !s.ok()) return s;
   render::Image image;
-  if (render::RenderStatus s = DrawProfileFigure(figure, options, &image); !s.ok) {
-    return IoStatus::Error(s.message);
+  if (Status s = DrawProfileFigure(figure, options, &image); !s.ok()) {
+    return Status::Error(s.message());
   }
   std::error_code ec;
   if (out_png.has_parent_path()) fs::create_directories(out_png.parent_path(), ec);
-  if (const render::PngResult r = render::WritePng(out_png.string(), image,
-                                                   PngMetadata(case_name, "profile", std::nullopt));
-      !r.ok) {
-    return IoStatus::Error(r.message);
+  if (const Status r = render::WritePng(out_png.string(), image,
+                                        PngMetadata(case_name, "profile", std::nullopt));
+      !r.ok()) {
+    return Status::Error(r.message());
   }
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
 }  // namespace rotorwake::cli

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "io_status.h"
+#include "message_text.h"
 #include "rotorwake/render/canvas.h"
 
 namespace rotorwake::cli {
@@ -38,10 +38,10 @@ struct SpanwiseHarmonic {
 // Fits every station's signal `inflow_m_s[k]` (sampled at `time_s`) over the largest whole
 // number of excitation periods that ends at the last sample and starts at or after
 // `earliest_s`. Errors: lengths differ, no whole period in the window, a fit fails.
-IoStatus FitSpanwiseHarmonic(std::span<const double> time_s,
-                             const std::vector<std::vector<double>>& inflow_m_s,
-                             std::span<const double> station, const Excitation& excitation,
-                             double earliest_s, SpanwiseHarmonic* out);
+Status FitSpanwiseHarmonic(std::span<const double> time_s,
+                           const std::vector<std::vector<double>>& inflow_m_s,
+                           std::span<const double> station, const Excitation& excitation,
+                           double earliest_s, SpanwiseHarmonic* out);
 
 struct ProfileRequest {
   std::string probe;                   // empty: the run's first line probe
@@ -63,18 +63,18 @@ struct ProfileFigure {
 // under `maneuver` or `controls`) and DIR/probes/<probe>.csv. Errors name the file, the probe
 // (listing the run's line probes) and what is missing (e.g. no harmonic schedule and no
 // --frequency-hz).
-IoStatus LoadProfileFigure(const std::filesystem::path& dir, const ProfileRequest& request,
-                           const std::string& case_name, ProfileFigure* figure);
+Status LoadProfileFigure(const std::filesystem::path& dir, const ProfileRequest& request,
+                         const std::string& case_name, ProfileFigure* figure);
 
 // The two panels stacked (amplitude above phase), each drawn on a canvas of half the height
 // `options` give, into one image of their full size.
-render::RenderStatus DrawProfileFigure(const ProfileFigure& figure,
-                                       const render::CanvasOptions& options, render::Image* image);
+Status DrawProfileFigure(const ProfileFigure& figure, const render::CanvasOptions& options,
+                         render::Image* image);
 
 // Load + draw + write `out_png` (PNG text: case, figure "profile"), for callers other than
 // `rotorwake render` (e.g. the gallery).
-IoStatus RenderProfileFigure(const std::filesystem::path& dir, const ProfileRequest& request,
-                             const std::string& case_name, const render::CanvasOptions& options,
-                             const std::filesystem::path& out_png);
+Status RenderProfileFigure(const std::filesystem::path& dir, const ProfileRequest& request,
+                           const std::string& case_name, const render::CanvasOptions& options,
+                           const std::filesystem::path& out_png);
 
 }  // namespace rotorwake::cli

@@ -35,32 +35,32 @@ std::optional<render::GroundPlane> GroundFromSimulation(const solver::Simulation
   return PlaneAtWakeZ(sim.WakeFromHub(0).translation().z() + *height_m);
 }
 
-IoStatus RunGround::Read(const fs::path& dir, RunGround* ground) {
+Status RunGround::Read(const fs::path& dir, RunGround* ground) {
   *ground = RunGround();
   // Snapshots render without a manifest: no ground then. A manifest whose case does not load is
   // an error (it could have a ground the figure would leave out).
-  if (!fs::exists(RunDirectory(dir).manifest_json())) return IoStatus::Ok();
+  if (!fs::exists(RunDirectory(dir).manifest_json())) return Status::Ok();
   const LoadedCase run_case = LoadRunCase(dir);
-  if (!run_case.ok()) return IoStatus::Error(FormatCaseError(run_case.errors.front()));
-  if (!run_case.resolved.ground) return IoStatus::Ok();
+  if (!run_case.ok()) return Status::Error(FormatCaseError(run_case.errors.front()));
+  if (!run_case.resolved.ground) return Status::Ok();
   const solver::Case& c = run_case.resolved;
   ground->present_ = true;
   ground->height_m_ = c.ground->height_m;
   if (!c.rotors.empty()) ground->hub_body_m_ = c.rotors.front().hub_m;
   CsvTable history;
-  if (!RunReader(dir).History(&history).ok()) return IoStatus::Ok();
+  if (!RunReader(dir).History(&history).ok()) return Status::Ok();
   if (!history.Column(run_schema::kTime, &ground->time_s_).ok() ||
       !history.Column(run_schema::kHeight, &ground->h_m_).ok()) {
     ground->time_s_.clear();
     ground->h_m_.clear();
-    return IoStatus::Ok();
+    return Status::Ok();
   }
   // The attitude columns are optional (zero attitude without them).
   if (!history.Column(run_schema::kAttitude[0], &ground->phi_deg_).ok()) ground->phi_deg_.clear();
   if (!history.Column(run_schema::kAttitude[1], &ground->theta_deg_).ok()) {
     ground->theta_deg_.clear();
   }
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
 std::optional<render::GroundPlane> RunGround::At(std::optional<double> time_s) const {

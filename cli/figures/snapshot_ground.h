@@ -8,7 +8,7 @@
 #include <optional>
 #include <vector>
 
-#include "io_status.h"
+#include "message_text.h"
 #include "rotorwake/render/wake_scene.h"
 
 namespace rotorwake::solver {
@@ -28,7 +28,7 @@ class RunGround {
   // No ground (At() is nullopt) when the run's case (LoadRunCase) has none or there is no
   // manifest; an error when the manifest's case does not load. Without history.csv the plane
   // stays at the case's ground.height_m below the hub at zero attitude.
-  static IoStatus Read(const std::filesystem::path& dir, RunGround* ground);
+  static Status Read(const std::filesystem::path& dir, RunGround* ground);
 
   // The ground at `time_s` (the nearest history row); at the march start when time_s is unset.
   std::optional<render::GroundPlane> At(std::optional<double> time_s) const;

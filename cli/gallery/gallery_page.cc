@@ -126,9 +126,9 @@ std::string EscapeHtml(std::string_view text) {
   return out;
 }
 
-IoStatus WriteGalleryPage(const GalleryManifest& manifest,
-                          const std::map<std::string, GalleryCaseRecord>& records,
-                          const std::filesystem::path& gallery_dir) {
+Status WriteGalleryPage(const GalleryManifest& manifest,
+                        const std::map<std::string, GalleryCaseRecord>& records,
+                        const std::filesystem::path& gallery_dir) {
   std::ostringstream out;
   out << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
       << "<title>rotorwake gallery</title>\n<style>" << kStyle << "</style>\n"

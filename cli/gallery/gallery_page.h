@@ -11,14 +11,14 @@
 
 #include "gallery_manifest.h"
 #include "gallery_record.h"
-#include "io_status.h"
+#include "message_text.h"
 
 namespace rotorwake::cli {
 
 // Records by case name; a manifest case without one is listed as not built.
-IoStatus WriteGalleryPage(const GalleryManifest& manifest,
-                          const std::map<std::string, GalleryCaseRecord>& records,
-                          const std::filesystem::path& gallery_dir);
+Status WriteGalleryPage(const GalleryManifest& manifest,
+                        const std::map<std::string, GalleryCaseRecord>& records,
+                        const std::filesystem::path& gallery_dir);
 
 // Text with &, <, >, " escaped for HTML.
 std::string EscapeHtml(std::string_view text);

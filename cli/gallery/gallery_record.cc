@@ -38,7 +38,7 @@ std::vector<GalleryOutput> OutputsFromJson(const json& list) {
 
 }  // namespace
 
-IoStatus WriteGalleryRecord(const std::filesystem::path& path, const GalleryCaseRecord& r) {
+Status WriteGalleryRecord(const std::filesystem::path& path, const GalleryCaseRecord& r) {
   json parameters = json::array();
   for (const auto& [label, value] : r.parameters) parameters.push_back({label, value});
   const json j = {{"name", r.name},

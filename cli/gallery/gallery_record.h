@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "io_status.h"
+#include "message_text.h"
 
 namespace rotorwake::cli {
 
@@ -40,7 +40,7 @@ struct GalleryCaseRecord {
   int rank = 0;          // the MPI rank that built it (0 without mpirun)
 };
 
-IoStatus WriteGalleryRecord(const std::filesystem::path& path, const GalleryCaseRecord& record);
+Status WriteGalleryRecord(const std::filesystem::path& path, const GalleryCaseRecord& record);
 // False (and `record` untouched) when the file is missing or unreadable.
 bool ReadGalleryRecord(const std::filesystem::path& path, GalleryCaseRecord* record);
 

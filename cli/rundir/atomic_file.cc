@@ -55,84 +55,84 @@ std::filesystem::path AtomicFile::HiddenTempPathFor(const std::filesystem::path&
   return final_path.parent_path() / name;
 }
 
-IoStatus AtomicFile::OpenContinuing(const std::filesystem::path& final_path, const Options& options,
-                                    const std::vector<std::filesystem::path>& sources,
-                                    std::uintmax_t bytes) {
+Status AtomicFile::OpenContinuing(const std::filesystem::path& final_path, const Options& options,
+                                  const std::vector<std::filesystem::path>& sources,
+                                  std::uintmax_t bytes) {
   Discard();
   std::error_code error;
   const auto found = std::find_if(sources.begin(), sources.end(), [&](const auto& p) {
     return std::filesystem::is_regular_file(p, error);
   });
   if (found == sources.end()) {
-    return IoStatus::Error(StrCat("cannot continue ", Quoted(final_path), ": it is gone"));
+    return Status::Error(StrCat("cannot continue ", Quoted(final_path), ": it is gone"));
   }
   const std::uintmax_t size = std::filesystem::file_size(*found, error);
   if (error || size < bytes) {
-    return IoStatus::Error(StrCat("cannot continue ", Quoted(*found), ": it holds ",
-                                  std::to_string(error ? 0 : size), " bytes, the checkpoint ",
-                                  std::to_string(bytes)));
+    return Status::Error(StrCat("cannot continue ", Quoted(*found), ": it holds ",
+                                std::to_string(error ? 0 : size), " bytes, the checkpoint ",
+                                std::to_string(bytes)));
   }
   final_path_ = final_path;
   temp_path_ = TempPathFor(final_path, options.temp_name);
   if (*found != temp_path_) std::filesystem::rename(*found, temp_path_, error);
   if (!error) std::filesystem::resize_file(temp_path_, bytes, error);
   if (error) {
-    return IoStatus::Error(StrCat("cannot continue ", Quoted(*found), " as ", Quoted(temp_path_),
-                                  ": ", error.message()));
+    return Status::Error(StrCat("cannot continue ", Quoted(*found), " as ", Quoted(temp_path_),
+                                ": ", error.message()));
   }
   return OpenStream(std::ios::app, "appending");
 }
 
-IoStatus AtomicFile::OpenStream(std::ios::openmode mode, const char* purpose) {
+Status AtomicFile::OpenStream(std::ios::openmode mode, const char* purpose) {
   errno = 0;
   stream_.open(temp_path_, std::ios::out | std::ios::binary | mode);
   if (!stream_.is_open()) {
-    return IoStatus::Error(
+    return Status::Error(
         StrCat("cannot open ", Quoted(temp_path_), " for ", purpose, ": ", ErrnoText()));
   }
   open_ = true;
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
-IoStatus AtomicFile::Open(const std::filesystem::path& final_path, const Options& options) {
+Status AtomicFile::Open(const std::filesystem::path& final_path, const Options& options) {
   Discard();
   if (final_path.filename().empty()) {
-    return IoStatus::Error(StrCat("cannot write ", Quoted(final_path), ": not a file name"));
+    return Status::Error(StrCat("cannot write ", Quoted(final_path), ": not a file name"));
   }
   final_path_ = final_path;
   temp_path_ = TempPathFor(final_path, options.temp_name);
   return OpenStream(std::ios::trunc, "writing");
 }
 
-IoStatus AtomicFile::NotOpen() const {
-  return IoStatus::Error(StrCat(Quoted(final_path_), " is not open"));
+Status AtomicFile::NotOpen() const {
+  return Status::Error(StrCat(Quoted(final_path_), " is not open"));
 }
 
-IoStatus AtomicFile::Flush() {
+Status AtomicFile::Flush() {
   if (!open_) return NotOpen();
   stream_.flush();
   if (!stream_) {
-    return IoStatus::Error(StrCat("write to ", Quoted(temp_path_), " failed: ", ErrnoText()));
+    return Status::Error(StrCat("write to ", Quoted(temp_path_), " failed: ", ErrnoText()));
   }
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
-IoStatus AtomicFile::CloseStream() {
+Status AtomicFile::CloseStream() {
   errno = 0;
   stream_.flush();
   const bool write_ok = static_cast<bool>(stream_);
   stream_.close();  // close() reports a failed final write (e.g. ENOSPC) through failbit
   if (!write_ok || !stream_) {
     stream_.clear();
-    return IoStatus::Error(StrCat("write to ", Quoted(temp_path_), " failed: ", ErrnoText()));
+    return Status::Error(StrCat("write to ", Quoted(temp_path_), " failed: ", ErrnoText()));
   }
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
-IoStatus AtomicFile::Commit() {
+Status AtomicFile::Commit() {
   if (!open_) return NotOpen();
   open_ = false;
-  IoStatus closed = CloseStream();
+  Status closed = CloseStream();
   if (!closed.ok()) {
     std::error_code ignored;
     std::filesystem::remove(temp_path_, ignored);
@@ -143,10 +143,10 @@ IoStatus AtomicFile::Commit() {
   if (error) {
     std::error_code ignored;
     std::filesystem::remove(temp_path_, ignored);
-    return IoStatus::Error(StrCat("cannot rename ", Quoted(temp_path_), " to ", Quoted(final_path_),
-                                  ": ", error.message()));
+    return Status::Error(StrCat("cannot rename ", Quoted(temp_path_), " to ", Quoted(final_path_),
+                                ": ", error.message()));
   }
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
 void AtomicFile::Discard() {
@@ -158,15 +158,15 @@ void AtomicFile::Discard() {
   std::filesystem::remove(temp_path_, ignored);
 }
 
-IoStatus AtomicFile::Detach() {
+Status AtomicFile::Detach() {
   if (!open_) return NotOpen();
   open_ = false;
   return CloseStream();
 }
 
-IoStatus WriteFileAtomically(const std::filesystem::path& path, std::string_view contents) {
+Status WriteFileAtomically(const std::filesystem::path& path, std::string_view contents) {
   AtomicFile file;
-  if (IoStatus status = file.Open(path); !status.ok()) return status;
+  if (Status status = file.Open(path); !status.ok()) return status;
   file.stream().write(contents.data(), static_cast<std::streamsize>(contents.size()));
   return file.Commit();
 }

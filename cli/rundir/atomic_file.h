@@ -12,7 +12,7 @@
 #include <string_view>
 #include <vector>
 
-#include "io_status.h"
+#include "message_text.h"
 
 namespace rotorwake::cli {
 
@@ -35,14 +35,14 @@ class AtomicFile {
   AtomicFile& operator=(const AtomicFile&) = delete;
 
   // Opens (truncates) the temporary file for `final_path`; its directory must exist.
-  IoStatus Open(const std::filesystem::path& final_path, const Options& options);
-  IoStatus Open(const std::filesystem::path& final_path) { return Open(final_path, Options()); }
+  Status Open(const std::filesystem::path& final_path, const Options& options);
+  Status Open(const std::filesystem::path& final_path) { return Open(final_path, Options()); }
   // Continues a file from a checkpoint (`rotorwake resume`): the first of `sources` that exists
   // (the final file, its .partial, a dead writer's hidden temporary) becomes the temporary file,
   // cut to `bytes`, the length the checkpoint recorded, and is opened for appending. An error
   // when none exists or it is shorter than `bytes`.
-  IoStatus OpenContinuing(const std::filesystem::path& final_path, const Options& options,
-                          const std::vector<std::filesystem::path>& sources, std::uintmax_t bytes);
+  Status OpenContinuing(const std::filesystem::path& final_path, const Options& options,
+                        const std::vector<std::filesystem::path>& sources, std::uintmax_t bytes);
   bool is_open() const { return open_; }
 
   // The stream to write to; check the result of Flush()/Commit() rather than the stream state.
@@ -51,15 +51,15 @@ class AtomicFile {
   const std::filesystem::path& temp_path() const { return temp_path_; }
 
   // Pushes buffered bytes to the temporary file (for a watched .partial file).
-  IoStatus Flush();
+  Status Flush();
   // Flushes, closes and renames the temporary file onto the final path, replacing any file there.
   // On failure the temporary file is removed and nothing appears under the final name.
-  IoStatus Commit();
+  Status Commit();
   // Closes and removes the temporary file; the final path is left untouched.
   void Discard();
   // Closes and keeps the temporary file under its temporary name (e.g. history.csv.partial after
   // a failed run, so the user can see how far it got).
-  IoStatus Detach();
+  Status Detach();
 
   static std::filesystem::path TempPathFor(const std::filesystem::path& final_path,
                                            TempName temp_name);
@@ -68,9 +68,9 @@ class AtomicFile {
 
  private:
   // Opens temp_path_ (trunc: a new file; app: continuing one) and marks the file open.
-  IoStatus OpenStream(std::ios::openmode mode, const char* purpose);
-  IoStatus CloseStream();
-  IoStatus NotOpen() const;
+  Status OpenStream(std::ios::openmode mode, const char* purpose);
+  Status CloseStream();
+  Status NotOpen() const;
 
   std::ofstream stream_;
   std::filesystem::path final_path_;
@@ -79,6 +79,6 @@ class AtomicFile {
 };
 
 // Writes `contents` to `path` through an AtomicFile (hidden temporary name).
-IoStatus WriteFileAtomically(const std::filesystem::path& path, std::string_view contents);
+Status WriteFileAtomically(const std::filesystem::path& path, std::string_view contents);
 
 }  // namespace rotorwake::cli

@@ -44,10 +44,10 @@ void BviRecorder::AppendHistoryColumns(const solver::Case& c, std::vector<CsvCol
   }
 }
 
-IoStatus BviRecorder::Record(const RunDirectory& dir, const solver::Simulation& sim, double time_s,
-                             bool snapshot) {
+Status BviRecorder::Record(const RunDirectory& dir, const solver::Simulation& sim, double time_s,
+                           bool snapshot) {
   const solver::Case& c = sim.case_definition();
-  if (!c.output.bvi) return IoStatus::Ok();
+  if (!c.output.bvi) return Status::Ok();
   const auto start = std::chrono::steady_clock::now();
   const std::size_t rotors = c.rotors.size();
   if (!started_) {
@@ -64,8 +64,8 @@ IoStatus BviRecorder::Record(const RunDirectory& dir, const solver::Simulation& 
   for (std::size_t r = 0; r < rotors; ++r) {
     found.push_back(solver::FindBvi(sim, static_cast<int>(r), options));
     if (!found.back().ok) {
-      return IoStatus::Error("BVI detection, rotor " + c.rotors[r].name + ": " +
-                             found.back().message);
+      return Status::Error("BVI detection, rotor " + c.rotors[r].name + ": " +
+                           found.back().message);
     }
   }
   detection_s_ += SecondsSince(start);
@@ -85,7 +85,7 @@ IoStatus BviRecorder::Record(const RunDirectory& dir, const solver::Simulation& 
       }
     }
   }
-  IoStatus status = snapshot ? WriteSnapshot(dir, sim, time_s, found) : IoStatus::Ok();
+  Status status = snapshot ? WriteSnapshot(dir, sim, time_s, found) : Status::Ok();
   total_s_ += SecondsSince(start);
   return status;
 }
@@ -98,9 +98,9 @@ void BviRecorder::AppendHistoryValues(const solver::Case& c, std::vector<double>
   }
 }
 
-IoStatus BviRecorder::WriteSnapshot(const RunDirectory& dir, const solver::Simulation& sim,
-                                    double time_s,
-                                    const std::vector<solver::BviSummary>& found) const {
+Status BviRecorder::WriteSnapshot(const RunDirectory& dir, const solver::Simulation& sim,
+                                  double time_s,
+                                  const std::vector<solver::BviSummary>& found) const {
   const solver::Case& c = sim.case_definition();
   CsvWriter::Options options;
   options.metadata = Metadata(c, time_s, sim.step());
@@ -126,7 +126,7 @@ IoStatus BviRecorder::WriteSnapshot(const RunDirectory& dir, const solver::Simul
                                                 {"parallel", "-"},
                                                 {"step", "-"},
                                                 {"time_s", "s"}};
-  if (IoStatus s = points.Open(dir.bvi_csv(sim.step()), point_columns, options); !s.ok()) return s;
+  if (Status s = points.Open(dir.bvi_csv(sim.step()), point_columns, options); !s.ok()) return s;
   constexpr double kRadToDeg = 180.0 / std::numbers::pi;
   for (std::size_t r = 0; r < found.size(); ++r) {
     const solver::RotorCase& def = c.rotors[r];
@@ -155,7 +155,7 @@ IoStatus BviRecorder::WriteSnapshot(const RunDirectory& dir, const solver::Simul
                               p.parallel ? 1.0 : 0.0,
                               static_cast<double>(sim.step()),
                               time_s};
-      if (IoStatus s = points.WriteRow(row); !s.ok()) return s;
+      if (Status s = points.WriteRow(row); !s.ok()) return s;
     }
   }
 
@@ -167,10 +167,10 @@ IoStatus BviRecorder::WriteSnapshot(const RunDirectory& dir, const solver::Simul
   const std::vector<CsvColumn> focus_columns = {{"rotor", ""}, {"ix", "-"},  {"iy", "-"},
                                                 {"x_m", "m"},  {"y_m", "m"}, {"cell_m", "m"},
                                                 {"count", "-"}};
-  if (IoStatus s = lines.Open(dir.directivity_csv(sim.step()), line_columns, options); !s.ok()) {
+  if (Status s = lines.Open(dir.directivity_csv(sim.step()), line_columns, options); !s.ok()) {
     return s;
   }
-  if (IoStatus s = focus.Open(dir.directivity_focus_csv(sim.step()), focus_columns, options);
+  if (Status s = focus.Open(dir.directivity_focus_csv(sim.step()), focus_columns, options);
       !s.ok()) {
     return s;
   }
@@ -184,8 +184,7 @@ IoStatus BviRecorder::WriteSnapshot(const RunDirectory& dir, const solver::Simul
     }
     const solver::WaveTracingResult traced =
         solver::TraceWaves(sources, def.radius_m, TracingOptions(sim, static_cast<int>(r)));
-    if (!traced.ok)
-      return IoStatus::Error("wave tracing, rotor " + def.name + ": " + traced.message);
+    if (!traced.ok) return Status::Error("wave tracing, rotor " + def.name + ": " + traced.message);
     const std::string_view rotor(def.name);
     for (const solver::AcousticLine& line : traced.lines) {
       const double source = static_cast<double>(first_source + line.source);
@@ -193,7 +192,7 @@ IoStatus BviRecorder::WriteSnapshot(const RunDirectory& dir, const solver::Simul
         const Eigen::Vector3d& q = line.points_m[k];
         const CsvField row[] = {rotor, source, line_index, static_cast<double>(k),
                                 q.x(), q.y(),  q.z()};
-        if (IoStatus s = lines.WriteRow(row); !s.ok()) return s;
+        if (Status s = lines.WriteRow(row); !s.ok()) return s;
       }
       line_index += 1.0;
     }
@@ -207,15 +206,15 @@ IoStatus BviRecorder::WriteSnapshot(const RunDirectory& dir, const solver::Simul
                                 g.y0_m + (iy + 0.5) * g.cell_m,
                                 g.cell_m,
                                 static_cast<double>(g.count[iy * g.cells + ix])};
-        if (IoStatus s = focus.WriteRow(row); !s.ok()) return s;
+        if (Status s = focus.WriteRow(row); !s.ok()) return s;
       }
     }
     first_source += found[r].interactions.size();
   }
   for (CsvWriter* w : {&points, &lines, &focus}) {
-    if (IoStatus s = w->Close(); !s.ok()) return s;
+    if (Status s = w->Close(); !s.ok()) return s;
   }
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
 void BviRecorder::VisitState(solver::StateArchive& a) {

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "csv_writer.h"
-#include "io_status.h"
+#include "message_text.h"
 #include "rotorwake/solver/bvi.h"
 #include "rotorwake/solver/simulation.h"
 #include "rotorwake/solver/state_archive.h"
@@ -27,8 +27,8 @@ class BviRecorder {
   // Detects the BVIs of the simulation's current step and adds them to the running revolution;
   // at a snapshot step also traces the waves and writes the three files. The first call marks
   // the start of the march (its BVIs are written, not counted). No-op when output.bvi is off.
-  IoStatus Record(const RunDirectory& dir, const solver::Simulation& sim, double time_s,
-                  bool snapshot);
+  Status Record(const RunDirectory& dir, const solver::Simulation& sim, double time_s,
+                bool snapshot);
 
   // Appends the counts of the last completed revolution (NaN before the first one completes),
   // in AppendHistoryColumns' order.
@@ -42,8 +42,8 @@ class BviRecorder {
   void VisitState(solver::StateArchive& a);
 
  private:
-  IoStatus WriteSnapshot(const RunDirectory& dir, const solver::Simulation& sim, double time_s,
-                         const std::vector<solver::BviSummary>& found) const;
+  Status WriteSnapshot(const RunDirectory& dir, const solver::Simulation& sim, double time_s,
+                       const std::vector<solver::BviSummary>& found) const;
 
   bool started_ = false;
   long start_step_ = 0;

@@ -20,7 +20,7 @@ void VisitCheckpoint(solver::StateArchive& a, Checkpoint& c) {
 
 }  // namespace
 
-IoStatus WriteCheckpoint(const std::filesystem::path& path, Checkpoint checkpoint) {
+Status WriteCheckpoint(const std::filesystem::path& path, Checkpoint checkpoint) {
   checkpoint.version = kVersion;
   checkpoint.git_sha = kGitSha;
   solver::StateArchive a = solver::StateArchive::ForSaving();
@@ -31,30 +31,28 @@ IoStatus WriteCheckpoint(const std::filesystem::path& path, Checkpoint checkpoin
   return WriteFileAtomically(path, a.bytes());
 }
 
-IoStatus ReadCheckpoint(const std::filesystem::path& path, Checkpoint* checkpoint) {
+Status ReadCheckpoint(const std::filesystem::path& path, Checkpoint* checkpoint) {
   std::string bytes;
-  if (IoStatus s = ReadFileCapped(path, kMaxCheckpointBytes, "checkpoint", &bytes); !s.ok())
-    return s;
+  if (Status s = ReadFileCapped(path, kMaxCheckpointBytes, "checkpoint", &bytes); !s.ok()) return s;
   solver::StateArchive a = solver::StateArchive::ForLoading(bytes);
   std::string magic;
   int format = 0;
   solver::VisitAll(a, magic, format);
   if (!a.ok() || magic != kMagic) {
-    return IoStatus::Error(StrCat(Quoted(path), " is not a rotorwake checkpoint"));
+    return Status::Error(StrCat(Quoted(path), " is not a rotorwake checkpoint"));
   }
   if (format != kFormat) {
-    return IoStatus::Error(StrCat(Quoted(path), " is a checkpoint of format ",
-                                  std::to_string(format), "; this rotorwake reads format ",
-                                  std::to_string(kFormat)));
+    return Status::Error(StrCat(Quoted(path), " is a checkpoint of format ", std::to_string(format),
+                                "; this rotorwake reads format ", std::to_string(kFormat)));
   }
   Checkpoint read;
   VisitCheckpoint(a, read);
   if (!a.ok() || !a.at_end()) {
-    return IoStatus::Error(
+    return Status::Error(
         StrCat(Quoted(path), " is damaged (", a.ok() ? "bytes after its end" : a.error(), ")"));
   }
   *checkpoint = std::move(read);
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
 std::string CheckpointMismatch(const Checkpoint& checkpoint, const std::string& case_json) {

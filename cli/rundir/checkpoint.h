@@ -11,7 +11,7 @@
 #include <filesystem>
 #include <string>
 
-#include "io_status.h"
+#include "message_text.h"
 
 namespace rotorwake::cli {
 
@@ -28,9 +28,9 @@ struct Checkpoint {
 // Larger than any checkpoint a case within the documented limits writes.
 inline constexpr std::size_t kMaxCheckpointBytes = std::size_t{1} << 32;
 
-IoStatus WriteCheckpoint(const std::filesystem::path& path, Checkpoint checkpoint);
+Status WriteCheckpoint(const std::filesystem::path& path, Checkpoint checkpoint);
 // Refuses a file that is not a checkpoint of this format, is damaged, or exceeds the size cap.
-IoStatus ReadCheckpoint(const std::filesystem::path& path, Checkpoint* checkpoint);
+Status ReadCheckpoint(const std::filesystem::path& path, Checkpoint* checkpoint);
 // Why `checkpoint` cannot continue a run of this build whose resolved case is `case_json`; empty
 // when it can.
 std::string CheckpointMismatch(const Checkpoint& checkpoint, const std::string& case_json);

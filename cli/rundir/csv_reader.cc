@@ -87,13 +87,13 @@ bool ReadRecord(std::string_view text, std::size_t* pos, int* line,
 
 }  // namespace
 
-IoStatus CsvTable::Read(const std::filesystem::path& path, CsvTable* table) {
+Status CsvTable::Read(const std::filesystem::path& path, CsvTable* table) {
   *table = CsvTable();
   std::string text;
-  if (IoStatus s = ReadFileCapped(path, kMaxBytes, "CSV file", &text); !s.ok()) return s;
-  if (IoStatus s = Parse(text, path.string(), table); !s.ok()) return s;
+  if (Status s = ReadFileCapped(path, kMaxBytes, "CSV file", &text); !s.ok()) return s;
+  if (Status s = Parse(text, path.string(), table); !s.ok()) return s;
   table->path_ = path;
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
 // On the first Unit() call only: most readers never ask for units, and a run's figures read
@@ -118,7 +118,7 @@ void CsvTable::UnitsFromSidecar() const {
   }
 }
 
-IoStatus CsvTable::Parse(std::string_view text, std::string_view source_name, CsvTable* table) {
+Status CsvTable::Parse(std::string_view text, std::string_view source_name, CsvTable* table) {
   CsvTable result;
   result.source_name_ = std::string(source_name);
   std::vector<std::pair<std::string, std::string>> units;
@@ -144,16 +144,16 @@ IoStatus CsvTable::Parse(std::string_view text, std::string_view source_name, Cs
     const int record_line = line;
     if (!ReadRecord(text, &pos, &line, &fields)) {
       *table = CsvTable();
-      return IoStatus::Error(StrCat(result.source_name_, ":", std::to_string(record_line),
-                                    ": unterminated quoted field"));
+      return Status::Error(StrCat(result.source_name_, ":", std::to_string(record_line),
+                                  ": unterminated quoted field"));
     }
     if (!have_header) {
       for (std::size_t i = 0; i < fields.size(); ++i) {
         for (std::size_t j = 0; j < i; ++j) {
           if (fields[i] == fields[j]) {
             *table = CsvTable();
-            return IoStatus::Error(StrCat(result.source_name_, ":", std::to_string(record_line),
-                                          ": duplicate column '", fields[i], "'"));
+            return Status::Error(StrCat(result.source_name_, ":", std::to_string(record_line),
+                                        ": duplicate column '", fields[i], "'"));
           }
         }
       }
@@ -163,9 +163,9 @@ IoStatus CsvTable::Parse(std::string_view text, std::string_view source_name, Cs
     }
     if (fields.size() != result.column_names_.size()) {
       *table = CsvTable();
-      return IoStatus::Error(StrCat(result.source_name_, ":", std::to_string(record_line), ": ",
-                                    std::to_string(fields.size()), " fields, header has ",
-                                    std::to_string(result.column_names_.size())));
+      return Status::Error(StrCat(result.source_name_, ":", std::to_string(record_line), ": ",
+                                  std::to_string(fields.size()), " fields, header has ",
+                                  std::to_string(result.column_names_.size())));
     }
     result.cells_.insert(result.cells_.end(), std::make_move_iterator(fields.begin()),
                          std::make_move_iterator(fields.end()));
@@ -173,7 +173,7 @@ IoStatus CsvTable::Parse(std::string_view text, std::string_view source_name, Cs
   }
   if (!have_header) {
     *table = CsvTable();
-    return IoStatus::Error(StrCat(result.source_name_, ": no header line"));
+    return Status::Error(StrCat(result.source_name_, ": no header line"));
   }
   result.units_.assign(result.column_names_.size(), std::string());
   for (const auto& [name, unit] : units) {
@@ -182,7 +182,7 @@ IoStatus CsvTable::Parse(std::string_view text, std::string_view source_name, Cs
     }
   }
   *table = std::move(result);
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
 bool CsvTable::HasColumn(std::string_view name) const {
@@ -196,11 +196,11 @@ std::string CsvTable::Unit(std::string_view name) const {
   return FindColumn(name, &index).ok() ? units_[index] : std::string();
 }
 
-IoStatus CsvTable::FindColumn(std::string_view name, std::size_t* index) const {
+Status CsvTable::FindColumn(std::string_view name, std::size_t* index) const {
   for (std::size_t i = 0; i < column_names_.size(); ++i) {
     if (column_names_[i] == name) {
       *index = i;
-      return IoStatus::Ok();
+      return Status::Ok();
     }
   }
   std::string available;
@@ -208,14 +208,13 @@ IoStatus CsvTable::FindColumn(std::string_view name, std::size_t* index) const {
     if (!available.empty()) available += ", ";
     available += column;
   }
-  return IoStatus::Error(
-      StrCat(source_name_, ": no column '", name, "' (columns: ", available, ")"));
+  return Status::Error(StrCat(source_name_, ": no column '", name, "' (columns: ", available, ")"));
 }
 
-IoStatus CsvTable::Column(std::string_view name, std::vector<double>* values) const {
+Status CsvTable::Column(std::string_view name, std::vector<double>* values) const {
   values->clear();
   std::size_t column;
-  if (IoStatus status = FindColumn(name, &column); !status.ok()) return status;
+  if (Status status = FindColumn(name, &column); !status.ok()) return status;
   const std::size_t width = column_names_.size();
   values->reserve(num_rows());
   for (std::size_t row = 0; row < num_rows(); ++row) {
@@ -223,23 +222,23 @@ IoStatus CsvTable::Column(std::string_view name, std::vector<double>* values) co
     double value;
     if (!ParseDouble(cell, &value)) {
       values->clear();
-      return IoStatus::Error(StrCat(source_name_, ":", std::to_string(row_lines_[row]),
-                                    ": column '", name, "': '", cell, "' is not a number"));
+      return Status::Error(StrCat(source_name_, ":", std::to_string(row_lines_[row]), ": column '",
+                                  name, "': '", cell, "' is not a number"));
     }
     values->push_back(value);
   }
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
-IoStatus CsvTable::TextColumn(std::string_view name, std::vector<std::string>* values) const {
+Status CsvTable::TextColumn(std::string_view name, std::vector<std::string>* values) const {
   values->clear();
   std::size_t column;
-  if (IoStatus status = FindColumn(name, &column); !status.ok()) return status;
+  if (Status status = FindColumn(name, &column); !status.ok()) return status;
   const std::size_t width = column_names_.size();
   values->reserve(num_rows());
   for (std::size_t row = 0; row < num_rows(); ++row)
     values->push_back(cells_[row * width + column]);
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
 }  // namespace rotorwake::cli

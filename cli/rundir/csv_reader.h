@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-#include "io_status.h"
+#include "message_text.h"
 
 namespace rotorwake::cli {
 
@@ -18,9 +18,9 @@ class CsvTable {
   // Reads a whole file of at most kMaxBytes; `table` is left empty on error. The message names
   // the file and line.
   static constexpr std::size_t kMaxBytes = std::size_t{1} << 30;
-  static IoStatus Read(const std::filesystem::path& path, CsvTable* table);
+  static Status Read(const std::filesystem::path& path, CsvTable* table);
   // Same from text; `source_name` is used in messages.
-  static IoStatus Parse(std::string_view text, std::string_view source_name, CsvTable* table);
+  static Status Parse(std::string_view text, std::string_view source_name, CsvTable* table);
 
   const std::vector<std::string>& column_names() const { return column_names_; }
   std::size_t num_rows() const { return row_lines_.size(); }
@@ -30,12 +30,12 @@ class CsvTable {
 
   // The column parsed as doubles. Errors: no such column (the message lists the columns), or a
   // cell that is not a number (file, line and column named).
-  IoStatus Column(std::string_view name, std::vector<double>* values) const;
+  Status Column(std::string_view name, std::vector<double>* values) const;
   // The column as text, unquoted.
-  IoStatus TextColumn(std::string_view name, std::vector<std::string>* values) const;
+  Status TextColumn(std::string_view name, std::vector<std::string>* values) const;
 
  private:
-  IoStatus FindColumn(std::string_view name, std::size_t* index) const;
+  Status FindColumn(std::string_view name, std::size_t* index) const;
   // Fills the units the file's own "# units:" line left empty from Read()'s sidecar.
   void UnitsFromSidecar() const;
 

@@ -27,16 +27,15 @@ nlohmann::ordered_json CsvSidecar(const std::filesystem::path& csv_path,
   return j;
 }
 
-IoStatus ReadCsvSidecar(const std::filesystem::path& csv_path, nlohmann::json* sidecar) {
+Status ReadCsvSidecar(const std::filesystem::path& csv_path, nlohmann::json* sidecar) {
   const std::filesystem::path path = CsvSidecarPath(csv_path);
   std::string text;
-  if (IoStatus s = ReadFileCapped(path, std::size_t{1} << 24, "CSV units sidecar", &text);
-      !s.ok()) {
+  if (Status s = ReadFileCapped(path, std::size_t{1} << 24, "CSV units sidecar", &text); !s.ok()) {
     return s;
   }
   *sidecar = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
-  if (!sidecar->is_object()) return IoStatus::Error(StrCat(Quoted(path), ": not a JSON object"));
-  return IoStatus::Ok();
+  if (!sidecar->is_object()) return Status::Error(StrCat(Quoted(path), ": not a JSON object"));
+  return Status::Ok();
 }
 
 }  // namespace rotorwake::cli

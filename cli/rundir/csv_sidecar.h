@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "io_status.h"
+#include "message_text.h"
 
 namespace rotorwake::cli {
 
@@ -25,6 +25,6 @@ nlohmann::ordered_json CsvSidecar(const std::filesystem::path& csv_path,
                                   const nlohmann::ordered_json& metadata);
 
 // Reads `csv_path`'s sidecar; an error when it is missing or not a JSON object.
-IoStatus ReadCsvSidecar(const std::filesystem::path& csv_path, nlohmann::json* sidecar);
+Status ReadCsvSidecar(const std::filesystem::path& csv_path, nlohmann::json* sidecar);
 
 }  // namespace rotorwake::cli

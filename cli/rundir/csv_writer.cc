@@ -29,50 +29,48 @@ void AppendTextField(std::string_view text, std::string* out) {
 
 }  // namespace
 
-IoStatus CsvWriter::CheckLayout(const std::filesystem::path& path,
-                                const std::vector<CsvColumn>& columns,
-                                const Options& options) const {
+Status CsvWriter::CheckLayout(const std::filesystem::path& path,
+                              const std::vector<CsvColumn>& columns, const Options& options) const {
   if (columns.empty()) {
-    return IoStatus::Error(StrCat("cannot write ", Quoted(path), ": no columns"));
+    return Status::Error(StrCat("cannot write ", Quoted(path), ": no columns"));
   }
   for (const CsvColumn& column : columns) {
     if (column.name.empty() || column.name.find_first_of(",\"=#\r\n ") != std::string::npos ||
         column.unit.find_first_of(",\"=#\r\n ") != std::string::npos) {
-      return IoStatus::Error(StrCat("cannot write ", Quoted(path),
-                                    ": invalid column name or unit '", column.name, "' [",
-                                    column.unit, "]"));
+      return Status::Error(StrCat("cannot write ", Quoted(path), ": invalid column name or unit '",
+                                  column.name, "' [", column.unit, "]"));
     }
   }
   if (!options.metadata.is_object()) {
-    return IoStatus::Error(StrCat("cannot write ", Quoted(path), ": metadata is not an object"));
+    return Status::Error(StrCat("cannot write ", Quoted(path), ": metadata is not an object"));
   }
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
-IoStatus CsvWriter::Continue(const std::filesystem::path& path, std::vector<CsvColumn> columns,
-                             const Options& options,
-                             const std::vector<std::filesystem::path>& sources,
-                             std::uintmax_t bytes) {
-  if (IoStatus status = CheckLayout(path, columns, options); !status.ok()) return status;
+Status CsvWriter::Continue(const std::filesystem::path& path, std::vector<CsvColumn> columns,
+                           const Options& options,
+                           const std::vector<std::filesystem::path>& sources,
+                           std::uintmax_t bytes) {
+  if (Status status = CheckLayout(path, columns, options); !status.ok()) return status;
   AtomicFile::Options file_options;
   file_options.temp_name =
       options.visible_partial ? AtomicFile::TempName::kPartial : AtomicFile::TempName::kHidden;
-  if (IoStatus status = file_.OpenContinuing(path, file_options, sources, bytes); !status.ok()) {
+  if (Status status = file_.OpenContinuing(path, file_options, sources, bytes); !status.ok()) {
     return status;
   }
   columns_ = std::move(columns);
   options_ = options;
   bytes_ = bytes;
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
-IoStatus CsvWriter::Open(const std::filesystem::path& path, std::vector<CsvColumn> columns,
-                         const Options& options) {
-  if (IoStatus status = CheckLayout(path, columns, options); !status.ok()) return status;
+Status CsvWriter::Open(const std::filesystem::path& path, std::vector<CsvColumn> columns,
+                       const Options& options) {
+  if (Status status = CheckLayout(path, columns, options); !status.ok()) return status;
   AtomicFile::Options file_options;
   file_options.temp_name =
       options.visible_partial ? AtomicFile::TempName::kPartial : AtomicFile::TempName::kHidden;
-  if (IoStatus status = file_.Open(path, file_options); !status.ok()) return status;
+  if (Status status = file_.Open(path, file_options); !status.ok()) return status;
   columns_ = std::move(columns);
   options_ = options;
   bytes_ = 0;
@@ -85,8 +83,8 @@ IoStatus CsvWriter::Open(const std::filesystem::path& path, std::vector<CsvColum
   return EndRow();
 }
 
-IoStatus CsvWriter::WriteRow(std::span<const double> values) {
-  if (!file_.is_open()) return IoStatus::Error("CSV writer is not open");
+Status CsvWriter::WriteRow(std::span<const double> values) {
+  if (!file_.is_open()) return Status::Error("CSV writer is not open");
   if (values.size() != columns_.size()) {
     return WrongRowSize(values.size());
   }
@@ -98,8 +96,8 @@ IoStatus CsvWriter::WriteRow(std::span<const double> values) {
   return EndRow();
 }
 
-IoStatus CsvWriter::WriteRow(std::span<const CsvField> fields) {
-  if (!file_.is_open()) return IoStatus::Error("CSV writer is not open");
+Status CsvWriter::WriteRow(std::span<const CsvField> fields) {
+  if (!file_.is_open()) return Status::Error("CSV writer is not open");
   if (fields.size() != columns_.size()) {
     return WrongRowSize(fields.size());
   }
@@ -115,44 +113,43 @@ IoStatus CsvWriter::WriteRow(std::span<const CsvField> fields) {
   return EndRow();
 }
 
-IoStatus CsvWriter::WrongRowSize(std::size_t size) const {
-  return IoStatus::Error(StrCat(Quoted(file_.final_path()), ": row has ", std::to_string(size),
-                                " values, header has ", std::to_string(columns_.size()),
-                                " columns"));
+Status CsvWriter::WrongRowSize(std::size_t size) const {
+  return Status::Error(StrCat(Quoted(file_.final_path()), ": row has ", std::to_string(size),
+                              " values, header has ", std::to_string(columns_.size()), " columns"));
 }
 
-IoStatus CsvWriter::EndRow() {
+Status CsvWriter::EndRow() {
   row_ += '\n';
   file_.stream().write(row_.data(), static_cast<std::streamsize>(row_.size()));
   bytes_ += row_.size();
   if (options_.flush_each_row) return file_.Flush();
   if (!file_.stream()) {
-    return IoStatus::Error(StrCat("write to ", Quoted(file_.temp_path()), " failed"));
+    return Status::Error(StrCat("write to ", Quoted(file_.temp_path()), " failed"));
   }
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
-IoStatus CsvWriter::Close() {
-  if (!file_.is_open()) return IoStatus::Error("CSV writer is not open");
+Status CsvWriter::Close() {
+  if (!file_.is_open()) return Status::Error("CSV writer is not open");
   const std::filesystem::path& path = file_.final_path();
   const std::string sidecar = CsvSidecar(path, columns_, options_.metadata).dump(2) + "\n";
-  if (IoStatus s = WriteFileAtomically(CsvSidecarPath(path), sidecar); !s.ok()) return s;
+  if (Status s = WriteFileAtomically(CsvSidecarPath(path), sidecar); !s.ok()) return s;
   return file_.Commit();
 }
 
-IoStatus CsvWriter::CloseIncomplete() {
-  if (!file_.is_open()) return IoStatus::Error("CSV writer is not open");
+Status CsvWriter::CloseIncomplete() {
+  if (!file_.is_open()) return Status::Error("CSV writer is not open");
   if (options_.visible_partial) return file_.Detach();
   file_.Discard();
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
-IoStatus CsvOpener::Open(CsvWriter* writer, const std::filesystem::path& path,
-                         std::vector<CsvColumn> columns, const CsvWriter::Options& options) {
+Status CsvOpener::Open(CsvWriter* writer, const std::filesystem::path& path,
+                       std::vector<CsvColumn> columns, const CsvWriter::Options& options) {
   if (!continuing_) return writer->Open(path, std::move(columns), options);
   if (next_ == bytes_.size()) {
-    return IoStatus::Error(StrCat("cannot continue ", Quoted(path),
-                                  ": the checkpoint records fewer files than the case writes"));
+    return Status::Error(StrCat("cannot continue ", Quoted(path),
+                                ": the checkpoint records fewer files than the case writes"));
   }
   const std::vector<std::filesystem::path> sources = {
       path, RunDirectory::Partial(path), AtomicFile::HiddenTempPathFor(path, writer_pid_)};

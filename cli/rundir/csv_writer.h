@@ -8,8 +8,8 @@
 // (number_format.h). Text fields are quoted per RFC 4180 when they need it. One row per
 // WriteRow() call.
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <initializer_list>
+#include <nlohmann/json.hpp>
 #include <span>
 #include <string>
 #include <string_view>
@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "atomic_file.h"
-#include "io_status.h"
+#include "message_text.h"
 
 namespace rotorwake::cli {
 
@@ -45,35 +45,35 @@ class CsvWriter {
   };
 
   // Validates the column names, opens the temporary file and writes the header.
-  IoStatus Open(const std::filesystem::path& path, std::vector<CsvColumn> columns,
-                const Options& options);
-  IoStatus Open(const std::filesystem::path& path, std::vector<CsvColumn> columns) {
+  Status Open(const std::filesystem::path& path, std::vector<CsvColumn> columns,
+              const Options& options);
+  Status Open(const std::filesystem::path& path, std::vector<CsvColumn> columns) {
     return Open(path, std::move(columns), Options());
   }
 
   // Continues a file a checkpoint recorded at `bytes` (AtomicFile::OpenContinuing): nothing is
   // written now, the next row follows the first `bytes` of the first of `sources` that exists.
-  IoStatus Continue(const std::filesystem::path& path, std::vector<CsvColumn> columns,
-                    const Options& options, const std::vector<std::filesystem::path>& sources,
-                    std::uintmax_t bytes);
+  Status Continue(const std::filesystem::path& path, std::vector<CsvColumn> columns,
+                  const Options& options, const std::vector<std::filesystem::path>& sources,
+                  std::uintmax_t bytes);
   // Bytes in the file so far (header included), and pushing them to disk:
   // a checkpoint records a length that the file really has.
   std::uintmax_t bytes() const { return bytes_; }
-  IoStatus Flush() { return file_.Flush(); }
+  Status Flush() { return file_.Flush(); }
 
   // Appends one row; the number of values must equal the number of columns.
-  IoStatus WriteRow(std::span<const double> values);
-  IoStatus WriteRow(std::span<const CsvField> fields);
-  IoStatus WriteRow(std::initializer_list<double> values) {
+  Status WriteRow(std::span<const double> values);
+  Status WriteRow(std::span<const CsvField> fields);
+  Status WriteRow(std::initializer_list<double> values) {
     return WriteRow(std::span<const double>(values.begin(), values.size()));
   }
 
   // Completes the file: the units sidecar is written, then the CSV appears under its final name.
-  IoStatus Close();
+  Status Close();
   // Ends the file without completing it: a visible "<name>.partial" is kept (a failed run shows
   // how far it got); a hidden temporary file is removed. Destroying an open writer removes the
   // temporary file in both modes.
-  IoStatus CloseIncomplete();
+  Status CloseIncomplete();
 
   bool is_open() const { return file_.is_open(); }
   const std::vector<CsvColumn>& columns() const { return columns_; }
@@ -81,10 +81,10 @@ class CsvWriter {
   const std::filesystem::path& temp_path() const { return file_.temp_path(); }
 
  private:
-  IoStatus EndRow();
-  IoStatus CheckLayout(const std::filesystem::path& path, const std::vector<CsvColumn>& columns,
-                       const Options& options) const;
-  IoStatus WrongRowSize(std::size_t size) const;
+  Status EndRow();
+  Status CheckLayout(const std::filesystem::path& path, const std::vector<CsvColumn>& columns,
+                     const Options& options) const;
+  Status WrongRowSize(std::size_t size) const;
 
   AtomicFile file_;
   std::vector<CsvColumn> columns_;
@@ -102,8 +102,8 @@ class CsvOpener {
   CsvOpener(std::vector<std::uintmax_t> bytes, long writer_pid)
       : continuing_(true), bytes_(std::move(bytes)), writer_pid_(writer_pid) {}
 
-  IoStatus Open(CsvWriter* writer, const std::filesystem::path& path,
-                std::vector<CsvColumn> columns, const CsvWriter::Options& options);
+  Status Open(CsvWriter* writer, const std::filesystem::path& path, std::vector<CsvColumn> columns,
+              const CsvWriter::Options& options);
   // Resuming: every recorded length was used (the checkpoint and the case agree on the files).
   bool all_used() const { return next_ == bytes_.size(); }
 

@@ -18,7 +18,7 @@ namespace {
 // ordered_json keeps the keys in the order written, which reads better than alphabetical.
 using OrderedJson = nlohmann::ordered_json;
 
-IoStatus WriteJson(const std::filesystem::path& path, const OrderedJson& json) {
+Status WriteJson(const std::filesystem::path& path, const OrderedJson& json) {
   // Replace invalid UTF-8 (e.g. in argv) rather than throw: the manifest must always be written.
   return WriteFileAtomically(
       path, json.dump(2, ' ', false, OrderedJson::error_handler_t::replace) + "\n");
@@ -30,16 +30,16 @@ OrderedJson ToOrdered(const nlohmann::json& json) {
   return OrderedJson::parse(json.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
 }
 
-IoStatus ReadOrderedManifest(const std::filesystem::path& manifest_path, OrderedJson* manifest) {
+Status ReadOrderedManifest(const std::filesystem::path& manifest_path, OrderedJson* manifest) {
   std::ifstream in(manifest_path, std::ios::binary);
-  if (!in) return IoStatus::Error(StrCat("cannot open ", Quoted(manifest_path), " for reading"));
+  if (!in) return Status::Error(StrCat("cannot open ", Quoted(manifest_path), " for reading"));
   std::ostringstream text;
   text << in.rdbuf();
   *manifest = OrderedJson::parse(text.str(), nullptr, /*allow_exceptions=*/false);
   if (manifest->is_discarded() || !manifest->is_object()) {
-    return IoStatus::Error(StrCat(Quoted(manifest_path), " is not a manifest (invalid JSON)"));
+    return Status::Error(StrCat(Quoted(manifest_path), " is not a manifest (invalid JSON)"));
   }
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
 }  // namespace
@@ -106,43 +106,42 @@ std::vector<std::string> CommandLineFromArgv(int argc, const char* const* argv) 
   return std::vector<std::string>(argv, argv + argc);
 }
 
-IoStatus ReadManifest(const std::filesystem::path& manifest_path, nlohmann::json* manifest) {
+Status ReadManifest(const std::filesystem::path& manifest_path, nlohmann::json* manifest) {
   std::string text;
-  if (IoStatus s = ReadFileCapped(manifest_path, kMaxManifestBytes, "manifest", &text); !s.ok()) {
+  if (Status s = ReadFileCapped(manifest_path, kMaxManifestBytes, "manifest", &text); !s.ok()) {
     return s;
   }
   return ParseManifest(text, Quoted(manifest_path), manifest);
 }
 
-IoStatus ParseManifest(std::string_view text, std::string_view source_name,
-                       nlohmann::json* manifest) {
+Status ParseManifest(std::string_view text, std::string_view source_name,
+                     nlohmann::json* manifest) {
   *manifest = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
-  if (manifest->is_discarded()) return IoStatus::Error(StrCat(source_name, " is not valid JSON"));
-  return IoStatus::Ok();
+  if (manifest->is_discarded()) return Status::Error(StrCat(source_name, " is not valid JSON"));
+  return Status::Ok();
 }
 
-IoStatus TakeManifestCase(nlohmann::json* manifest, std::string_view source_name,
-                          nlohmann::json* case_json) {
+Status TakeManifestCase(nlohmann::json* manifest, std::string_view source_name,
+                        nlohmann::json* case_json) {
   const auto c = manifest->is_object() ? manifest->find("case") : manifest->end();
   if (c == manifest->end() || !c->is_object()) {
-    return IoStatus::Error(StrCat(source_name, " has no \"case\" object"));
+    return Status::Error(StrCat(source_name, " has no \"case\" object"));
   }
   *case_json = std::move(*c);
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
-IoStatus ReadManifestCase(const std::filesystem::path& run_dir, nlohmann::json* case_json) {
+Status ReadManifestCase(const std::filesystem::path& run_dir, nlohmann::json* case_json) {
   const std::filesystem::path path = RunDirectory(run_dir).manifest_json();
   if (!std::filesystem::exists(path)) {
-    return IoStatus::Error(StrCat("no ", Quoted(path), " (not a run directory?)"));
+    return Status::Error(StrCat("no ", Quoted(path), " (not a run directory?)"));
   }
   nlohmann::json manifest;
-  if (IoStatus s = ReadManifest(path, &manifest); !s.ok()) return s;
+  if (Status s = ReadManifest(path, &manifest); !s.ok()) return s;
   return TakeManifestCase(&manifest, Quoted(path), case_json);
 }
 
-IoStatus WriteManifestStart(const std::filesystem::path& manifest_path,
-                            const ManifestStart& start) {
+Status WriteManifestStart(const std::filesystem::path& manifest_path, const ManifestStart& start) {
   OrderedJson manifest;
   manifest["version"] = kVersion;
   manifest["git_sha"] = kGitSha;
@@ -160,13 +159,13 @@ IoStatus WriteManifestStart(const std::filesystem::path& manifest_path,
   return WriteJson(manifest_path, manifest);
 }
 
-IoStatus WriteManifestEnd(const std::filesystem::path& manifest_path, const ManifestEnd& end) {
+Status WriteManifestEnd(const std::filesystem::path& manifest_path, const ManifestEnd& end) {
   if (end.status == RunStatus::kRunning) {
-    return IoStatus::Error(
+    return Status::Error(
         StrCat(Quoted(manifest_path), ": a run ends as complete or failed, not running"));
   }
   OrderedJson manifest;
-  if (IoStatus s = ReadOrderedManifest(manifest_path, &manifest); !s.ok()) return s;
+  if (Status s = ReadOrderedManifest(manifest_path, &manifest); !s.ok()) return s;
   manifest["status"] = RunStatusName(end.status);
   manifest["message"] = end.message;
   manifest["end_time"] = FormatIso8601Utc(end.end_time);
@@ -189,10 +188,9 @@ IoStatus WriteManifestEnd(const std::filesystem::path& manifest_path, const Mani
   return WriteJson(manifest_path, manifest);
 }
 
-IoStatus WriteManifestResumed(const std::filesystem::path& manifest_path,
-                              const ManifestStart& now) {
+Status WriteManifestResumed(const std::filesystem::path& manifest_path, const ManifestStart& now) {
   OrderedJson manifest;
-  if (IoStatus s = ReadOrderedManifest(manifest_path, &manifest); !s.ok()) return s;
+  if (Status s = ReadOrderedManifest(manifest_path, &manifest); !s.ok()) return s;
   manifest["command_line"] = now.command_line;
   manifest["threads"] = now.threads;
   manifest["pid"] = static_cast<long>(::getpid());

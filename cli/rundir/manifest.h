@@ -14,7 +14,7 @@
 #include <string_view>
 #include <vector>
 
-#include "io_status.h"
+#include "message_text.h"
 
 namespace rotorwake::cli {
 
@@ -49,32 +49,31 @@ struct ManifestEnd {
 };
 
 // Writes `manifest_path` with status "running", version and SHA from rotorwake/cli/version.h.
-IoStatus WriteManifestStart(const std::filesystem::path& manifest_path, const ManifestStart& start);
+Status WriteManifestStart(const std::filesystem::path& manifest_path, const ManifestStart& start);
 // Reads the manifest written by WriteManifestStart, sets status, message, end time, elapsed time,
 // interruption and summary, and rewrites it atomically.
-IoStatus WriteManifestEnd(const std::filesystem::path& manifest_path, const ManifestEnd& end);
+Status WriteManifestEnd(const std::filesystem::path& manifest_path, const ManifestEnd& end);
 
 // Reads and parses a manifest (or any JSON file) of at most kMaxManifestBytes; the message names
 // the path.
 inline constexpr std::size_t kMaxManifestBytes = std::size_t{256} << 20;
-IoStatus ReadManifest(const std::filesystem::path& manifest_path, nlohmann::json* manifest);
+Status ReadManifest(const std::filesystem::path& manifest_path, nlohmann::json* manifest);
 // The same from the file's text; `source_name` is used in messages.
-IoStatus ParseManifest(std::string_view text, std::string_view source_name,
-                       nlohmann::json* manifest);
+Status ParseManifest(std::string_view text, std::string_view source_name, nlohmann::json* manifest);
 // The "case" object of a parsed manifest, moved out; an error naming `source_name` when the
 // manifest is not an object or has no "case" object.
-IoStatus TakeManifestCase(nlohmann::json* manifest, std::string_view source_name,
-                          nlohmann::json* case_json);
+Status TakeManifestCase(nlohmann::json* manifest, std::string_view source_name,
+                        nlohmann::json* case_json);
 
 // The resolved case (case_printer.cc's layout) of the run directory `run_dir`, from its
 // manifest.json, as JSON: casefile's LoadRunCase reads it into a validated solver::Case for the
 // figures, identify and resume. Errors: no manifest ("not a run directory?"), invalid JSON, no
 // "case" object.
-IoStatus ReadManifestCase(const std::filesystem::path& run_dir, nlohmann::json* case_json);
+Status ReadManifestCase(const std::filesystem::path& run_dir, nlohmann::json* case_json);
 
 // Marks the manifest "running" again for `rotorwake resume`: the resuming process's pid, host,
 // command line and threads; the end keys are cleared, start_time and the case are kept.
-IoStatus WriteManifestResumed(const std::filesystem::path& manifest_path, const ManifestStart& now);
+Status WriteManifestResumed(const std::filesystem::path& manifest_path, const ManifestStart& now);
 
 // This machine's host name ("unknown" if it has none).
 std::string HostName();

@@ -25,8 +25,8 @@ std::vector<CsvColumn> Columns(std::vector<CsvColumn> columns) {
 }
 
 // One row per point, in the order of Columns.
-IoStatus WriteRows(CsvWriter* w, const std::vector<double>& leading, int width,
-                   const std::vector<Eigen::Vector3d>& x, const std::vector<Eigen::Vector3d>& v) {
+Status WriteRows(CsvWriter* w, const std::vector<double>& leading, int width,
+                 const std::vector<Eigen::Vector3d>& x, const std::vector<Eigen::Vector3d>& v) {
   std::vector<double> row;  // one buffer for every row: planes have up to 10⁶ points
   for (std::size_t k = 0; k < x.size(); ++k) {
     const int point = static_cast<int>(k);
@@ -36,9 +36,9 @@ IoStatus WriteRows(CsvWriter* w, const std::vector<double>& leading, int width,
                          v[k].y(), v[k].z()}) {
       row.push_back(value);
     }
-    if (IoStatus s = w->WriteRow(row); !s.ok()) return s;
+    if (Status s = w->WriteRow(row); !s.ok()) return s;
   }
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
 }  // namespace
@@ -53,7 +53,7 @@ std::filesystem::path ProbeWriter::ProbeMeanCsv(const std::filesystem::path& run
   return RunDirectory(run_root).probe_mean_csv(probe);
 }
 
-IoStatus ProbeWriter::Open(const std::filesystem::path& run_root, const solver::Simulation& sim) {
+Status ProbeWriter::Open(const std::filesystem::path& run_root, const solver::Simulation& sim) {
   CsvOpener fresh;
   return Open(run_root, sim, &fresh);
 }
@@ -63,21 +63,20 @@ void ProbeWriter::VisitState(solver::StateArchive& a) {
   if (probes_) Visit(a, *probes_);
 }
 
-IoStatus ProbeWriter::Open(const std::filesystem::path& run_root, const solver::Simulation& sim,
-                           CsvOpener* opener) {
+Status ProbeWriter::Open(const std::filesystem::path& run_root, const solver::Simulation& sim,
+                         CsvOpener* opener) {
   const solver::Case& c = sim.case_definition();
-  if (c.output.probes.empty()) return IoStatus::Ok();
+  if (c.output.probes.empty()) return Status::Ok();
   std::string error;
   auto probes = solver::ProbeSet::Create(c, sim.steps_per_revolution(), &error);
-  if (!probes) return IoStatus::Error(error);
+  if (!probes) return Status::Error(error);
   probes_ = std::make_unique<solver::ProbeSet>(std::move(*probes));
   open_step_ = sim.step();
   run_root_ = run_root;
   std::error_code ec;
   std::filesystem::create_directories(run_root / "probes", ec);
   if (ec) {
-    return IoStatus::Error(
-        StrCat("cannot create ", Quoted(run_root / "probes"), ": ", ec.message()));
+    return Status::Error(StrCat("cannot create ", Quoted(run_root / "probes"), ": ", ec.message()));
   }
   for (std::size_t p = 0; p < probes_->size(); ++p) {
     const solver::ProbeCase& def = probes_->definition(p);
@@ -88,7 +87,7 @@ IoStatus ProbeWriter::Open(const std::filesystem::path& run_root, const solver::
     options.metadata["frame"] = def.frame == solver::ProbeFrame::kHub ? "hub" : "inertial";
     if (def.frame == solver::ProbeFrame::kHub) options.metadata["rotor"] = def.rotor;
     files_.push_back(std::make_unique<CsvWriter>());
-    if (IoStatus s = opener->Open(
+    if (Status s = opener->Open(
             files_.back().get(), ProbeCsv(run_root, def.name),
             Columns({{std::string(run_schema::kStep), "-"}, {std::string(run_schema::kTime), "s"}}),
             options);
@@ -98,31 +97,31 @@ IoStatus ProbeWriter::Open(const std::filesystem::path& run_root, const solver::
     means_.push_back(nullptr);
     if (def.average != solver::ProbeAverage::kRevolution) continue;
     means_.back() = std::make_unique<CsvWriter>();
-    if (IoStatus s = opener->Open(means_.back().get(), ProbeMeanCsv(run_root, def.name),
-                                  Columns({{std::string(run_schema::kRev), "-"}}), options);
+    if (Status s = opener->Open(means_.back().get(), ProbeMeanCsv(run_root, def.name),
+                                Columns({{std::string(run_schema::kRev), "-"}}), options);
         !s.ok()) {
       return s;
     }
   }
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
-IoStatus ProbeWriter::WriteStep(const solver::Simulation& sim, double time_s, bool snapshot) {
-  if (!probes_) return IoStatus::Ok();
+Status ProbeWriter::WriteStep(const solver::Simulation& sim, double time_s, bool snapshot) {
+  if (!probes_) return Status::Ok();
   probes_->Sample(sim, snapshot, sim.step() > open_step_);
   for (std::size_t p = 0; p < probes_->size(); ++p) {
     const int width = probes_->grid_width(p);
     const bool plane = probes_->definition(p).type == solver::ProbeType::kPlane;
     // An averaging plane is sampled on every step, but written at snapshots only.
     if (probes_->sampled(p) && (!plane || snapshot)) {
-      if (IoStatus s = WriteRows(files_[p].get(), {static_cast<double>(sim.step()), time_s}, width,
-                                 probes_->points_m(p), probes_->velocity_m_s(p));
+      if (Status s = WriteRows(files_[p].get(), {static_cast<double>(sim.step()), time_s}, width,
+                               probes_->points_m(p), probes_->velocity_m_s(p));
           !s.ok()) {
         return s;
       }
       if (plane) {
-        if (IoStatus s = WritePlaneGrid(p, sim.step(), time_s,
-                                        EncodingFor(sim.case_definition().output.vtk_compression));
+        if (Status s = WritePlaneGrid(p, sim.step(), time_s,
+                                      EncodingFor(sim.case_definition().output.vtk_compression));
             !s.ok()) {
           return s;
         }
@@ -130,18 +129,18 @@ IoStatus ProbeWriter::WriteStep(const solver::Simulation& sim, double time_s, bo
     }
     if (probes_->mean_completed(p)) {
       const solver::RevolutionMean& m = *probes_->mean(p);
-      if (IoStatus s = WriteRows(means_[p].get(), {static_cast<double>(m.revolution())}, width,
-                                 probes_->points_m(p), m.mean());
+      if (Status s = WriteRows(means_[p].get(), {static_cast<double>(m.revolution())}, width,
+                               probes_->points_m(p), m.mean());
           !s.ok()) {
         return s;
       }
     }
   }
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
-IoStatus ProbeWriter::WritePlaneGrid(std::size_t p, long step, double time_s,
-                                     VtkEncoding encoding) const {
+Status ProbeWriter::WritePlaneGrid(std::size_t p, long step, double time_s,
+                                   VtkEncoding encoding) const {
   VtkStructuredGrid grid;
   grid.nu = probes_->grid_width(p);
   grid.nv = grid.nu > 0 ? static_cast<int>(probes_->points_m(p).size()) / grid.nu : 0;
@@ -157,14 +156,14 @@ IoStatus ProbeWriter::WritePlaneGrid(std::size_t p, long step, double time_s,
                   encoding);
 }
 
-IoStatus ProbeWriter::Close() {
+Status ProbeWriter::Close() {
   for (auto* list : {&files_, &means_}) {
     for (const std::unique_ptr<CsvWriter>& w : *list) {
       if (!w) continue;
-      if (IoStatus s = w->Close(); !s.ok()) return s;
+      if (Status s = w->Close(); !s.ok()) return s;
     }
   }
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
 void ProbeWriter::CloseIncomplete() {

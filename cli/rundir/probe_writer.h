@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "csv_writer.h"
-#include "io_status.h"
+#include "message_text.h"
 #include "rotorwake/solver/probes.h"
 #include "rotorwake/solver/state_archive.h"
 #include "vtk_writer.h"
@@ -27,15 +27,15 @@ namespace rotorwake::cli {
 class ProbeWriter {
  public:
   // Creates DIR/probes/ when the case has probes and opens one file per probe (two with a mean).
-  IoStatus Open(const std::filesystem::path& run_root, const solver::Simulation& sim);
+  Status Open(const std::filesystem::path& run_root, const solver::Simulation& sim);
   // The same, the files opened by `opener` (fresh, or continued from a checkpoint).
-  IoStatus Open(const std::filesystem::path& run_root, const solver::Simulation& sim,
-                CsvOpener* opener);
+  Status Open(const std::filesystem::path& run_root, const solver::Simulation& sim,
+              CsvOpener* opener);
   // Samples every due probe at sim's current time and writes its rows; `time_s` is the time
   // written, `snapshot` the output.every_deg cadence. The state at Open() (the march's initial
   // state) is written but is no step of a revolution mean; every later step is.
-  IoStatus WriteStep(const solver::Simulation& sim, double time_s, bool snapshot);
-  IoStatus Close();
+  Status WriteStep(const solver::Simulation& sim, double time_s, bool snapshot);
+  Status Close();
   void CloseIncomplete();
 
   // Checkpoints: every open file in the order Open opens them, and the state between steps
@@ -55,7 +55,7 @@ class ProbeWriter {
                                             const std::string& probe);
 
  private:
-  IoStatus WritePlaneGrid(std::size_t p, long step, double time_s, VtkEncoding encoding) const;
+  Status WritePlaneGrid(std::size_t p, long step, double time_s, VtkEncoding encoding) const;
 
   std::filesystem::path run_root_;
   std::unique_ptr<solver::ProbeSet> probes_;

@@ -5,12 +5,12 @@
 #include <filesystem>
 #include <string>
 
-#include "io_status.h"
+#include "message_text.h"
 
 namespace rotorwake::cli {
 
 // `what` names the kind of file in messages ("case file", "CSV file").
-IoStatus ReadFileCapped(const std::filesystem::path& path, std::size_t max_bytes,
-                        std::string_view what, std::string* text);
+Status ReadFileCapped(const std::filesystem::path& path, std::size_t max_bytes,
+                      std::string_view what, std::string* text);
 
 }  // namespace rotorwake::cli

@@ -23,7 +23,7 @@ bool IsHiddenTemporary(const std::filesystem::path& path) {
 }
 
 // Removes what a previous run wrote (the contract's names only).
-IoStatus RemovePreviousRun(const RunDirectory& directory) {
+Status RemovePreviousRun(const RunDirectory& directory) {
   std::vector<std::filesystem::path> outputs = {
       directory.manifest_json(), directory.history_csv(),   directory.blades_csv(),
       directory.spanwise_csv(),  directory.identify_json(), directory.identify_fit_csv(),
@@ -44,18 +44,18 @@ IoStatus RemovePreviousRun(const RunDirectory& directory) {
       std::error_code error;
       std::filesystem::remove_all(path, error);
       if (error) {
-        return IoStatus::Error(
+        return Status::Error(
             StrCat("cannot remove ", Quoted(path), " of the previous run: ", error.message()));
       }
     }
   }
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
 // With the directory's lock held no writer is alive: a hidden temporary in the folders of whole
 // files is what a killed one was writing; it will be written again, and left, it would lie beside
 // the published files. (The march's CSVs are continued from their .partial files.)
-IoStatus RemoveDeadWritersTemporaries(const RunDirectory& directory) {
+Status RemoveDeadWritersTemporaries(const RunDirectory& directory) {
   for (const std::filesystem::path& folder :
        {directory.bvi_dir(), directory.directivity_dir(), directory.wake_dir(),
         directory.blade_lines_dir(), directory.probes_dir(), directory.figures_dir()}) {
@@ -65,12 +65,12 @@ IoStatus RemoveDeadWritersTemporaries(const RunDirectory& directory) {
       std::error_code removal;
       std::filesystem::remove(entry.path(), removal);
       if (removal) {
-        return IoStatus::Error(StrCat("cannot remove ", Quoted(entry.path()),
-                                      " that a killed run left: ", removal.message()));
+        return Status::Error(StrCat("cannot remove ", Quoted(entry.path()),
+                                    " that a killed run left: ", removal.message()));
       }
     }
   }
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
 }  // namespace
@@ -114,34 +114,34 @@ std::filesystem::path RunDirectory::directivity_focus_csv(std::int64_t step) con
   return directivity_dir() / (StepText(step) + "_focus.csv");
 }
 
-IoStatus RunDirectory::Create(const std::filesystem::path& root, const RunDirectoryOptions& options,
-                              RunDirectory* directory) {
+Status RunDirectory::Create(const std::filesystem::path& root, const RunDirectoryOptions& options,
+                            RunDirectory* directory) {
   RunDirectory result(root);
   std::error_code error;
   const bool exists = std::filesystem::exists(root, error);
   if (exists && !std::filesystem::is_directory(root, error)) {
-    return IoStatus::Error(StrCat(Quoted(root), " exists and is not a directory"));
+    return Status::Error(StrCat(Quoted(root), " exists and is not a directory"));
   }
   std::filesystem::create_directories(root, error);
   if (error) {
-    return IoStatus::Error(StrCat("cannot create directory ", Quoted(root), ": ", error.message()));
+    return Status::Error(StrCat("cannot create directory ", Quoted(root), ": ", error.message()));
   }
   result.lock_ = std::make_shared<RunLock>();
-  if (IoStatus status = RunLock::Acquire(root, result.lock_.get()); !status.ok()) return status;
+  if (Status status = RunLock::Acquire(root, result.lock_.get()); !status.ok()) return status;
   if (exists && std::filesystem::exists(result.manifest_json(), error)) {
     if (!options.replace_previous_run) {
-      return IoStatus::Error(StrCat(Quoted(root),
-                                    " already holds a run (manifest.json); choose another "
-                                    "output directory, or replace it with `--force`"));
+      return Status::Error(StrCat(Quoted(root),
+                                  " already holds a run (manifest.json); choose another "
+                                  "output directory, or replace it with `--force`"));
     }
-    if (IoStatus status = RemovePreviousRun(result); !status.ok()) return status;
+    if (Status status = RemovePreviousRun(result); !status.ok()) return status;
   } else if (exists && std::filesystem::exists(result.case_yaml(), error)) {
     // Not a run's (a run writes manifest.json first): the user's own file, which the run's
     // resolved case would replace.
-    return IoStatus::Error(StrCat(Quoted(root),
-                                  " holds a case.yaml that no run wrote; a run writes "
-                                  "its resolved case there: choose another output "
-                                  "directory, or move the file"));
+    return Status::Error(StrCat(Quoted(root),
+                                " holds a case.yaml that no run wrote; a run writes "
+                                "its resolved case there: choose another output "
+                                "directory, or move the file"));
   }
   std::vector<std::filesystem::path> folders = {root, result.wake_dir(), result.blade_lines_dir(),
                                                 result.figures_dir()};
@@ -152,26 +152,25 @@ IoStatus RunDirectory::Create(const std::filesystem::path& root, const RunDirect
   for (const std::filesystem::path& folder : folders) {
     std::filesystem::create_directories(folder, error);
     if (error) {
-      return IoStatus::Error(
+      return Status::Error(
           StrCat("cannot create directory ", Quoted(folder), ": ", error.message()));
     }
   }
   *directory = std::move(result);
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
-IoStatus RunDirectory::OpenExisting(const std::filesystem::path& root, RunDirectory* directory) {
+Status RunDirectory::OpenExisting(const std::filesystem::path& root, RunDirectory* directory) {
   RunDirectory result(root);
   std::error_code error;
   if (!std::filesystem::exists(result.manifest_json(), error)) {
-    return IoStatus::Error(
-        StrCat("no ", Quoted(result.manifest_json()), " (not a run directory?)"));
+    return Status::Error(StrCat("no ", Quoted(result.manifest_json()), " (not a run directory?)"));
   }
   result.lock_ = std::make_shared<RunLock>();
-  if (IoStatus status = RunLock::Acquire(root, result.lock_.get()); !status.ok()) return status;
-  if (IoStatus status = RemoveDeadWritersTemporaries(result); !status.ok()) return status;
+  if (Status status = RunLock::Acquire(root, result.lock_.get()); !status.ok()) return status;
+  if (Status status = RemoveDeadWritersTemporaries(result); !status.ok()) return status;
   *directory = std::move(result);
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
 }  // namespace rotorwake::cli

@@ -14,7 +14,7 @@
 #include <string_view>
 #include <utility>
 
-#include "io_status.h"
+#include "message_text.h"
 #include "run_lock.h"
 #include "run_schema.h"
 
@@ -36,10 +36,10 @@ class RunDirectory {
 
   // Creates `root` (with parents), wake/ and figures/ (and bvi/, directivity/ if asked), and
   // takes the directory's lock (run_lock.h) for as long as *directory or a copy of it lives.
-  static IoStatus Create(const std::filesystem::path& root, const RunDirectoryOptions& options,
-                         RunDirectory* directory);
+  static Status Create(const std::filesystem::path& root, const RunDirectoryOptions& options,
+                       RunDirectory* directory);
   // An existing run directory (it has manifest.json), locked for writing (`rotorwake resume`).
-  static IoStatus OpenExisting(const std::filesystem::path& root, RunDirectory* directory);
+  static Status OpenExisting(const std::filesystem::path& root, RunDirectory* directory);
 
   const std::filesystem::path& root() const { return root_; }
   std::filesystem::path manifest_json() const { return root_ / run_schema::kManifestJson; }

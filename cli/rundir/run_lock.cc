@@ -48,22 +48,22 @@ void RunLock::Release() {
   fd_ = -1;
 }
 
-IoStatus RunLock::Acquire(const std::filesystem::path& root, RunLock* lock) {
+Status RunLock::Acquire(const std::filesystem::path& root, RunLock* lock) {
   const std::filesystem::path path = root / run_schema::kLockFile;
   const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (fd < 0) return IoStatus::Error(StrCat("cannot open ", Quoted(path), ": ", ErrnoText()));
+  if (fd < 0) return Status::Error(StrCat("cannot open ", Quoted(path), ": ", ErrnoText()));
   if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
     const int why = errno;
     const std::string holder = Holder(fd);
     ::close(fd);
     if (why == EWOULDBLOCK) {
-      return IoStatus::Error(StrCat(Quoted(root), " is being written by ", holder, " (lock ",
-                                    Quoted(path),
-                                    "); wait for it to end or choose another "
-                                    "output directory"));
+      return Status::Error(StrCat(Quoted(root), " is being written by ", holder, " (lock ",
+                                  Quoted(path),
+                                  "); wait for it to end or choose another "
+                                  "output directory"));
     }
     errno = why;
-    return IoStatus::Error(StrCat("cannot lock ", Quoted(path), ": ", ErrnoText()));
+    return Status::Error(StrCat("cannot lock ", Quoted(path), ": ", ErrnoText()));
   }
   const std::string holder = std::to_string(::getpid()) + " " + HostName() + "\n";
   if (::ftruncate(fd, 0) != 0 ||
@@ -72,7 +72,7 @@ IoStatus RunLock::Acquire(const std::filesystem::path& root, RunLock* lock) {
   }
   lock->Release();
   lock->fd_ = fd;
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
 }  // namespace rotorwake::cli

@@ -4,7 +4,7 @@
 // holder's "pid host" so that a refused second run can say who has the directory.
 #include <filesystem>
 
-#include "io_status.h"
+#include "message_text.h"
 
 namespace rotorwake::cli {
 
@@ -19,7 +19,7 @@ class RunLock {
 
   // Takes the lock of the existing directory `root` without waiting; refused (naming the pid and
   // host that hold it) when another process has it.
-  static IoStatus Acquire(const std::filesystem::path& root, RunLock* lock);
+  static Status Acquire(const std::filesystem::path& root, RunLock* lock);
   bool held() const { return fd_ >= 0; }
 
  private:

@@ -130,8 +130,8 @@ std::map<std::int64_t, fs::path> RunReader::BviSnapshots() const {
   return steps;
 }
 
-IoStatus RunReader::History(CsvTable* table) const {
-  const IoStatus complete = CsvTable::Read(dir_.history_csv(), table);
+Status RunReader::History(CsvTable* table) const {
+  const Status complete = CsvTable::Read(dir_.history_csv(), table);
   if (complete.ok()) return complete;
   const fs::path partial = RunDirectory::Partial(dir_.history_csv());
   return fs::exists(partial) ? CsvTable::Read(partial, table) : complete;

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "csv_reader.h"
-#include "io_status.h"
+#include "message_text.h"
 #include "run_directory.h"
 
 namespace rotorwake::cli {
@@ -38,7 +38,7 @@ class RunReader {
   // bvi/<step>.csv by step.
   std::map<std::int64_t, std::filesystem::path> BviSnapshots() const;
   // history.csv, or history.csv.partial while the run is still writing it.
-  IoStatus History(CsvTable* table) const;
+  Status History(CsvTable* table) const;
 
  private:
   RunDirectory dir_;

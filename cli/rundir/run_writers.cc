@@ -55,28 +55,28 @@ std::vector<CsvColumn> BladeColumns(const solver::Case& c) {
 
 }  // namespace
 
-IoStatus RunWriters::Open(const RunDirectory& dir, const solver::Simulation& sim) {
+Status RunWriters::Open(const RunDirectory& dir, const solver::Simulation& sim) {
   CsvOpener fresh;
   return OpenFiles(dir, sim, &fresh);
 }
 
-IoStatus RunWriters::Resume(const RunDirectory& dir, const solver::Simulation& sim,
-                            solver::StateArchive& cursor, long writer_pid) {
+Status RunWriters::Resume(const RunDirectory& dir, const solver::Simulation& sim,
+                          solver::StateArchive& cursor, long writer_pid) {
   std::vector<std::uintmax_t> bytes;
   Visit(cursor, bytes);
-  if (!cursor.ok()) return IoStatus::Error("checkpoint: " + cursor.error());
+  if (!cursor.ok()) return Status::Error("checkpoint: " + cursor.error());
   CsvOpener opener(std::move(bytes), writer_pid);
-  if (IoStatus s = OpenFiles(dir, sim, &opener); !s.ok()) return s;
+  if (Status s = OpenFiles(dir, sim, &opener); !s.ok()) return s;
   if (!opener.all_used()) {
-    return IoStatus::Error("checkpoint: it records more files than the case writes");
+    return Status::Error("checkpoint: it records more files than the case writes");
   }
   VisitState(cursor);
-  if (!cursor.ok()) return IoStatus::Error("checkpoint: " + cursor.error());
-  return IoStatus::Ok();
+  if (!cursor.ok()) return Status::Error("checkpoint: " + cursor.error());
+  return Status::Ok();
 }
 
-IoStatus RunWriters::Flush() {
-  IoStatus status = IoStatus::Ok();
+Status RunWriters::Flush() {
+  Status status = Status::Ok();
   ForEachFile([&](CsvWriter& w) {
     if (status.ok()) status = w.Flush();
   });
@@ -98,8 +98,8 @@ void RunWriters::VisitState(solver::StateArchive& a) {
   bvi_.VisitState(a);
 }
 
-IoStatus RunWriters::OpenFiles(const RunDirectory& dir, const solver::Simulation& sim,
-                               CsvOpener* opener) {
+Status RunWriters::OpenFiles(const RunDirectory& dir, const solver::Simulation& sim,
+                             CsvOpener* opener) {
   const solver::Case& c = sim.case_definition();
   // Every file of the march is a visible .partial until the run ends, so a failed run keeps
   // them all for `rotorwake resume`; history.csv also reaches the disk row by row.
@@ -108,43 +108,42 @@ IoStatus RunWriters::OpenFiles(const RunDirectory& dir, const solver::Simulation
   partial.metadata["case"] = c.name;
   CsvWriter::Options watched = partial;
   watched.flush_each_row = true;
-  if (IoStatus s = opener->Open(&history_, dir.history_csv(), HistoryColumns(c), watched);
-      !s.ok()) {
+  if (Status s = opener->Open(&history_, dir.history_csv(), HistoryColumns(c), watched); !s.ok()) {
     return s;
   }
-  if (IoStatus s = opener->Open(&blades_, dir.blades_csv(), BladeColumns(c), partial); !s.ok()) {
+  if (Status s = opener->Open(&blades_, dir.blades_csv(), BladeColumns(c), partial); !s.ok()) {
     return s;
   }
   std::vector<CsvColumn> spanwise;
   for (const schema::Column& q : schema::kSpanwise) spanwise.push_back(ColumnOf(q));
-  if (IoStatus s = opener->Open(&spanwise_, dir.spanwise_csv(), spanwise, partial); !s.ok()) {
+  if (Status s = opener->Open(&spanwise_, dir.spanwise_csv(), spanwise, partial); !s.ok()) {
     return s;
   }
   pvd_ = std::make_unique<PvdSeries>(dir.wake_pvd());
   return probes_.Open(dir.root(), sim, opener);
 }
 
-IoStatus RunWriters::WriteStep(const RunDirectory& dir, const solver::Simulation& sim,
-                               double time_s, bool snapshot, bool spanwise) {
-  if (IoStatus s = WriteHistoryRow(dir, sim, time_s, snapshot); !s.ok()) return s;
-  if (IoStatus s = WriteBladesRow(sim, time_s); !s.ok()) return s;
-  if (IoStatus s = probes_.WriteStep(sim, time_s, snapshot); !s.ok()) return s;
+Status RunWriters::WriteStep(const RunDirectory& dir, const solver::Simulation& sim, double time_s,
+                             bool snapshot, bool spanwise) {
+  if (Status s = WriteHistoryRow(dir, sim, time_s, snapshot); !s.ok()) return s;
+  if (Status s = WriteBladesRow(sim, time_s); !s.ok()) return s;
+  if (Status s = probes_.WriteStep(sim, time_s, snapshot); !s.ok()) return s;
   if (spanwise) {
-    if (IoStatus s = WriteSpanwiseRows(sim, time_s); !s.ok()) return s;
+    if (Status s = WriteSpanwiseRows(sim, time_s); !s.ok()) return s;
   }
-  if (!snapshot) return IoStatus::Ok();
+  if (!snapshot) return Status::Ok();
   for (std::size_t r = 0; r < sim.rotors().size(); ++r) {
-    if (IoStatus st = WriteWake(dir, sim, static_cast<int>(r), time_s); !st.ok()) return st;
+    if (Status st = WriteWake(dir, sim, static_cast<int>(r), time_s); !st.ok()) return st;
   }
   for (std::size_t r = 0; r < sim.rotors().size(); ++r) {
-    if (IoStatus st = WriteBladeLines(dir, sim, static_cast<int>(r), time_s); !st.ok()) return st;
+    if (Status st = WriteBladeLines(dir, sim, static_cast<int>(r), time_s); !st.ok()) return st;
   }
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
 // In the order of HistoryColumns; the BVI recorder writes its files of the step on the way.
-IoStatus RunWriters::WriteHistoryRow(const RunDirectory& dir, const solver::Simulation& sim,
-                                     double time_s, bool snapshot) {
+Status RunWriters::WriteHistoryRow(const RunDirectory& dir, const solver::Simulation& sim,
+                                   double time_s, bool snapshot) {
   const solver::Case& c = sim.case_definition();
   const double omega = c.rotors.front().omega_rad_s;
   std::vector<double> row = {static_cast<double>(sim.step()), time_s,
@@ -175,12 +174,12 @@ IoStatus RunWriters::WriteHistoryRow(const RunDirectory& dir, const solver::Simu
   for (int i = 0; i < 3; ++i) row.push_back(f.body_rates_rad_s[i] * kRadToDeg);
   row.push_back(f.velocity_m_s.norm());
   row.push_back(sim.hub_height_m().value_or(-f.displacement_m.z()));
-  if (IoStatus s = bvi_.Record(dir, sim, time_s, snapshot); !s.ok()) return s;
+  if (Status s = bvi_.Record(dir, sim, time_s, snapshot); !s.ok()) return s;
   bvi_.AppendHistoryValues(c, &row);
   return history_.WriteRow(row);
 }
 
-IoStatus RunWriters::WriteBladesRow(const solver::Simulation& sim, double time_s) {
+Status RunWriters::WriteBladesRow(const solver::Simulation& sim, double time_s) {
   std::vector<double> row = {static_cast<double>(sim.step()), time_s};
   for (const solver::RotorOutput& o : sim.rotors()) {
     for (const solver::BladeOutput& b : o.blades) {
@@ -193,7 +192,7 @@ IoStatus RunWriters::WriteBladesRow(const solver::Simulation& sim, double time_s
   return blades_.WriteRow(row);
 }
 
-IoStatus RunWriters::WriteSpanwiseRows(const solver::Simulation& sim, double time_s) {
+Status RunWriters::WriteSpanwiseRows(const solver::Simulation& sim, double time_s) {
   const solver::Case& c = sim.case_definition();
   for (std::size_t r = 0; r < sim.rotors().size(); ++r) {
     const solver::RotorOutput& o = sim.rotors()[r];
@@ -216,16 +215,16 @@ IoStatus RunWriters::WriteSpanwiseRows(const solver::Simulation& sim, double tim
                               s.normal_force_n_m,
                               s.chordwise_force_n_m,
                               s.cm};
-        if (IoStatus st = spanwise_.WriteRow(f); !st.ok()) return st;
+        if (Status st = spanwise_.WriteRow(f); !st.ok()) return st;
       }
     }
   }
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
-IoStatus RunWriters::Close() {
+Status RunWriters::Close() {
   for (CsvWriter* w : {&history_, &blades_, &spanwise_}) {
-    if (IoStatus s = w->Close(); !s.ok()) return s;
+    if (Status s = w->Close(); !s.ok()) return s;
   }
   return probes_.Close();
 }
@@ -240,8 +239,8 @@ void RunWriters::CloseIncomplete() {
 // The far-wake filaments of one rotor as polylines. Coordinates are written in a z-up frame
 // (x forward, y to port, z up: the wake frame's x, −y, −z) so that ParaView shows the wake below
 // the rotor; docs/output-files.md.
-IoStatus RunWriters::WriteWake(const RunDirectory& dir, const solver::Simulation& sim, int rotor,
-                               double time_s) {
+Status RunWriters::WriteWake(const RunDirectory& dir, const solver::Simulation& sim, int rotor,
+                             double time_s) {
   const solver::Case& c = sim.case_definition();
   const double omega = c.rotors[rotor].omega_rad_s;
   const int first = sim.first_filament(rotor);
@@ -288,7 +287,7 @@ IoStatus RunWriters::WriteWake(const RunDirectory& dir, const solver::Simulation
   pd.point_data = {age, shed, gamma_p, core_p, strain_p};
   pd.cell_data = {blade, trailer, gamma, core, strain};
   const std::string name = c.rotors[rotor].name;
-  if (IoStatus s =
+  if (Status s =
           WriteVtp(dir.wake_vtp(name, sim.step()), pd, EncodingFor(c.output.vtk_compression));
       !s.ok()) {
     return s;
@@ -301,8 +300,8 @@ IoStatus RunWriters::WriteWake(const RunDirectory& dir, const solver::Simulation
 // z-up frame, with the section values of spanwise.csv per point; then the blade surfaces. Listed in
 // wake.pvd as the part after the rotors' wakes, so ParaView shows blades and wake of a snapshot
 // together.
-IoStatus RunWriters::WriteBladeLines(const RunDirectory& dir, const solver::Simulation& sim,
-                                     int rotor, double time_s) {
+Status RunWriters::WriteBladeLines(const RunDirectory& dir, const solver::Simulation& sim,
+                                   int rotor, double time_s) {
   const solver::Case& c = sim.case_definition();
   const double radius = c.rotors[rotor].radius_m;
   const auto array = [](std::string_view name) { return VtkArray{std::string(name), 1, {}}; };
@@ -362,8 +361,8 @@ IoStatus RunWriters::WriteBladeLines(const RunDirectory& dir, const solver::Simu
   pd.point_data = {r_r, gamma, cl, alpha, inflow, normal};
   pd.cell_data = {blade, psi, beta};
   const std::string name = c.rotors[rotor].name;
-  if (IoStatus s = WriteVtp(dir.blade_lines_vtp(name, sim.step()), pd,
-                            EncodingFor(c.output.vtk_compression));
+  if (Status s = WriteVtp(dir.blade_lines_vtp(name, sim.step()), pd,
+                          EncodingFor(c.output.vtk_compression));
       !s.ok()) {
     return s;
   }
@@ -371,15 +370,15 @@ IoStatus RunWriters::WriteBladeLines(const RunDirectory& dir, const solver::Simu
   return pvd_->Add({time_s, part, RunDirectory::BladeLinesVtpRelative(name, sim.step())});
 }
 
-IoStatus WriteIdentifyFit(const RunDirectory& dir, const std::vector<double>& time_s,
-                          std::span<const FitColumns> outputs) {
+Status WriteIdentifyFit(const RunDirectory& dir, const std::vector<double>& time_s,
+                        std::span<const FitColumns> outputs) {
   std::vector<CsvColumn> columns = {{std::string(schema::kTime), "s"}};
   for (const FitColumns& o : outputs) {
     columns.push_back({o.output + std::string(schema::kFitData), "-"});
     columns.push_back({o.output + std::string(schema::kFitModel), "-"});
   }
   CsvWriter writer;
-  if (IoStatus s = writer.Open(dir.identify_fit_csv(), columns); !s.ok()) return s;
+  if (Status s = writer.Open(dir.identify_fit_csv(), columns); !s.ok()) return s;
   std::vector<double> row;
   for (std::size_t i = 0; i < time_s.size(); ++i) {
     row.assign(1, time_s[i]);
@@ -387,7 +386,7 @@ IoStatus WriteIdentifyFit(const RunDirectory& dir, const std::vector<double>& ti
       row.push_back(o.data->at(i));
       row.push_back(o.model->at(i));
     }
-    if (IoStatus s = writer.WriteRow(row); !s.ok()) return s;
+    if (Status s = writer.WriteRow(row); !s.ok()) return s;
   }
   return writer.Close();
 }

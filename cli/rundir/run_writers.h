@@ -9,7 +9,7 @@
 
 #include "bvi_writer.h"
 #include "csv_writer.h"
-#include "io_status.h"
+#include "message_text.h"
 #include "probe_writer.h"
 #include "rotorwake/solver/simulation.h"
 #include "rotorwake/solver/state_archive.h"
@@ -20,26 +20,26 @@ namespace rotorwake::cli {
 
 class RunWriters {
  public:
-  IoStatus Open(const RunDirectory& dir, const solver::Simulation& sim);
+  Status Open(const RunDirectory& dir, const solver::Simulation& sim);
   // Resuming from a checkpoint: opens the files continued at the lengths SaveCursor recorded in
   // `cursor` and restores the writers' state; `writer_pid` wrote the files (its hidden temporary
   // files are found too).
-  IoStatus Resume(const RunDirectory& dir, const solver::Simulation& sim,
-                  solver::StateArchive& cursor, long writer_pid);
+  Status Resume(const RunDirectory& dir, const solver::Simulation& sim,
+                solver::StateArchive& cursor, long writer_pid);
   // Checkpoints: pushes every file to disk, then records each file's length, wake.pvd's list,
   // the probe means and the BVI counts.
-  IoStatus Flush();
+  Status Flush();
   void SaveCursor(solver::StateArchive& cursor);
   // `snapshot`: wake files, BVI files and plane probes; `spanwise`: the spanwise.csv rows.
-  IoStatus WriteStep(const RunDirectory& dir, const solver::Simulation& sim, double time_s,
-                     bool snapshot, bool spanwise);
-  IoStatus Close();
+  Status WriteStep(const RunDirectory& dir, const solver::Simulation& sim, double time_s,
+                   bool snapshot, bool spanwise);
+  Status Close();
   // Closes what is open without publishing it (a failed run keeps its .partial files).
   void CloseIncomplete();
   const BviRecorder& bvi() const { return bvi_; }
 
  private:
-  IoStatus OpenFiles(const RunDirectory& dir, const solver::Simulation& sim, CsvOpener* opener);
+  Status OpenFiles(const RunDirectory& dir, const solver::Simulation& sim, CsvOpener* opener);
   // What lives between steps besides the files' lengths (SaveCursor and Resume).
   void VisitState(solver::StateArchive& a);
   template <class F>
@@ -47,14 +47,14 @@ class RunWriters {
     for (CsvWriter* w : {&history_, &blades_, &spanwise_}) f(*w);
     probes_.ForEachFile(f);
   }
-  IoStatus WriteHistoryRow(const RunDirectory& dir, const solver::Simulation& sim, double time_s,
-                           bool snapshot);
-  IoStatus WriteBladesRow(const solver::Simulation& sim, double time_s);
-  IoStatus WriteSpanwiseRows(const solver::Simulation& sim, double time_s);
-  IoStatus WriteWake(const RunDirectory& dir, const solver::Simulation& sim, int rotor,
-                     double time_s);
-  IoStatus WriteBladeLines(const RunDirectory& dir, const solver::Simulation& sim, int rotor,
-                           double time_s);
+  Status WriteHistoryRow(const RunDirectory& dir, const solver::Simulation& sim, double time_s,
+                         bool snapshot);
+  Status WriteBladesRow(const solver::Simulation& sim, double time_s);
+  Status WriteSpanwiseRows(const solver::Simulation& sim, double time_s);
+  Status WriteWake(const RunDirectory& dir, const solver::Simulation& sim, int rotor,
+                   double time_s);
+  Status WriteBladeLines(const RunDirectory& dir, const solver::Simulation& sim, int rotor,
+                         double time_s);
 
   CsvWriter history_, blades_, spanwise_;
   std::unique_ptr<PvdSeries> pvd_;
@@ -70,7 +70,7 @@ struct FitColumns {
 };
 
 // DIR/identify_fit.csv (docs/output-files.md): time, then "<output>.data" and "<output>.model".
-IoStatus WriteIdentifyFit(const RunDirectory& dir, const std::vector<double>& time_s,
-                          std::span<const FitColumns> outputs);
+Status WriteIdentifyFit(const RunDirectory& dir, const std::vector<double>& time_s,
+                        std::span<const FitColumns> outputs);
 
 }  // namespace rotorwake::cli

@@ -134,52 +134,52 @@ void AppendCells(std::string_view tag, const std::vector<std::int64_t>& connecti
   *xml += "      </" + std::string(tag) + ">\n";
 }
 
-IoStatus ValidateArrays(std::string_view kind, const std::vector<VtkArray>& arrays,
-                        std::size_t tuples) {
+Status ValidateArrays(std::string_view kind, const std::vector<VtkArray>& arrays,
+                      std::size_t tuples) {
   for (std::size_t i = 0; i < arrays.size(); ++i) {
     const VtkArray& array = arrays[i];
     const std::string label = StrCat(kind, " array '", array.name, "'");
-    if (array.name.empty()) return IoStatus::Error(StrCat(kind, " array with no name"));
+    if (array.name.empty()) return Status::Error(StrCat(kind, " array with no name"));
     for (std::size_t j = 0; j < i; ++j) {
-      if (arrays[j].name == array.name) return IoStatus::Error(StrCat("duplicate ", label));
+      if (arrays[j].name == array.name) return Status::Error(StrCat("duplicate ", label));
     }
     if (array.components != 1 && array.components != 3) {
-      return IoStatus::Error(
+      return Status::Error(
           StrCat(label, ": ", std::to_string(array.components), " components (1 or 3 supported)"));
     }
     const std::size_t expected = tuples * static_cast<std::size_t>(array.components);
     if (array.values.size() != expected) {
-      return IoStatus::Error(StrCat(label, ": ", std::to_string(array.values.size()),
-                                    " values, expected ", std::to_string(expected)));
+      return Status::Error(StrCat(label, ": ", std::to_string(array.values.size()),
+                                  " values, expected ", std::to_string(expected)));
     }
   }
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
 }  // namespace
 
-IoStatus ValidatePolyData(const VtkPolyData& data) {
+Status ValidatePolyData(const VtkPolyData& data) {
   const std::size_t num_points = data.points.size();
   for (const auto& [cells, kind, least] : {std::tuple{&data.polylines, "polyline", std::size_t{1}},
                                            std::tuple{&data.polygons, "polygon", std::size_t{3}}}) {
     for (std::size_t i = 0; i < cells->size(); ++i) {
       const VtkPolyData::PointRange& cell = (*cells)[i];
       if (cell.count < least || cell.first > num_points || cell.count > num_points - cell.first) {
-        return IoStatus::Error(StrCat(kind, " ", std::to_string(i), " [",
-                                      std::to_string(cell.first), ", +", std::to_string(cell.count),
-                                      ") has too few or exceeds the ", std::to_string(num_points),
-                                      " points"));
+        return Status::Error(StrCat(kind, " ", std::to_string(i), " [", std::to_string(cell.first),
+                                    ", +", std::to_string(cell.count),
+                                    ") has too few or exceeds the ", std::to_string(num_points),
+                                    " points"));
       }
     }
   }
   for (std::size_t i = 0; i < data.vertices.size(); ++i) {
     if (data.vertices[i] >= num_points) {
-      return IoStatus::Error(StrCat("vertex ", std::to_string(i), " refers to point ",
-                                    std::to_string(data.vertices[i]), " of ",
-                                    std::to_string(num_points)));
+      return Status::Error(StrCat("vertex ", std::to_string(i), " refers to point ",
+                                  std::to_string(data.vertices[i]), " of ",
+                                  std::to_string(num_points)));
     }
   }
-  if (IoStatus status = ValidateArrays("point", data.point_data, num_points); !status.ok()) {
+  if (Status status = ValidateArrays("point", data.point_data, num_points); !status.ok()) {
     return status;
   }
   return ValidateArrays("cell", data.cell_data,
@@ -220,19 +220,19 @@ void AppendPoints(const std::vector<std::array<double, 3>>& points, VtkEncoding 
 
 }  // namespace
 
-IoStatus WriteVts(const std::filesystem::path& path, const VtkStructuredGrid& grid,
-                  VtkEncoding encoding) {
+Status WriteVts(const std::filesystem::path& path, const VtkStructuredGrid& grid,
+                VtkEncoding encoding) {
   const std::size_t n = static_cast<std::size_t>(std::max(grid.nu, 0)) * std::max(grid.nv, 0);
-  IoStatus status = IoStatus::Ok();
+  Status status = Status::Ok();
   if (grid.nu < 1 || grid.nv < 1 || grid.points.size() != n) {
-    status = IoStatus::Error(StrCat("a ", std::to_string(grid.nu), " × ", std::to_string(grid.nv),
-                                    " grid needs ", std::to_string(n), " points, got ",
-                                    std::to_string(grid.points.size())));
+    status = Status::Error(StrCat("a ", std::to_string(grid.nu), " × ", std::to_string(grid.nv),
+                                  " grid needs ", std::to_string(n), " points, got ",
+                                  std::to_string(grid.points.size())));
   } else {
     status = ValidateArrays("point", grid.point_data, n);
   }
   if (!status.ok()) {
-    return IoStatus::Error(StrCat("cannot write ", Quoted(path), ": ", status.message()));
+    return Status::Error(StrCat("cannot write ", Quoted(path), ": ", status.message()));
   }
   const std::string extent =
       StrCat("0 ", std::to_string(grid.nu - 1), " 0 ", std::to_string(grid.nv - 1), " 0 0");
@@ -248,10 +248,9 @@ IoStatus WriteVts(const std::filesystem::path& path, const VtkStructuredGrid& gr
   return WriteFileAtomically(path, xml);
 }
 
-IoStatus WriteVtp(const std::filesystem::path& path, const VtkPolyData& data,
-                  VtkEncoding encoding) {
-  if (IoStatus status = ValidatePolyData(data); !status.ok()) {
-    return IoStatus::Error(StrCat("cannot write ", Quoted(path), ": ", status.message()));
+Status WriteVtp(const std::filesystem::path& path, const VtkPolyData& data, VtkEncoding encoding) {
+  if (Status status = ValidatePolyData(data); !status.ok()) {
+    return Status::Error(StrCat("cannot write ", Quoted(path), ": ", status.message()));
   }
   std::string xml;
   AppendHead("PolyData", "", data.time_s, encoding, &xml);
@@ -291,7 +290,7 @@ IoStatus WriteVtp(const std::filesystem::path& path, const VtkPolyData& data,
   return WriteFileAtomically(path, xml);
 }
 
-IoStatus WritePvd(const std::filesystem::path& path, std::span<const PvdDataSet> datasets) {
+Status WritePvd(const std::filesystem::path& path, std::span<const PvdDataSet> datasets) {
   std::string xml;
   xml += "<?xml version=\"1.0\"?>\n";
   xml += "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n";
@@ -311,7 +310,7 @@ void Visit(solver::StateArchive& a, PvdDataSet& dataset) {
   solver::VisitAll(a, dataset.time_s, dataset.part, dataset.file);
 }
 
-IoStatus PvdSeries::Add(PvdDataSet dataset) {
+Status PvdSeries::Add(PvdDataSet dataset) {
   datasets_.push_back(std::move(dataset));
   return WritePvd(path_, datasets_);
 }

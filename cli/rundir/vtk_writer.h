@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "io_status.h"
+#include "message_text.h"
 #include "rotorwake/solver/case.h"
 
 namespace rotorwake::solver {
@@ -62,11 +62,11 @@ struct VtkPolyData {
 };
 
 // Checks ranges, indices, array sizes, component counts and names; the message says what is wrong.
-IoStatus ValidatePolyData(const VtkPolyData& data);
+Status ValidatePolyData(const VtkPolyData& data);
 
 // Validates and writes `data` atomically to `path` (a .vtp file).
-IoStatus WriteVtp(const std::filesystem::path& path, const VtkPolyData& data,
-                  VtkEncoding encoding = VtkEncoding::kBinary);
+Status WriteVtp(const std::filesystem::path& path, const VtkPolyData& data,
+                VtkEncoding encoding = VtkEncoding::kBinary);
 
 // A structured grid of nu × nv points (a plane probe), point (i, j) at flat index i + nu·j, for
 // a .vts file (VTK XML StructuredGrid): ParaView shows it as a surface it can slice, contour and
@@ -79,8 +79,8 @@ struct VtkStructuredGrid {
 };
 
 // Validates (point count nu·nv, arrays as for poly data) and writes `grid` atomically to `path`.
-IoStatus WriteVts(const std::filesystem::path& path, const VtkStructuredGrid& grid,
-                  VtkEncoding encoding = VtkEncoding::kBinary);
+Status WriteVts(const std::filesystem::path& path, const VtkStructuredGrid& grid,
+                VtkEncoding encoding = VtkEncoding::kBinary);
 
 // One dataset of a .pvd collection. Datasets with equal time_s and different `part` are shown
 // together (one per rotor).
@@ -94,14 +94,14 @@ struct PvdDataSet {
 void Visit(solver::StateArchive& a, PvdDataSet& dataset);
 
 // Writes a ParaView collection file listing `datasets` in the given order, atomically.
-IoStatus WritePvd(const std::filesystem::path& path, std::span<const PvdDataSet> datasets);
+Status WritePvd(const std::filesystem::path& path, std::span<const PvdDataSet> datasets);
 
 // A growing time series: Add() appends a dataset and rewrites the whole .pvd atomically, so a
 // killed run still leaves a valid collection of the snapshots written so far.
 class PvdSeries {
  public:
   explicit PvdSeries(std::filesystem::path path) : path_(std::move(path)) {}
-  IoStatus Add(PvdDataSet dataset);
+  Status Add(PvdDataSet dataset);
   const std::vector<PvdDataSet>& datasets() const { return datasets_; }
   // Resuming: the list a checkpoint recorded (the file on disk already lists it).
   void set_datasets(std::vector<PvdDataSet> datasets) { datasets_ = std::move(datasets); }

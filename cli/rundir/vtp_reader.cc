@@ -44,45 +44,44 @@ std::string Unwrapped(std::string_view body) {
 }
 
 // [UInt64 byte count][bytes] (VtkEncoding::kBinary) → the bytes.
-IoStatus DecodeUncompressed(std::string_view text, std::vector<std::uint8_t>* out) {
+Status DecodeUncompressed(std::string_view text, std::vector<std::uint8_t>* out) {
   std::vector<std::uint8_t> bytes;
-  if (!Base64Decode(text, &bytes)) return IoStatus::Error("invalid base64");
+  if (!Base64Decode(text, &bytes)) return Status::Error("invalid base64");
   std::uint64_t byte_count = 0;
-  if (bytes.size() < sizeof(byte_count)) return IoStatus::Error("binary array without header");
+  if (bytes.size() < sizeof(byte_count)) return Status::Error("binary array without header");
   std::memcpy(&byte_count, bytes.data(), sizeof(byte_count));
   if (byte_count != bytes.size() - sizeof(byte_count)) {
-    return IoStatus::Error(StrCat("header says ", std::to_string(byte_count),
-                                  " bytes, payload has ",
-                                  std::to_string(bytes.size() - sizeof(byte_count))));
+    return Status::Error(StrCat("header says ", std::to_string(byte_count), " bytes, payload has ",
+                                std::to_string(bytes.size() - sizeof(byte_count))));
   }
   out->assign(bytes.begin() + sizeof(byte_count), bytes.end());
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
 // Deflate expands at most about 1032-fold; a header that claims more is not a writer's.
 constexpr std::uint64_t kMaxInflateRatio = 1100;
 
 // base64(header) base64(blocks) (VtkEncoding::kZlib) → the bytes.
-IoStatus DecodeZlib(std::string_view text, std::vector<std::uint8_t>* out) {
+Status DecodeZlib(std::string_view text, std::vector<std::uint8_t>* out) {
   std::vector<std::uint8_t> bytes;
   std::uint64_t counts[3] = {0, 0, 0};  // blocks, block size, last block's size (0: full)
   if (text.size() < 32 || !Base64Decode(text.substr(0, 32), &bytes) || bytes.size() != 24) {
-    return IoStatus::Error("compressed array without a block header");
+    return Status::Error("compressed array without a block header");
   }
   std::memcpy(counts, bytes.data(), sizeof(counts));
   const std::uint64_t blocks = counts[0], block_size = counts[1], last = counts[2];
   if (blocks > text.size() || (blocks > 0 && block_size == 0) || last > block_size) {
-    return IoStatus::Error("compressed array with an impossible block header");
+    return Status::Error("compressed array with an impossible block header");
   }
   const std::size_t header_bytes = 24 + 8 * blocks;
   const std::size_t header_chars = 4 * ((header_bytes + 2) / 3);
   if (header_chars > text.size() || !Base64Decode(text.substr(0, header_chars), &bytes) ||
       bytes.size() != header_bytes) {
-    return IoStatus::Error("compressed array header ends early");
+    return Status::Error("compressed array header ends early");
   }
   std::vector<std::uint64_t> sizes(blocks);
   if (blocks > 0) std::memcpy(sizes.data(), bytes.data() + 24, 8 * blocks);
-  if (!Base64Decode(text.substr(header_chars), &bytes)) return IoStatus::Error("invalid base64");
+  if (!Base64Decode(text.substr(header_chars), &bytes)) return Status::Error("invalid base64");
   std::uint64_t compressed_total = 0;
   bool sizes_fit = true;
   for (const std::uint64_t size : sizes) {
@@ -90,17 +89,16 @@ IoStatus DecodeZlib(std::string_view text, std::vector<std::uint8_t>* out) {
     if (sizes_fit) compressed_total += size;
   }
   if (!sizes_fit || compressed_total != bytes.size()) {
-    return IoStatus::Error(StrCat("block sizes do not add up to the array's ",
-                                  std::to_string(bytes.size()), " compressed bytes"));
+    return Status::Error(StrCat("block sizes do not add up to the array's ",
+                                std::to_string(bytes.size()), " compressed bytes"));
   }
   const std::uint64_t cap = kMaxInflateRatio * bytes.size() + 64;
   if (blocks > 1 && (block_size > cap || blocks - 1 > cap / block_size)) {
-    return IoStatus::Error("compressed array claims more data than deflate can hold");
+    return Status::Error("compressed array claims more data than deflate can hold");
   }
   const std::uint64_t total =
       blocks == 0 ? 0 : (blocks - 1) * block_size + (last == 0 ? block_size : last);
-  if (total > cap)
-    return IoStatus::Error("compressed array claims more data than deflate can hold");
+  if (total > cap) return Status::Error("compressed array claims more data than deflate can hold");
   out->resize(total);
   std::size_t in_at = 0, out_at = 0;
   for (std::uint64_t b = 0; b < blocks; ++b) {
@@ -109,79 +107,79 @@ IoStatus DecodeZlib(std::string_view text, std::vector<std::uint8_t>* out) {
     if (uncompress(out->data() + out_at, &size, bytes.data() + in_at,
                    static_cast<uLong>(sizes[b])) != Z_OK ||
         size != expected) {
-      return IoStatus::Error(StrCat("block ", std::to_string(b), " does not inflate to ",
-                                    std::to_string(expected), " bytes"));
+      return Status::Error(StrCat("block ", std::to_string(b), " does not inflate to ",
+                                  std::to_string(expected), " bytes"));
     }
     in_at += sizes[b];
     out_at += expected;
   }
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
 template <typename T>
-IoStatus DecodeArray(std::string_view format, bool compressed, std::string_view body,
-                     std::vector<T>* values) {
+Status DecodeArray(std::string_view format, bool compressed, std::string_view body,
+                   std::vector<T>* values) {
   values->clear();
   if (format == "ascii") {
     std::istringstream in{std::string(body)};
     T v{};
     while (in >> v) values->push_back(v);
-    return IoStatus::Ok();
+    return Status::Ok();
   }
-  if (format != "binary") return IoStatus::Error(StrCat("unsupported format '", format, "'"));
+  if (format != "binary") return Status::Error(StrCat("unsupported format '", format, "'"));
   std::vector<std::uint8_t> bytes;
   const std::string text = Unwrapped(body);
-  if (IoStatus s = compressed ? DecodeZlib(text, &bytes) : DecodeUncompressed(text, &bytes);
+  if (Status s = compressed ? DecodeZlib(text, &bytes) : DecodeUncompressed(text, &bytes);
       !s.ok()) {
     return s;
   }
   if (bytes.size() % sizeof(T) != 0) {
-    return IoStatus::Error(StrCat(std::to_string(bytes.size()), " bytes, not whole values of ",
-                                  std::to_string(sizeof(T))));
+    return Status::Error(StrCat(std::to_string(bytes.size()), " bytes, not whole values of ",
+                                std::to_string(sizeof(T))));
   }
   values->resize(bytes.size() / sizeof(T));
   if (!bytes.empty()) std::memcpy(values->data(), bytes.data(), bytes.size());
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
 // The cells of a Lines or Polys section as point ranges; each must list consecutive points.
-IoStatus ConsecutiveRanges(std::string_view tag, std::string_view kind,
-                           const std::vector<std::int64_t>& connectivity,
-                           const std::vector<std::int64_t>& offsets, std::size_t points,
-                           std::vector<VtkPolyData::PointRange>* out) {
+Status ConsecutiveRanges(std::string_view tag, std::string_view kind,
+                         const std::vector<std::int64_t>& connectivity,
+                         const std::vector<std::int64_t>& offsets, std::size_t points,
+                         std::vector<VtkPolyData::PointRange>* out) {
   const auto num_points = static_cast<std::int64_t>(points);
   std::int64_t start = 0;
   for (std::size_t cell = 0; cell < offsets.size(); ++cell) {
     const std::int64_t end = offsets[cell];
     if (end <= start || end > static_cast<std::int64_t>(connectivity.size())) {
-      return IoStatus::Error(StrCat("bad ", tag, " offsets"));
+      return Status::Error(StrCat("bad ", tag, " offsets"));
     }
     // Checked before the indices that follow it are compared with first + 1, first + 2, …
     const std::int64_t first = connectivity[start];
     if (first < 0 || first >= num_points) {
-      return IoStatus::Error(StrCat(tag, " connectivity[", std::to_string(start), "] (", kind, " ",
-                                    std::to_string(cell), ") is point ", std::to_string(first),
-                                    ", expected an index below the ", std::to_string(num_points),
-                                    " points"));
+      return Status::Error(StrCat(tag, " connectivity[", std::to_string(start), "] (", kind, " ",
+                                  std::to_string(cell), ") is point ", std::to_string(first),
+                                  ", expected an index below the ", std::to_string(num_points),
+                                  " points"));
     }
     for (std::int64_t k = start; k < end; ++k) {
       if (connectivity[k] != first + (k - start)) {
-        return IoStatus::Error(
+        return Status::Error(
             StrCat(kind, " with non-consecutive points (not written by rotorwake)"));
       }
     }
     out->push_back({static_cast<std::size_t>(first), static_cast<std::size_t>(end - start)});
     start = end;
   }
-  return IoStatus::Ok();
+  return Status::Ok();
 }
 
 }  // namespace
 
-IoStatus ParseVtp(std::string_view xml, std::string_view source_name, VtkPolyData* data) {
+Status ParseVtp(std::string_view xml, std::string_view source_name, VtkPolyData* data) {
   *data = VtkPolyData{};
   const auto fail = [&](std::string_view what) {
-    return IoStatus::Error(StrCat(source_name, ": ", what));
+    return Status::Error(StrCat(source_name, ": ", what));
   };
   if (xml.find("type=\"PolyData\"") == std::string_view::npos) return fail("not a PolyData file");
   // The writer's two encodings (VtkEncoding); any other compressor is refused.
@@ -232,7 +230,7 @@ IoStatus ParseVtp(std::string_view xml, std::string_view source_name, VtkPolyDat
     }
     if (type == "Int64") {
       std::vector<std::int64_t> values;
-      if (IoStatus s = DecodeArray(format, compressed, body, &values); !s.ok()) {
+      if (Status s = DecodeArray(format, compressed, body, &values); !s.ok()) {
         return fail(StrCat(where(), s.message()));
       }
       if (section != "Lines" && section != "Verts" && section != "Polys") {
@@ -244,7 +242,7 @@ IoStatus ParseVtp(std::string_view xml, std::string_view source_name, VtkPolyDat
     }
     if (type != "Float64") return fail(StrCat(where(), "type '", type, "' unsupported"));
     VtkArray array{name, components, {}};
-    if (IoStatus s = DecodeArray(format, compressed, body, &array.values); !s.ok()) {
+    if (Status s = DecodeArray(format, compressed, body, &array.values); !s.ok()) {
       return fail(StrCat(where(), s.message()));
     }
     if (section == "Points") {
@@ -264,7 +262,7 @@ IoStatus ParseVtp(std::string_view xml, std::string_view source_name, VtkPolyDat
   for (const auto& [tag, kind, out] : {std::tuple{"Lines", "polyline", &data->polylines},
                                        std::tuple{"Polys", "polygon", &data->polygons}}) {
     const auto& [connectivity, offsets] = cells[tag];
-    if (IoStatus s = ConsecutiveRanges(tag, kind, connectivity, offsets, data->points.size(), out);
+    if (Status s = ConsecutiveRanges(tag, kind, connectivity, offsets, data->points.size(), out);
         !s.ok()) {
       return fail(s.message());
     }
@@ -272,14 +270,14 @@ IoStatus ParseVtp(std::string_view xml, std::string_view source_name, VtkPolyDat
   for (const std::int64_t index : cells["Verts"].first) {
     data->vertices.push_back(static_cast<std::size_t>(index));
   }
-  if (IoStatus s = ValidatePolyData(*data); !s.ok()) return fail(s.message());
-  return IoStatus::Ok();
+  if (Status s = ValidatePolyData(*data); !s.ok()) return fail(s.message());
+  return Status::Ok();
 }
 
-IoStatus ReadVtp(const std::filesystem::path& path, VtkPolyData* data) {
+Status ReadVtp(const std::filesystem::path& path, VtkPolyData* data) {
   // A wake snapshot of a long, fine run is tens of MB; 1 GiB is far beyond any the writer makes.
   std::string text;
-  if (IoStatus s = ReadFileCapped(path, std::size_t{1} << 30, "VTK file", &text); !s.ok()) return s;
+  if (Status s = ReadFileCapped(path, std::size_t{1} << 30, "VTK file", &text); !s.ok()) return s;
   return ParseVtp(text, path.string(), data);
 }
 

@@ -5,13 +5,13 @@
 #include <filesystem>
 #include <string_view>
 
-#include "io_status.h"
+#include "message_text.h"
 #include "vtk_writer.h"
 
 namespace rotorwake::cli {
 
-IoStatus ReadVtp(const std::filesystem::path& path, VtkPolyData* data);
+Status ReadVtp(const std::filesystem::path& path, VtkPolyData* data);
 // Same from the file's text; `source_name` is used in messages.
-IoStatus ParseVtp(std::string_view xml, std::string_view source_name, VtkPolyData* data);
+Status ParseVtp(std::string_view xml, std::string_view source_name, VtkPolyData* data);
 
 }  // namespace rotorwake::cli

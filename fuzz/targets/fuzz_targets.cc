@@ -28,7 +28,7 @@ std::string_view Text(std::span<const std::uint8_t> data) {
   return {reinterpret_cast<const char*>(data.data()), data.size()};
 }
 
-Verdict FromStatus(const cli::IoStatus& status) {
+Verdict FromStatus(const cli::Status& status) {
   if (status.ok()) return {};
   return {false, status.message().empty() ? "an error without a message" : status.message()};
 }
@@ -72,7 +72,7 @@ Verdict FuzzCaseLoader(std::span<const std::uint8_t> data) {
 
 Verdict FuzzC81(std::span<const std::uint8_t> data) {
   solver::AirfoilTable table;
-  if (cli::IoStatus s = cli::ParseC81(Text(data), "fuzz.c81", &table); !s.ok()) {
+  if (cli::Status s = cli::ParseC81(Text(data), "fuzz.c81", &table); !s.ok()) {
     return FromStatus(s);
   }
   std::string error;
@@ -91,11 +91,11 @@ Verdict FuzzC81(std::span<const std::uint8_t> data) {
 
 Verdict FuzzTable(std::span<const std::uint8_t> data) {
   cli::CsvTable table;
-  if (cli::IoStatus s = cli::CsvTable::Parse(Text(data), "fuzz.csv", &table); !s.ok()) {
+  if (cli::Status s = cli::CsvTable::Parse(Text(data), "fuzz.csv", &table); !s.ok()) {
     return FromStatus(s);
   }
   Verdict verdict;
-  const auto note = [&verdict](const cli::IoStatus& s) {
+  const auto note = [&verdict](const cli::Status& s) {
     if (verdict.ok && !s.ok()) verdict = FromStatus(s);
   };
   std::vector<double> numbers;
@@ -114,7 +114,7 @@ Verdict FuzzTable(std::span<const std::uint8_t> data) {
       schedule.time_column = time_column;
       schedule.column = column;
       schedule.interpolation = interpolation;
-      const cli::IoStatus s = cli::FillTableSchedule(table, "fuzz.csv", &schedule);
+      const cli::Status s = cli::FillTableSchedule(table, "fuzz.csv", &schedule);
       note(s);
       if (!s.ok()) continue;
       const double t0 = schedule.time.front(), t1 = schedule.time.back();
@@ -134,7 +134,7 @@ Verdict FuzzVtp(std::span<const std::uint8_t> data) {
 
 Verdict FuzzManifest(std::span<const std::uint8_t> data) {
   nlohmann::json manifest;
-  if (cli::IoStatus s = cli::ParseManifest(Text(data), "fuzz.json", &manifest); !s.ok()) {
+  if (cli::Status s = cli::ParseManifest(Text(data), "fuzz.json", &manifest); !s.ok()) {
     return FromStatus(s);
   }
   if (manifest.is_object()) {

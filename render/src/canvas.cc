@@ -96,28 +96,27 @@ Canvas::~Canvas() {
   impl_->painter.reset();  // needs the context current, so before the context goes
 }
 
-RenderStatus Canvas::Create(const CanvasOptions& options, std::unique_ptr<Canvas>* canvas) {
+Status Canvas::Create(const CanvasOptions& options, std::unique_ptr<Canvas>* canvas) {
   canvas->reset();
-  if (std::string error; !options.IsValid(&error)) return RenderStatus::Error(error);
+  if (std::string error; !options.IsValid(&error)) return Status::Error(error);
   auto impl = std::make_unique<Impl>();
   impl->options = options;
   if (impl->options.font_path.empty()) impl->options.font_path = ROTORWAKE_FONT_PATH;
-  if (RenderStatus status = internal::FontAtlas::Create(impl->options.font_path, &impl->font);
-      !status.ok) {
+  if (Status status = internal::FontAtlas::Create(impl->options.font_path, &impl->font);
+      !status.ok()) {
     return status;
   }
-  if (RenderStatus status = internal::GlContext::Create(options.backend, &impl->context);
-      !status.ok) {
+  if (Status status = internal::GlContext::Create(options.backend, &impl->context); !status.ok()) {
     return status;
   }
-  if (RenderStatus status = internal::GlPainter::Create(
-          impl->context.get(), options.width_px, options.height_px, options.msaa_samples,
-          internal::FontAtlas::kSizePx, &impl->painter);
-      !status.ok) {
+  if (Status status = internal::GlPainter::Create(impl->context.get(), options.width_px,
+                                                  options.height_px, options.msaa_samples,
+                                                  internal::FontAtlas::kSizePx, &impl->painter);
+      !status.ok()) {
     return status;
   }
   canvas->reset(new Canvas(std::move(impl)));
-  return RenderStatus::Ok();
+  return Status::Ok();
 }
 
 int Canvas::width_px() const { return impl_->options.width_px; }
@@ -218,9 +217,9 @@ void Canvas::Text(std::string_view utf8, const Eigen::Vector2d& anchor_px, const
   }
 }
 
-RenderStatus Canvas::Render(Image* image) {
+Status Canvas::Render(Image* image) {
   if (!impl_->context->MakeCurrent()) {
-    return RenderStatus::Error("cannot make the GL context current");
+    return Status::Error("cannot make the GL context current");
   }
   if (impl_->font->dirty()) {
     impl_->painter->UploadAtlas(impl_->font->coverage());

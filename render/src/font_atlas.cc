@@ -17,23 +17,22 @@ struct FontAtlas::FreeTypeHandles {
   }
 };
 
-RenderStatus FontAtlas::Create(const std::string& font_path, std::unique_ptr<FontAtlas>* atlas) {
+Status FontAtlas::Create(const std::string& font_path, std::unique_ptr<FontAtlas>* atlas) {
   std::unique_ptr<FontAtlas> result(new FontAtlas());
   result->freetype_ = std::make_unique<FreeTypeHandles>();
   if (FT_Init_FreeType(&result->freetype_->library) != 0) {
-    return RenderStatus::Error("FreeType initialisation failed");
+    return Status::Error("FreeType initialisation failed");
   }
   if (FT_New_Face(result->freetype_->library, font_path.c_str(), 0, &result->freetype_->face) !=
       0) {
-    return RenderStatus::Unavailable("cannot load font '" + font_path +
-                                     "' (install fonts-dejavu-core)");
+    return Status::Unavailable("cannot load font '" + font_path + "' (install fonts-dejavu-core)");
   }
   result->coverage_.assign(static_cast<std::size_t>(kSizePx) * kSizePx, 0);
   for (int y = 0; y < 2; ++y) {
     for (int x = 0; x < 2; ++x) result->coverage_[static_cast<std::size_t>(y) * kSizePx + x] = 255;
   }
   *atlas = std::move(result);
-  return RenderStatus::Ok();
+  return Status::Ok();
 }
 
 FontAtlas::~FontAtlas() = default;

@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "rotorwake/render/render_status.h"
+#include "rotorwake/status.h"
 
 namespace rotorwake::render::internal {
 
@@ -28,7 +28,7 @@ class FontAtlas {
  public:
   static constexpr int kSizePx = 2048;
 
-  static RenderStatus Create(const std::string& font_path, std::unique_ptr<FontAtlas>* atlas);
+  static Status Create(const std::string& font_path, std::unique_ptr<FontAtlas>* atlas);
   ~FontAtlas();
 
   // The glyph of `code_point` at `size_px` (rounded to whole pixels, 6–200), rasterised on first

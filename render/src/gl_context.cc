@@ -21,7 +21,7 @@ class OsMesaContext final : public GlContext {
     if (context_ != nullptr) OSMesaDestroyContext(context_);
   }
 
-  RenderStatus Init() {
+  Status Init() {
     const int attributes[] = {OSMESA_FORMAT,
                               OSMESA_RGBA,
                               OSMESA_DEPTH_BITS,
@@ -35,9 +35,9 @@ class OsMesaContext final : public GlContext {
                               0};
     context_ = OSMesaCreateContextAttribs(attributes, nullptr);
     if (context_ == nullptr) {
-      return RenderStatus::Error("OSMesaCreateContextAttribs failed (GL 3.3 core not available)");
+      return Status::Error("OSMesaCreateContextAttribs failed (GL 3.3 core not available)");
     }
-    if (!MakeCurrent()) return RenderStatus::Error("OSMesaMakeCurrent failed");
+    if (!MakeCurrent()) return Status::Error("OSMesaMakeCurrent failed");
     return Finish();
   }
 
@@ -68,13 +68,13 @@ class EglContext final : public GlContext {
     }
   }
 
-  RenderStatus Init() {
+  Status Init() {
     if (!OpenDisplay()) {
-      return RenderStatus::Unavailable(
+      return Status::Unavailable(
           "EGL: no device or surfaceless display could be initialised (eglInitialize failed)");
     }
     if (eglBindAPI(EGL_OPENGL_API) != EGL_TRUE) {
-      return RenderStatus::Unavailable("EGL: eglBindAPI(EGL_OPENGL_API) failed");
+      return Status::Unavailable("EGL: eglBindAPI(EGL_OPENGL_API) failed");
     }
     // EGL_SURFACE_TYPE 0: we never create a surface; the default (EGL_WINDOW_BIT) would exclude
     // every config of a device or surfaceless display.
@@ -84,7 +84,7 @@ class EglContext final : public GlContext {
     EGLint config_count = 0;
     if (eglChooseConfig(display_, config_attributes, &config, 1, &config_count) != EGL_TRUE ||
         config_count == 0) {
-      return RenderStatus::Unavailable("EGL: no config with EGL_OPENGL_BIT");
+      return Status::Unavailable("EGL: no config with EGL_OPENGL_BIT");
     }
     const EGLint context_attributes[] = {EGL_CONTEXT_MAJOR_VERSION,
                                          3,
@@ -95,10 +95,10 @@ class EglContext final : public GlContext {
                                          EGL_NONE};
     context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, context_attributes);
     if (context_ == EGL_NO_CONTEXT) {
-      return RenderStatus::Unavailable("EGL: eglCreateContext (GL 3.3 core) failed");
+      return Status::Unavailable("EGL: eglCreateContext (GL 3.3 core) failed");
     }
     if (!MakeCurrent()) {
-      return RenderStatus::Unavailable("EGL: eglMakeCurrent without a surface failed");
+      return Status::Unavailable("EGL: eglMakeCurrent without a surface failed");
     }
     return Finish();
   }
@@ -147,35 +147,35 @@ class EglContext final : public GlContext {
 
 }  // namespace
 
-RenderStatus GlContext::Create(GlBackend backend, std::unique_ptr<GlContext>* context) {
+Status GlContext::Create(GlBackend backend, std::unique_ptr<GlContext>* context) {
   context->reset();
   if (backend == GlBackend::kOsMesa) {
     auto osmesa = std::make_unique<OsMesaContext>();
-    if (RenderStatus status = osmesa->Init(); !status.ok) return status;
+    if (Status status = osmesa->Init(); !status.ok()) return status;
     *context = std::move(osmesa);
-    return RenderStatus::Ok();
+    return Status::Ok();
   }
 #ifdef ROTORWAKE_WITH_EGL
   auto egl = std::make_unique<EglContext>();
-  if (RenderStatus status = egl->Init(); !status.ok) return status;
+  if (Status status = egl->Init(); !status.ok()) return status;
   *context = std::move(egl);
-  return RenderStatus::Ok();
+  return Status::Ok();
 #else
-  return RenderStatus::Unavailable("built without EGL (ROTORWAKE_WITH_EGL=OFF)");
+  return Status::Unavailable("built without EGL (ROTORWAKE_WITH_EGL=OFF)");
 #endif
 }
 
-RenderStatus GlContext::Finish() {
+Status GlContext::Finish() {
   std::string error;
   if (!gl_.Load([this](const char* name) { return GetProcAddress(name); }, &error)) {
-    return RenderStatus::Error(error);
+    return Status::Error(error);
   }
   const auto text = [this](GLenum name) {
     const GLubyte* value = gl_.glGetString(name);
     return value == nullptr ? std::string("?") : std::string(reinterpret_cast<const char*>(value));
   };
   description_ = text(GL_RENDERER) + " / " + text(GL_VERSION);
-  return RenderStatus::Ok();
+  return Status::Ok();
 }
 
 }  // namespace rotorwake::render::internal

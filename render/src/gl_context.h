@@ -6,7 +6,7 @@
 
 #include "gl_functions.h"
 #include "rotorwake/render/gl_backend.h"
-#include "rotorwake/render/render_status.h"
+#include "rotorwake/status.h"
 
 namespace rotorwake::render::internal {
 
@@ -15,8 +15,8 @@ class GlContext {
   virtual ~GlContext() = default;
 
   // Creates the context, makes it current on this thread and loads `gl()`. EGL failures that
-  // mean "no usable display/device" come back as RenderStatus::Unavailable with the reason.
-  static RenderStatus Create(GlBackend backend, std::unique_ptr<GlContext>* context);
+  // mean "no usable display/device" come back as Status::Unavailable with the reason.
+  static Status Create(GlBackend backend, std::unique_ptr<GlContext>* context);
 
   virtual bool MakeCurrent() = 0;
   const GlFunctions& gl() const { return gl_; }
@@ -26,7 +26,7 @@ class GlContext {
  protected:
   virtual void* GetProcAddress(const char* name) = 0;
   // Loads the entry points and fills description_.
-  RenderStatus Finish();
+  Status Finish();
 
  private:
   GlFunctions gl_;

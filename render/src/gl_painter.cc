@@ -34,19 +34,19 @@ void main() {
 
 }  // namespace
 
-RenderStatus GlPainter::Create(GlContext* context, int width_px, int height_px, int samples,
-                               int atlas_size_px, std::unique_ptr<GlPainter>* painter) {
+Status GlPainter::Create(GlContext* context, int width_px, int height_px, int samples,
+                         int atlas_size_px, std::unique_ptr<GlPainter>* painter) {
   std::unique_ptr<GlPainter> result(new GlPainter());
   result->context_ = context;
   result->width_px_ = width_px;
   result->height_px_ = height_px;
   result->samples_ = samples;
-  if (RenderStatus status = result->Init(atlas_size_px); !status.ok) return status;
+  if (Status status = result->Init(atlas_size_px); !status.ok()) return status;
   *painter = std::move(result);
-  return RenderStatus::Ok();
+  return Status::Ok();
 }
 
-RenderStatus GlPainter::Init(int atlas_size_px) {
+Status GlPainter::Init(int atlas_size_px) {
   const GlFunctions& gl = context_->gl();
   atlas_size_px_ = atlas_size_px;
   GLint max_samples = 0;
@@ -66,8 +66,8 @@ RenderStatus GlPainter::Init(int atlas_size_px) {
                                       height_px_);
   gl.glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_depth_);
   if (gl.glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-    return RenderStatus::Error("multisampled framebuffer incomplete (" + std::to_string(samples_) +
-                               " samples)");
+    return Status::Error("multisampled framebuffer incomplete (" + std::to_string(samples_) +
+                         " samples)");
   }
   gl.glGenFramebuffers(1, &resolve_fbo_);
   gl.glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
@@ -77,7 +77,7 @@ RenderStatus GlPainter::Init(int atlas_size_px) {
   gl.glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
                                resolve_color_);
   if (gl.glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-    return RenderStatus::Error("resolve framebuffer incomplete");
+    return Status::Error("resolve framebuffer incomplete");
   }
 
   const auto compile = [&gl](GLenum type, const char* source, GLuint* shader) {
@@ -94,10 +94,10 @@ RenderStatus GlPainter::Init(int atlas_size_px) {
   GLuint vertex = 0;
   GLuint fragment = 0;
   if (std::string log = compile(GL_VERTEX_SHADER, kVertexShader, &vertex); !log.empty()) {
-    return RenderStatus::Error("vertex shader: " + log);
+    return Status::Error("vertex shader: " + log);
   }
   if (std::string log = compile(GL_FRAGMENT_SHADER, kFragmentShader, &fragment); !log.empty()) {
-    return RenderStatus::Error("fragment shader: " + log);
+    return Status::Error("fragment shader: " + log);
   }
   program_ = gl.glCreateProgram();
   gl.glAttachShader(program_, vertex);
@@ -110,7 +110,7 @@ RenderStatus GlPainter::Init(int atlas_size_px) {
   if (linked != GL_TRUE) {
     char log[1024] = {};
     gl.glGetProgramInfoLog(program_, sizeof(log), nullptr, log);
-    return RenderStatus::Error(std::string("shader link: ") + log);
+    return Status::Error(std::string("shader link: ") + log);
   }
   size_uniform_ = gl.glGetUniformLocation(program_, "u_size_px");
   gl.glUseProgram(program_);
@@ -137,9 +137,9 @@ RenderStatus GlPainter::Init(int atlas_size_px) {
   gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   if (const GLenum error = gl.glGetError(); error != GL_NO_ERROR) {
-    return RenderStatus::Error("GL error " + std::to_string(error) + " while setting up");
+    return Status::Error("GL error " + std::to_string(error) + " while setting up");
   }
-  return RenderStatus::Ok();
+  return Status::Ok();
 }
 
 GlPainter::~GlPainter() {
@@ -172,9 +172,9 @@ void GlPainter::DrawVertices(const std::vector<Vertex>& vertices) {
   gl.glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices.size()));
 }
 
-RenderStatus GlPainter::Draw(const std::vector<Vertex>& scene, const std::vector<Vertex>& overlay,
-                             const Color& background, Image* image) {
-  if (!context_->MakeCurrent()) return RenderStatus::Error("cannot make the GL context current");
+Status GlPainter::Draw(const std::vector<Vertex>& scene, const std::vector<Vertex>& overlay,
+                       const Color& background, Image* image) {
+  if (!context_->MakeCurrent()) return Status::Error("cannot make the GL context current");
   const GlFunctions& gl = context_->gl();
   gl.glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
   gl.glViewport(0, 0, width_px_, height_px_);
@@ -210,7 +210,7 @@ RenderStatus GlPainter::Draw(const std::vector<Vertex>& scene, const std::vector
   std::vector<std::uint8_t> bottom_up(result.rgba.size());
   gl.glReadPixels(0, 0, width_px_, height_px_, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
   if (const GLenum error = gl.glGetError(); error != GL_NO_ERROR) {
-    return RenderStatus::Error("GL error " + std::to_string(error) + " while drawing");
+    return Status::Error("GL error " + std::to_string(error) + " while drawing");
   }
   // GL's first row is the bottom one; Image's is the top.
   const std::size_t row_bytes = static_cast<std::size_t>(width_px_) * 4;
@@ -219,7 +219,7 @@ RenderStatus GlPainter::Draw(const std::vector<Vertex>& scene, const std::vector
                 row_bytes, result.rgba.begin() + static_cast<std::ptrdiff_t>(y * row_bytes));
   }
   *image = std::move(result);
-  return RenderStatus::Ok();
+  return Status::Ok();
 }
 
 }  // namespace rotorwake::render::internal

@@ -9,7 +9,7 @@
 #include "gl_context.h"
 #include "rotorwake/render/color.h"
 #include "rotorwake/render/png_image.h"
-#include "rotorwake/render/render_status.h"
+#include "rotorwake/status.h"
 
 namespace rotorwake::render::internal {
 
@@ -22,20 +22,20 @@ struct Vertex {
 class GlPainter {
  public:
   // `context` must be current and outlive the painter.
-  static RenderStatus Create(GlContext* context, int width_px, int height_px, int samples,
-                             int atlas_size_px, std::unique_ptr<GlPainter>* painter);
+  static Status Create(GlContext* context, int width_px, int height_px, int samples,
+                       int atlas_size_px, std::unique_ptr<GlPainter>* painter);
   ~GlPainter();
 
   int samples() const { return samples_; }
   void UploadAtlas(const std::vector<std::uint8_t>& coverage);
   // Clears to `background`, draws `scene` with depth test, then `overlay` without, and reads
   // the resolved image.
-  RenderStatus Draw(const std::vector<Vertex>& scene, const std::vector<Vertex>& overlay,
-                    const Color& background, Image* image);
+  Status Draw(const std::vector<Vertex>& scene, const std::vector<Vertex>& overlay,
+              const Color& background, Image* image);
 
  private:
   GlPainter() = default;
-  RenderStatus Init(int atlas_size_px);
+  Status Init(int atlas_size_px);
   void DrawVertices(const std::vector<Vertex>& vertices);
 
   GlContext* context_ = nullptr;

@@ -18,33 +18,28 @@ using FilePtr = std::unique_ptr<std::FILE, FileCloser>;
 
 }  // namespace
 
-PngResult WritePng(const std::string& path, const Image& image,
-                   const std::map<std::string, std::string>& text) {
-  PngResult result;
+Status WritePng(const std::string& path, const Image& image,
+                const std::map<std::string, std::string>& text) {
   if (image.width <= 0 || image.height <= 0 ||
       image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4) {
-    result.message = "image has no pixels or a wrong buffer size";
-    return result;
+    return Status::Error("image has no pixels or a wrong buffer size");
   }
   const std::string tmp = path + ".tmp";
   {
     FilePtr file(std::fopen(tmp.c_str(), "wb"));
     if (!file) {
-      result.message = "cannot open " + tmp + " for writing";
-      return result;
+      return Status::Error("cannot open " + tmp + " for writing");
     }
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
     png_infop info = png ? png_create_info_struct(png) : nullptr;
     if (!png || !info) {
       png_destroy_write_struct(&png, &info);
-      result.message = "libpng could not allocate its structures";
-      return result;
+      return Status::Error("libpng could not allocate its structures");
     }
     if (setjmp(png_jmpbuf(png))) {
       png_destroy_write_struct(&png, &info);
       std::filesystem::remove(tmp);
-      result.message = "libpng failed while writing " + path;
-      return result;
+      return Status::Error("libpng failed while writing " + path);
     }
     png_init_io(png, file.get());
     png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
@@ -68,31 +63,25 @@ PngResult WritePng(const std::string& path, const Image& image,
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   if (ec) {
-    result.message = "cannot rename " + tmp + " to " + path + ": " + ec.message();
-    return result;
+    return Status::Error("cannot rename " + tmp + " to " + path + ": " + ec.message());
   }
-  result.ok = true;
-  return result;
+  return Status::Ok();
 }
 
-PngResult ReadPng(const std::string& path, Image* image, std::map<std::string, std::string>* text) {
-  PngResult result;
+Status ReadPng(const std::string& path, Image* image, std::map<std::string, std::string>* text) {
   FilePtr file(std::fopen(path.c_str(), "rb"));
   if (!file) {
-    result.message = "cannot open " + path;
-    return result;
+    return Status::Error("cannot open " + path);
   }
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!png || !info) {
     png_destroy_read_struct(&png, &info, nullptr);
-    result.message = "libpng could not allocate its structures";
-    return result;
+    return Status::Error("libpng could not allocate its structures");
   }
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_read_struct(&png, &info, nullptr);
-    result.message = path + " is not a readable PNG";
-    return result;
+    return Status::Error(path + " is not a readable PNG");
   }
   png_init_io(png, file.get());
   png_read_info(png, info);
@@ -117,8 +106,7 @@ PngResult ReadPng(const std::string& path, Image* image, std::map<std::string, s
     for (int i = 0; i < n; ++i) (*text)[chunks[i].key] = chunks[i].text;
   }
   png_destroy_read_struct(&png, &info, nullptr);
-  result.ok = true;
-  return result;
+  return Status::Ok();
 }
 
 }  // namespace rotorwake::render

@@ -47,17 +47,17 @@ std::string FindExecutable(const std::string& name) {
   return {};
 }
 
-RenderStatus VideoEncoder::Open(const std::string& path, const VideoOptions& options,
-                                std::unique_ptr<VideoEncoder>* encoder) {
+Status VideoEncoder::Open(const std::string& path, const VideoOptions& options,
+                          std::unique_ptr<VideoEncoder>* encoder) {
   if (options.width_px % 2 != 0 || options.height_px % 2 != 0 || options.width_px <= 0 ||
       options.height_px <= 0) {
-    return RenderStatus::Error("video frames must have even, positive width and height (yuv420p)");
+    return Status::Error("video frames must have even, positive width and height (yuv420p)");
   }
   const std::string ffmpeg = FindExecutable(options.ffmpeg);
   if (ffmpeg.empty()) {
-    return RenderStatus::Unavailable("'" + options.ffmpeg +
-                                     "' not found on PATH: install ffmpeg to write MP4 video "
-                                     "(the PNG frames are kept)");
+    return Status::Unavailable("'" + options.ffmpeg +
+                               "' not found on PATH: install ffmpeg to write MP4 video "
+                               "(the PNG frames are kept)");
   }
   std::unique_ptr<VideoEncoder> result(new VideoEncoder());
   result->options_ = options;
@@ -73,7 +73,7 @@ RenderStatus VideoEncoder::Open(const std::string& path, const VideoOptions& opt
   // EPIPE instead of the whole process being killed by SIGPIPE.
   int sockets[2];
   if (socketpair(AF_UNIX, SOCK_STREAM, 0, sockets) != 0) {
-    return RenderStatus::Error(std::string("socketpair: ") + std::strerror(errno));
+    return Status::Error(std::string("socketpair: ") + std::strerror(errno));
   }
   const std::string size =
       std::to_string(options.width_px) + "x" + std::to_string(options.height_px);
@@ -103,18 +103,18 @@ RenderStatus VideoEncoder::Open(const std::string& path, const VideoOptions& opt
   if (spawned != 0) {
     close(sockets[0]);
     result->pid_ = -1;
-    return RenderStatus::Error("cannot start " + ffmpeg + ": " + std::strerror(spawned));
+    return Status::Error("cannot start " + ffmpeg + ": " + std::strerror(spawned));
   }
   result->socket_ = sockets[0];
   *encoder = std::move(result);
-  return RenderStatus::Ok();
+  return Status::Ok();
 }
 
-RenderStatus VideoEncoder::AddFrame(const Image& frame) {
-  if (socket_ < 0) return RenderStatus::Error("video stream already closed");
+Status VideoEncoder::AddFrame(const Image& frame) {
+  if (socket_ < 0) return Status::Error("video stream already closed");
   if (frame.width != options_.width_px || frame.height != options_.height_px) {
-    return RenderStatus::Error("frame size " + std::to_string(frame.width) + "x" +
-                               std::to_string(frame.height) + " differs from the video's");
+    return Status::Error("frame size " + std::to_string(frame.width) + "x" +
+                         std::to_string(frame.height) + " differs from the video's");
   }
   const std::uint8_t* bytes = frame.rgba.data();
   std::size_t left = frame.rgba.size();
@@ -122,23 +122,23 @@ RenderStatus VideoEncoder::AddFrame(const Image& frame) {
     const ssize_t sent = send(socket_, bytes, left, MSG_NOSIGNAL);
     if (sent < 0 && errno == EINTR) continue;
     if (sent <= 0) {
-      return RenderStatus::Error("ffmpeg stopped reading frames:\n" + Tail(log_path_, 5));
+      return Status::Error("ffmpeg stopped reading frames:\n" + Tail(log_path_, 5));
     }
     bytes += sent;
     left -= static_cast<std::size_t>(sent);
   }
   ++frames_;
-  return RenderStatus::Ok();
+  return Status::Ok();
 }
 
-RenderStatus VideoEncoder::Close() { return Finish(/*publish=*/true); }
+Status VideoEncoder::Close() { return Finish(/*publish=*/true); }
 
-RenderStatus VideoEncoder::Finish(bool publish) {
+Status VideoEncoder::Finish(bool publish) {
   if (socket_ >= 0) {
     close(socket_);
     socket_ = -1;
   }
-  if (pid_ < 0) return RenderStatus::Ok();
+  if (pid_ < 0) return Status::Ok();
   int status = 0;
   while (waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
   }
@@ -147,21 +147,21 @@ RenderStatus VideoEncoder::Finish(bool publish) {
   if (!publish) {
     std::filesystem::remove(temp_path_, ignored);
     std::filesystem::remove(log_path_, ignored);
-    return RenderStatus::Ok();
+    return Status::Ok();
   }
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     std::filesystem::remove(temp_path_, ignored);
-    return RenderStatus::Error("ffmpeg failed writing '" + path_ + "':\n" + Tail(log_path_, 8));
+    return Status::Error("ffmpeg failed writing '" + path_ + "':\n" + Tail(log_path_, 8));
   }
   std::error_code renamed;
   std::filesystem::rename(temp_path_, path_, renamed);
   if (renamed) {
     std::filesystem::remove(temp_path_, ignored);
-    return RenderStatus::Error("cannot rename '" + temp_path_ + "' to '" + path_ +
-                               "': " + renamed.message());
+    return Status::Error("cannot rename '" + temp_path_ + "' to '" + path_ +
+                         "': " + renamed.message());
   }
   std::filesystem::remove(log_path_, ignored);
-  return RenderStatus::Ok();
+  return Status::Ok();
 }
 
 // Never closed (an error or an interruption on the way): nothing is published.

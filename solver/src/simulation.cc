@@ -559,7 +559,7 @@ Simulation::FlapPrediction Simulation::PredictFlap() {
 }
 
 // Flap corrector with the aerodynamic moment of the final blade solution.
-SimulationStatus Simulation::CorrectFlap(const FlapPrediction& predicted) {
+Status Simulation::CorrectFlap(const FlapPrediction& predicted) {
   for (std::size_t r = 0; r < rotors_.size(); ++r) {
     RotorState& rs = rotors_[r];
     for (std::size_t k = 0; k < rs.blades.size(); ++k) {
@@ -570,12 +570,13 @@ SimulationStatus Simulation::CorrectFlap(const FlapPrediction& predicted) {
       bs.flap.integrator().Advance(y1, bs.flap_rhs_now);
       bs.flap_rhs_now = FlapRhs(rs.flap, y1, bs.flap_moment_normalised);
       if (!y1.allFinite()) {
-        return {false, "flapping of " + rs.def.name + " blade " + std::to_string(k + 1) +
-                           " is not finite at step " + std::to_string(step_ + 1)};
+        return Status::NumericalFailure("flapping of " + rs.def.name + " blade " +
+                                        std::to_string(k + 1) + " is not finite at step " +
+                                        std::to_string(step_ + 1));
       }
     }
   }
-  return {};
+  return Status::Ok();
 }
 
 // What each blade sheds into the wake at the new level: attachment points and strengths of its
@@ -595,15 +596,16 @@ WakeStepInput Simulation::ShedAt(const Transforms& next) const {
   return input;
 }
 
-SimulationStatus Simulation::Step() {
-  if (stop_request_ && stop_request_()) return {false, "interrupted", true};
+Status Simulation::Step() {
+  if (stop_request_ && stop_request_()) return Status::Interrupted("interrupted");
   const double t1 = time_s_ + dt_s_;
   const CoreModel core = case_.numerics.core.model;
   if (vertical_.enabled && maneuver_started_ && vertical_.weight_n <= 0.0) {
-    return {false, "maneuver.vertical_dynamics: the weight is not positive (" +
-                       std::to_string(vertical_.weight_n) +
-                       " N): the fuselage download ½ρ(λ0ΩR)² f_v exceeds the thrust at the "
-                       "maneuver start; give weight_n or a smaller vertical_drag_area_m2"};
+    return Status::InvalidInput(
+        "maneuver.vertical_dynamics: the weight is not positive (" +
+        std::to_string(vertical_.weight_n) +
+        " N): the fuselage download ½ρ(λ0ΩR)² f_v exceeds the thrust at the maneuver start; give "
+        "weight_n or a smaller vertical_drag_area_m2");
   }
   AdvanceVerticalDynamics();
   RetrimCollective();
@@ -646,8 +648,8 @@ SimulationStatus Simulation::Step() {
   wake_.set_extension(ExtensionDrift(), MotionAt(time_s_).ground_z_m);
   std::optional<WakeMarcher> wake_old;
   if (case_.numerics.coupling_corrector) wake_old = wake_;
-  WakeStatus ws = wake_.Step(input);
-  if (!ws.ok()) return {false, "wake: " + ws.message};
+  Status ws = wake_.Step(input);
+  if (!ws.ok()) return ws.WithContext("wake");
   if (wake_old) {
     wake_segments = FarWakeAsBladesSeeIt();
     AppendBladeFieldImages(t1, blade_vortices_next, &wake_segments);
@@ -657,7 +659,7 @@ SimulationStatus Simulation::Step() {
     AppendImages(t1, blade_vortices_next, &blades_next);
     wake_ = *std::move(wake_old);
     ws = wake_.Step(input);
-    if (!ws.ok()) return {false, "wake: " + ws.message};
+    if (!ws.ok()) return ws.WithContext("wake");
   }
 
   // Final blade solution in the new wake: loads, flap moments, indicial states.
@@ -665,7 +667,7 @@ SimulationStatus Simulation::Step() {
   AppendBladeFieldImages(t1, blade_vortices_next, &wake_segments);
   SolveBlades(t1, beta_pred, rate_pred, wake_field, true);
 
-  if (SimulationStatus flap = CorrectFlap(predicted); !flap.ok) return flap;
+  if (Status flap = CorrectFlap(predicted); !flap.ok()) return flap;
   time_s_ = t1;
   ++step_;
   if (vertical_.enabled && maneuver_started_) {
@@ -674,7 +676,7 @@ SimulationStatus Simulation::Step() {
   }
   RecordFlap();
   blade_vortices_now_ = BladeVortices(BladeGeometry(t1, FlapAngles()));
-  return {};
+  return Status::Ok();
 }
 
 Eigen::Affine3d Simulation::WakeFromHub(int rotor) const {

@@ -348,9 +348,9 @@ bool Simulation::InitializeWake(const std::vector<double>& inflow_guess_m_s, std
   // Every step passes the simulation's own motion (WakeStepInput::motion); the provider here
   // only serves Initialize.
   wake_ = WakeMarcher(wopt, std::make_shared<ConstantBodyMotion>(MotionAt(0.0)));
-  const WakeStatus ws = wake_.Initialize(init, 0.0);
+  const Status ws = wake_.Initialize(init, 0.0);
   if (!ws.ok()) {
-    *why = ws.message;
+    *why = ws.message();
     return false;
   }
   wake_.set_extension(ExtensionDrift(), MotionAt(0.0).ground_z_m);

@@ -299,9 +299,9 @@ bool RunAndSample(Simulation* sim, int revolutions,
   per_revolution->clear();
   std::vector<TrimMeasurement> sum(rotors);
   for (int s = 0; s < revolutions * n; ++s) {
-    const SimulationStatus st = sim->Step();
-    if (!st.ok) {
-      if (error) *error = st.message;
+    const Status st = sim->Step();
+    if (!st.ok()) {
+      if (error) *error = st.message();
       return false;
     }
     for (std::size_t r = 0; r < rotors; ++r) {

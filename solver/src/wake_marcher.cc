@@ -88,18 +88,10 @@ int WakeOptions::MarkersPerTrailingFilament() const {
 WakeMarcher::WakeMarcher(const WakeOptions& options, std::shared_ptr<const BodyMotion> motion)
     : options_(options), motion_(std::move(motion)) {}
 
-WakeStatus WakeMarcher::Initialize(const std::vector<FilamentInit>& init, double time_s) {
-  WakeStatus st;
-  st.code = WakeStatus::Code::kInvalidInput;
+Status WakeMarcher::Initialize(const std::vector<FilamentInit>& init, double time_s) {
   std::string error;
-  if (!options_.IsValid(&error)) {
-    st.message = "invalid WakeOptions: " + error;
-    return st;
-  }
-  if (!motion_) {
-    st.message = "no BodyMotion given";
-    return st;
-  }
+  if (!options_.IsValid(&error)) return Status::InvalidInput("invalid WakeOptions: " + error);
+  if (!motion_) return Status::InvalidInput("no BodyMotion given");
   const double dt = options_.time_step_deg * kDegToRad / options_.rotor_speed_rad_s;
   const std::size_t trailing_markers = options_.MarkersPerTrailingFilament();
   filaments_.clear();
@@ -110,33 +102,30 @@ WakeStatus WakeMarcher::Initialize(const std::vector<FilamentInit>& init, double
     fil.kind = in.kind;
     fil.position_m = in.position_m;
     if (in.kind == FilamentKind::kTrailing && fil.markers() != trailing_markers) {
-      st.message = where + "a trailing filament needs " + std::to_string(trailing_markers) +
-                   " markers (wake_length_deg / time_step_deg + 1), got " +
-                   std::to_string(fil.markers());
-      return st;
+      return Status::InvalidInput(
+          where + "a trailing filament needs " + std::to_string(trailing_markers) +
+          " markers (wake_length_deg / time_step_deg + 1), got " + std::to_string(fil.markers()));
     }
     const long k = WholeMultiple(options_.collocation_step_deg, options_.time_step_deg);
     if (in.coarsening < 1 || (in.coarsening > 1 && in.coarsening % k != 0)) {
-      st.message = where + "coarsening must be 1 or a multiple of collocation_step_deg / " +
-                   "time_step_deg (" + std::to_string(k) + "), got " +
-                   std::to_string(in.coarsening);
-      return st;
+      return Status::InvalidInput(
+          where + "coarsening must be 1 or a multiple of collocation_step_deg / " +
+          "time_step_deg (" + std::to_string(k) + "), got " + std::to_string(in.coarsening));
     }
     if (fil.markers() < (in.kind == FilamentKind::kClosed ? 3u : 2u)) {
-      st.message = where + "too few markers";
-      return st;
+      return Status::InvalidInput(where + "too few markers");
     }
     if (in.gamma_m2_s.size() != fil.segments()) {
-      st.message = where + "needs one gamma_m2_s per segment (" + std::to_string(fil.segments()) +
-                   "), got " + std::to_string(in.gamma_m2_s.size());
-      return st;
+      return Status::InvalidInput(where + "needs one gamma_m2_s per segment (" +
+                                  std::to_string(fil.segments()) + "), got " +
+                                  std::to_string(in.gamma_m2_s.size()));
     }
     if (!std::all_of(fil.position_m.begin(), fil.position_m.end(), AllFinite) ||
         !std::all_of(in.gamma_m2_s.begin(), in.gamma_m2_s.end(),
                      [](double g) { return std::isfinite(g); }) ||
         !std::isfinite(in.age_s) || in.age_s < 0.0 || !std::isfinite(in.initial_core_radius_m)) {
-      st.message = where + "positions, gamma_m2_s and age_s must be finite (age >= 0)";
-      return st;
+      return Status::InvalidInput(where +
+                                  "positions, gamma_m2_s and age_s must be finite (age >= 0)");
     }
     const bool trailing = in.kind == FilamentKind::kTrailing;
     fil.age_s.resize(fil.markers());
@@ -167,7 +156,7 @@ WakeStatus WakeMarcher::Initialize(const std::vector<FilamentInit>& init, double
   time_s_ = time_s;
   step_ = 0;
   history_levels_ = 0;
-  return WakeStatus{};
+  return Status::Ok();
 }
 
 void WakeMarcher::AppendSegments(SegmentArrays* out) const {
@@ -189,29 +178,24 @@ void WakeMarcher::set_extension(std::vector<Eigen::Vector3d> drift_m_s,
   extension_ground_z_m_ = ground_z_m;
 }
 
-WakeStatus WakeMarcher::Check(const WakeStepInput& in) const {
-  WakeStatus st;
+Status WakeMarcher::Check(const WakeStepInput& in) const {
   const std::size_t nf = filaments_.size();
+  const std::string at = "step " + std::to_string(step_ + 1) + ": ";
   bool any_trailing = false;
   for (const auto& f : filaments_) any_trailing |= f.kind == FilamentKind::kTrailing;
   if (any_trailing && (in.attachment_m.size() != nf || in.shed_gamma_m2_s.size() != nf)) {
-    st.code = WakeStatus::Code::kInvalidInput;
-    st.message = "WakeStepInput needs one attachment point and one shed gamma per filament (" +
-                 std::to_string(nf) + ")";
-    st.step = step_ + 1;
-    return st;
+    return Status::InvalidInput(
+        at + "WakeStepInput needs one attachment point and one shed gamma per filament (" +
+        std::to_string(nf) + ")");
   }
   for (std::size_t f = 0; f < nf && any_trailing; ++f) {
     if (filaments_[f].kind != FilamentKind::kTrailing) continue;
     if (!in.attachment_m[f].allFinite() || !std::isfinite(in.shed_gamma_m2_s[f])) {
-      st.code = WakeStatus::Code::kInvalidInput;
-      st.message = "non-finite attachment point or shed gamma for filament " + std::to_string(f);
-      st.step = step_ + 1;
-      st.filament = static_cast<int>(f);
-      return st;
+      return Status::InvalidInput(at + "non-finite attachment point or shed gamma for filament " +
+                                  std::to_string(f));
     }
   }
-  return st;
+  return Status::Ok();
 }
 
 void WakeMarcher::Velocities(const std::vector<VortexFilament>& wake, double time_s,
@@ -389,13 +373,12 @@ void WakeMarcher::ViscousSubsteps(const WakeStepInput& input,
   }
 }
 
-WakeStatus WakeMarcher::DetectBlowUp(const std::vector<VortexFilament>& next) const {
+Status WakeMarcher::DetectBlowUp(const std::vector<VortexFilament>& next) const {
   // The fastest marker above the limit is reported (the likely cause); a non-finite position is
   // reported only when no marker is merely too fast.
   const double dt = options_.time_step_deg * kDegToRad / options_.rotor_speed_rad_s;
-  WakeStatus st;
   double worst = options_.max_marker_speed_m_s;
-  int nonfinite_f = -1, nonfinite_j = -1;
+  int fast_f = -1, fast_j = -1, nonfinite_f = -1, nonfinite_j = -1;
   for (std::size_t f = 0; f < next.size(); ++f) {
     const VortexFilament& nx = next[f];
     const VortexFilament& cur = filaments_[f];
@@ -410,26 +393,20 @@ WakeStatus WakeMarcher::DetectBlowUp(const std::vector<VortexFilament>& next) co
       const double speed = (nx.position_m[j] - from).norm() / dt;
       if (speed > worst) {
         worst = speed;
-        st.code = WakeStatus::Code::kBlowUp;
-        st.filament = static_cast<int>(f);
-        st.marker = static_cast<int>(j);
+        fast_f = static_cast<int>(f);
+        fast_j = static_cast<int>(j);
       }
     }
   }
-  if (st.ok() && nonfinite_f < 0) return st;
-  st.code = WakeStatus::Code::kBlowUp;
-  st.step = step_ + 1;
-  if (st.filament < 0) {
-    st.filament = nonfinite_f;
-    st.marker = nonfinite_j;
-  }
-  st.message = "wake blow-up at step " + std::to_string(st.step) + ", filament " +
-               std::to_string(st.filament) + ", marker " + std::to_string(st.marker) + ": " +
-               (worst > options_.max_marker_speed_m_s
-                    ? "speed " + std::to_string(worst) + " m/s exceeds max_marker_speed_m_s " +
-                          std::to_string(options_.max_marker_speed_m_s)
-                    : std::string("non-finite position"));
-  return st;
+  if (fast_f < 0 && nonfinite_f < 0) return Status::Ok();
+  const bool fast = fast_f >= 0;
+  return Status::NumericalFailure("wake blow-up at step " + std::to_string(step_ + 1) +
+                                  ", filament " + std::to_string(fast ? fast_f : nonfinite_f) +
+                                  ", marker " + std::to_string(fast ? fast_j : nonfinite_j) + ": " +
+                                  (fast ? "speed " + std::to_string(worst) +
+                                              " m/s exceeds max_marker_speed_m_s " +
+                                              std::to_string(options_.max_marker_speed_m_s)
+                                        : std::string("non-finite position")));
 }
 
 // The ground plane is a stream surface of the image system (seed §3.2), but a finite step can
@@ -447,8 +424,8 @@ void WakeMarcher::KeepAboveGround(double time_s, const WakeStepInput& input,
   }
 }
 
-WakeStatus WakeMarcher::Step(const WakeStepInput& input) {
-  WakeStatus st = Check(input);
+Status WakeMarcher::Step(const WakeStepInput& input) {
+  Status st = Check(input);
   if (!st.ok()) return st;
   const double dt = options_.time_step_deg * kDegToRad / options_.rotor_speed_rad_s;
   Field v_old, v_new;

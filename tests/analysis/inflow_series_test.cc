@@ -47,28 +47,28 @@ TEST(InflowSeries, MovingAverageRemovesBladePassageRipple) {
 TEST(InflowSeries, SelectsWindowAndRefusesOneOutsideTheData) {
   const InflowSeries s = Ramp(101, 0.01);  // t = 0 … 1 s
   InflowSeries w;
-  ASSERT_TRUE(SelectWindow(s, 0.2, 0.5, &w).ok);
+  ASSERT_TRUE(SelectWindow(s, 0.2, 0.5, &w).ok());
   ASSERT_EQ(w.size(), 31u);
   EXPECT_NEAR(w.time_s.front(), 0.2, 1e-12);
   EXPECT_NEAR(w.lambda0.back(), 0.05 + 0.002 * 50, 1e-12);
   EXPECT_TRUE(w.cmx.empty());                     // absent columns stay absent
-  EXPECT_TRUE(SelectWindow(s, 0.0, 1.0, &w).ok);  // the data's own extent
-  const SeriesStatus outside = SelectWindow(s, 0.5, 2.0, &w);
-  EXPECT_FALSE(outside.ok);
-  EXPECT_NE(outside.message.find("outside"), std::string::npos) << outside.message;
-  EXPECT_FALSE(SelectWindow(s, 0.5, 0.4, &w).ok);
+  EXPECT_TRUE(SelectWindow(s, 0.0, 1.0, &w).ok());  // the data's own extent
+  const Status outside = SelectWindow(s, 0.5, 2.0, &w);
+  EXPECT_FALSE(outside.ok());
+  EXPECT_NE(outside.message().find("outside"), std::string::npos) << outside.message();
+  EXPECT_FALSE(SelectWindow(s, 0.5, 0.4, &w).ok());
 }
 
 TEST(InflowSeries, ValidationNamesTheBadColumn) {
   InflowSeries s = Ramp(10, 0.1);
-  EXPECT_TRUE(ValidateSeries(s, false).ok);
-  const SeriesStatus moments = ValidateSeries(s, true);
-  EXPECT_FALSE(moments.ok);
-  EXPECT_NE(moments.message.find("cmx"), std::string::npos) << moments.message;
+  EXPECT_TRUE(ValidateSeries(s, false).ok());
+  const Status moments = ValidateSeries(s, true);
+  EXPECT_FALSE(moments.ok());
+  EXPECT_NE(moments.message().find("cmx"), std::string::npos) << moments.message();
   s.time_s[5] = s.time_s[4];
-  const SeriesStatus time = ValidateSeries(s, false);
-  EXPECT_FALSE(time.ok);
-  EXPECT_NE(time.message.find("increase"), std::string::npos) << time.message;
+  const Status time = ValidateSeries(s, false);
+  EXPECT_FALSE(time.ok());
+  EXPECT_NE(time.message().find("increase"), std::string::npos) << time.message();
 }
 
 }  // namespace

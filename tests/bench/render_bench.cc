@@ -54,8 +54,8 @@ WakeScene EightTurnWake() {
 void BM_WakeFrame1600x1200(benchmark::State& state) {
   std::unique_ptr<Canvas> canvas;
   const auto status = Canvas::Create(CanvasOptions{}, &canvas);
-  if (!status.ok) {
-    state.SkipWithError(status.message.c_str());
+  if (!status.ok()) {
+    state.SkipWithError(status.message().c_str());
     return;
   }
   const WakeScene scene = EightTurnWake();
@@ -64,7 +64,7 @@ void BM_WakeFrame1600x1200(benchmark::State& state) {
   for (auto _ : state) {
     canvas->Clear();
     rotorwake::render::DrawWakeScene(scene, camera, WakeStyle{}, canvas.get());
-    if (!canvas->Render(&image).ok) state.SkipWithError("render failed");
+    if (!canvas->Render(&image).ok()) state.SkipWithError("render failed");
     benchmark::DoNotOptimize(image.rgba.data());
   }
   state.counters["frames/s"] = benchmark::Counter(state.iterations(), benchmark::Counter::kIsRate);
@@ -74,7 +74,7 @@ BENCHMARK(BM_WakeFrame1600x1200)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_WakeFrameToPng(benchmark::State& state) {
   std::unique_ptr<Canvas> canvas;
-  if (!Canvas::Create(CanvasOptions{}, &canvas).ok) {
+  if (!Canvas::Create(CanvasOptions{}, &canvas).ok()) {
     state.SkipWithError("no canvas");
     return;
   }
@@ -86,7 +86,7 @@ void BM_WakeFrameToPng(benchmark::State& state) {
   for (auto _ : state) {
     canvas->Clear();
     rotorwake::render::DrawWakeScene(scene, camera, WakeStyle{}, canvas.get());
-    if (!canvas->Render(&image).ok || !rotorwake::render::WritePng(path, image).ok) {
+    if (!canvas->Render(&image).ok() || !rotorwake::render::WritePng(path, image).ok()) {
       state.SkipWithError("render or PNG failed");
     }
   }

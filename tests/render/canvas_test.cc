@@ -27,7 +27,7 @@ TEST(Canvas, OsMesaClearColourReadsBack) {
   ASSERT_NE(canvas, nullptr);
   EXPECT_NE(canvas->gl_description().find("Core"), std::string::npos) << canvas->gl_description();
   Image image;
-  ASSERT_TRUE(canvas->Render(&image).ok);
+  ASSERT_TRUE(canvas->Render(&image).ok());
   ASSERT_EQ(image.width, 64);
   ASSERT_EQ(image.height, 48);
   for (int y = 0; y < 48; ++y) {
@@ -46,11 +46,11 @@ TEST(Canvas, EglClearColourReadsBackOrSkips) {
   options.backend = GlBackend::kEgl;
   options.background = ColorFromHex(0x804020);
   std::unique_ptr<Canvas> canvas;
-  const RenderStatus status = Canvas::Create(options, &canvas);
-  if (status.unavailable) GTEST_SKIP() << status.message;
-  ASSERT_TRUE(status.ok) << status.message;
+  const Status status = Canvas::Create(options, &canvas);
+  if ((status.code() == Status::Code::kUnavailable)) GTEST_SKIP() << status.message();
+  ASSERT_TRUE(status.ok()) << status.message();
   Image image;
-  ASSERT_TRUE(canvas->Render(&image).ok);
+  ASSERT_TRUE(canvas->Render(&image).ok());
   EXPECT_EQ(PixelAt(image, 5, 7), (std::array<int, 4>{0x80, 0x40, 0x20, 255}));
 }
 
@@ -61,7 +61,7 @@ TEST(Canvas, ReadBackIsTopRowFirst) {
   ASSERT_NE(canvas, nullptr);
   canvas->FillRect({0, 0}, {40, 10}, kBlack);
   Image image;
-  ASSERT_TRUE(canvas->Render(&image).ok);
+  ASSERT_TRUE(canvas->Render(&image).ok());
   EXPECT_EQ(PixelAt(image, 20, 2)[0], 0);
   EXPECT_EQ(PixelAt(image, 20, 9)[0], 0);
   EXPECT_EQ(PixelAt(image, 20, 10)[0], 255);
@@ -80,7 +80,7 @@ TEST(Canvas, ThickLineCoversExpectedRowsWithAntiAliasedEdges) {
   const std::vector<Eigen::Vector2d> offset = {{10, 30.5}, {70, 30.5}};
   canvas->Polyline(offset, 4.0, kBlack);
   Image image;
-  ASSERT_TRUE(canvas->Render(&image).ok);
+  ASSERT_TRUE(canvas->Render(&image).ok());
   for (int y = 18; y <= 21; ++y) EXPECT_EQ(PixelAt(image, 40, y)[0], 0) << y;
   EXPECT_EQ(PixelAt(image, 40, 16)[0], 255);
   EXPECT_EQ(PixelAt(image, 40, 23)[0], 255);
@@ -100,7 +100,7 @@ TEST(Canvas, SceneLayerIsDepthTested) {
   canvas->SceneTriangles(near, ColorFromHex(0x0000ff));
   canvas->SceneTriangles(far, ColorFromHex(0xff0000));
   Image image;
-  ASSERT_TRUE(canvas->Render(&image).ok);
+  ASSERT_TRUE(canvas->Render(&image).ok());
   EXPECT_EQ(PixelAt(image, 20, 5), (std::array<int, 4>{0, 0, 255, 255}));   // both: near wins
   EXPECT_EQ(PixelAt(image, 35, 30), (std::array<int, 4>{255, 0, 0, 255}));  // far only
 }
@@ -114,10 +114,10 @@ TEST(Canvas, EachFrameClearsDepth) {
   const std::vector<Eigen::Vector3d> far = {{0, 0, 0.5}, {40, 0, 0.5}, {0, 40, 0.5}};
   canvas->SceneTriangles(near, ColorFromHex(0x0000ff));
   Image image;
-  ASSERT_TRUE(canvas->Render(&image).ok);
+  ASSERT_TRUE(canvas->Render(&image).ok());
   canvas->Clear();
   canvas->SceneTriangles(far, ColorFromHex(0xff0000));
-  ASSERT_TRUE(canvas->Render(&image).ok);
+  ASSERT_TRUE(canvas->Render(&image).ok());
   EXPECT_EQ(PixelAt(image, 10, 10), (std::array<int, 4>{255, 0, 0, 255}));
 }
 
@@ -133,7 +133,7 @@ TEST(Canvas, TextInksWithinItsBox) {
   style.size_px = 40.0;
   canvas->Text("Hg", {10, 50}, style);
   Image image;
-  ASSERT_TRUE(canvas->Render(&image).ok);
+  ASSERT_TRUE(canvas->Render(&image).ok());
   int inked = 0;
   for (int y = 0; y < 80; ++y) {
     for (int x = 0; x < 120; ++x) {

@@ -61,7 +61,7 @@ TEST(Chart, KnownLineLandsOnItsPixels) {
   const Chart chart = DiagonalChart();
   DrawChart(chart, ChartStyle{}, canvas.get());
   Image image;
-  ASSERT_TRUE(canvas->Render(&image).ok);
+  ASSERT_TRUE(canvas->Render(&image).ok());
   const ChartGeometry g = LayoutChart(chart, ChartStyle{}, 800, 600);
   for (const double x : {0.3, 0.7, 1.3, 1.7}) {  // away from grid lines
     EXPECT_EQ(HexAt(image, g.ToPixel(x, x / 2)), 0xd62728u) << x;
@@ -86,7 +86,7 @@ TEST(Chart, NanBreaksTheLine) {
   chart.series[0].y = {0.5, 0.5, NAN, 0.5, 0.5};
   DrawChart(chart, ChartStyle{}, canvas.get());
   Image image;
-  ASSERT_TRUE(canvas->Render(&image).ok);
+  ASSERT_TRUE(canvas->Render(&image).ok());
   const ChartGeometry g = LayoutChart(chart, ChartStyle{}, 400, 300);
   EXPECT_EQ(HexAt(image, g.ToPixel(0.3, 0.5)), 0xd62728u);
   EXPECT_NE(HexAt(image, g.ToPixel(1.1, 0.5)), 0xd62728u);
@@ -102,7 +102,7 @@ TEST(Chart, LinesAreClippedToFixedRanges) {
   chart.series[0].y = {0.5, 3.0, 0.5};
   DrawChart(chart, ChartStyle{}, canvas.get());
   Image image;
-  ASSERT_TRUE(canvas->Render(&image).ok);
+  ASSERT_TRUE(canvas->Render(&image).ok());
   const ChartGeometry g = LayoutChart(chart, ChartStyle{}, 400, 300);
   int above = 0;
   for (int y = 0; y < static_cast<int>(g.plot_min_px.y()) - 3; ++y) {
@@ -133,7 +133,7 @@ TEST(Chart, SmallChartMatchesGolden) {
   chart.series = {a, b};
   DrawChart(chart, ChartStyle{}, canvas.get());
   Image image;
-  ASSERT_TRUE(canvas->Render(&image).ok);
+  ASSERT_TRUE(canvas->Render(&image).ok());
   testing::ExpectMatchesGolden(image, "chart_small");
 }
 

@@ -56,7 +56,7 @@ TEST(Colorbar, ValuesMapToTheirColoursOnScreen) {
   options.width_px = 200;
   options.height_px = 600;
   std::unique_ptr<Canvas> canvas;
-  ASSERT_TRUE(Canvas::Create(options, &canvas).ok);
+  ASSERT_TRUE(Canvas::Create(options, &canvas).ok());
   ColorbarSpec spec;
   spec.min = 0.0;
   spec.max = 720.0;
@@ -66,7 +66,7 @@ TEST(Colorbar, ValuesMapToTheirColoursOnScreen) {
   spec.length_px = 512.0;  // 2 px a band
   DrawColorbar(spec, canvas.get());
   Image image;
-  ASSERT_TRUE(canvas->Render(&image).ok);
+  ASSERT_TRUE(canvas->Render(&image).ok());
   const auto hex_at = [&](int x, int y) {
     const std::size_t i = (static_cast<std::size_t>(y) * image.width + x) * 4;
     return (std::uint32_t{image.rgba[i]} << 16) | (std::uint32_t{image.rgba[i + 1]} << 8) |

@@ -42,11 +42,11 @@ Image Render(const DirectivityMap& map, int width_px, int height_px) {
   options.width_px = width_px;
   options.height_px = height_px;
   std::unique_ptr<Canvas> canvas;
-  EXPECT_TRUE(Canvas::Create(options, &canvas).ok);
+  EXPECT_TRUE(Canvas::Create(options, &canvas).ok());
   Image image;
   if (!canvas) return image;
   DrawDirectivityMap(map, canvas.get());
-  EXPECT_TRUE(canvas->Render(&image).ok);
+  EXPECT_TRUE(canvas->Render(&image).ok());
   return image;
 }
 

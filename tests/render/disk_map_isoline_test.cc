@@ -51,11 +51,11 @@ TEST(DiskMapIsoline, DrawnAtTheColourBarTicks) {
   options.width_px = 800;
   options.height_px = 600;
   std::unique_ptr<Canvas> canvas;
-  ASSERT_TRUE(Canvas::Create(options, &canvas).ok);
+  ASSERT_TRUE(Canvas::Create(options, &canvas).ok());
   const DiskMap map = RadiusMap();
   DrawDiskMap(map, canvas.get());
   Image image;
-  ASSERT_TRUE(canvas->Render(&image).ok);
+  ASSERT_TRUE(canvas->Render(&image).ok());
   const DiskMapGeometry g = LayoutDiskMap(800, 600);
   int decimals = 0;
   const std::vector<double> ticks = TicksWithin(0.05, 0.95, 6, &decimals);  // the bar's ticks
@@ -86,7 +86,7 @@ TEST(DiskMapIsoline, DrawnAtTheColourBarTicks) {
   plain.isolines = false;
   canvas->Clear();
   DrawDiskMap(plain, canvas.get());
-  ASSERT_TRUE(canvas->Render(&image).ok);
+  ASSERT_TRUE(canvas->Render(&image).ok());
   for (double r = 0.1 * g.radius_px; r < 0.93 * g.radius_px; r += 0.5) {
     const double here = luminance(45.0, r);
     EXPECT_FALSE(here < luminance(45.0, r - 4.0) - 20.0 && here < luminance(45.0, r + 4.0) - 20.0)
@@ -100,7 +100,7 @@ TEST(DiskMapIsoline, SmallMapMatchesGolden) {
   options.width_px = 320;
   options.height_px = 240;
   std::unique_ptr<Canvas> canvas;
-  ASSERT_TRUE(Canvas::Create(options, &canvas).ok);
+  ASSERT_TRUE(Canvas::Create(options, &canvas).ok());
   DiskMap map;
   for (int i = 0; i < 36; ++i) map.psi_deg.push_back(10.0 * i);
   for (int j = 0; j < 8; ++j) map.r_R.push_back(0.25 + 0.1 * j);
@@ -110,7 +110,7 @@ TEST(DiskMapIsoline, SmallMapMatchesGolden) {
   map.title = "sin ψ · r/R";
   DrawDiskMap(map, canvas.get());
   Image image;
-  ASSERT_TRUE(canvas->Render(&image).ok);
+  ASSERT_TRUE(canvas->Render(&image).ok());
   testing::ExpectMatchesGolden(image, "disk_map_small");
 }
 

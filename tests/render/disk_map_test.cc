@@ -50,12 +50,12 @@ TEST(DiskMap, CellsCarryTheirValuesColour) {
     options.width_px = 400;
     options.height_px = 300;
     std::unique_ptr<Canvas> canvas;
-    ASSERT_TRUE(Canvas::Create(options, &canvas).ok);
+    ASSERT_TRUE(Canvas::Create(options, &canvas).ok());
     DiskMap map = SineMap(sign);
     map.isolines = false;  // cell colours only: the zero isoline runs through ψ = 0
     DrawDiskMap(map, canvas.get());
     Image image;
-    ASSERT_TRUE(canvas->Render(&image).ok);
+    ASSERT_TRUE(canvas->Render(&image).ok());
     const DiskMapGeometry g = LayoutDiskMap(400, 300);
     EXPECT_EQ(HexAt(image, g.ToPixel(90.0, 0.7, sign)), 0x67001fu) << sign;
     EXPECT_EQ(HexAt(image, g.ToPixel(270.0, 0.7, sign)), 0x053061u) << sign;

@@ -87,7 +87,7 @@ TEST(FlowPlane, SpeedBandsCarryTheirColour) {
   ASSERT_NE(canvas, nullptr);
   DrawFlowPlane(plane, FlowStyle{}, canvas.get());
   Image image;
-  ASSERT_TRUE(canvas->Render(&image).ok);
+  ASSERT_TRUE(canvas->Render(&image).ok());
   const FlowPlaneGeometry g = LayoutFlowPlane(plane, 400, 300);
   const Colormap viridis(ColormapName::kViridis);
   for (const int band : {1, 5, 9, 12}) {
@@ -114,7 +114,7 @@ TEST(FlowPlane, VortexInAStreamMatchesGolden) {
   ASSERT_NE(canvas, nullptr);
   DrawFlowPlane(plane, FlowStyle{}, canvas.get());
   Image image;
-  ASSERT_TRUE(canvas->Render(&image).ok);
+  ASSERT_TRUE(canvas->Render(&image).ok());
   std::size_t coloured = 0;
   for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
     coloured += (image.rgba[i] < 240 || image.rgba[i + 1] < 240 || image.rgba[i + 2] < 240) ? 1 : 0;

@@ -19,13 +19,13 @@ TEST(PngImage, RoundTripKeepsPixelsAndText) {
   Image image(6, 4);
   for (std::size_t i = 0; i < image.rgba.size(); ++i) image.rgba[i] = static_cast<uint8_t>(i * 7);
   const auto path = (TempDir() / "round.png").string();
-  const PngResult w = WritePng(path, image, {{"case", "hover-demo"}, {"time_s", "1.25"}});
-  ASSERT_TRUE(w.ok) << w.message;
+  const Status w = WritePng(path, image, {{"case", "hover-demo"}, {"time_s", "1.25"}});
+  ASSERT_TRUE(w.ok()) << w.message();
   EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
   Image back;
   std::map<std::string, std::string> text;
-  const PngResult r = ReadPng(path, &back, &text);
-  ASSERT_TRUE(r.ok) << r.message;
+  const Status r = ReadPng(path, &back, &text);
+  ASSERT_TRUE(r.ok()) << r.message();
   EXPECT_EQ(back.width, 6);
   EXPECT_EQ(back.height, 4);
   EXPECT_EQ(back.rgba, image.rgba);
@@ -37,10 +37,10 @@ TEST(PngImage, BadInputIsAnErrorNotAFile) {
   Image empty;
   const auto path = (TempDir() / "empty.png").string();
   std::filesystem::remove(path);
-  EXPECT_FALSE(WritePng(path, empty).ok);
+  EXPECT_FALSE(WritePng(path, empty).ok());
   EXPECT_FALSE(std::filesystem::exists(path));
   Image img;
-  EXPECT_FALSE(ReadPng((TempDir() / "missing.png").string(), &img).ok);
+  EXPECT_FALSE(ReadPng((TempDir() / "missing.png").string(), &img).ok());
 }
 
 }  // namespace

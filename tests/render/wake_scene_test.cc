@@ -64,7 +64,7 @@ TEST(WakeScene, StraightFilamentRendersWhereTheCameraSays) {
   const Camera camera = PresetCamera(ViewPreset::kTop, Eigen::Vector3d::Zero(), 2.0);
   DrawWakeScene(scene, camera, style, canvas.get());
   Image image;
-  ASSERT_TRUE(canvas->Render(&image).ok);
+  ASSERT_TRUE(canvas->Render(&image).ok());
   const std::uint32_t ink = 0x440154;  // viridis(0): value 0 on the range [0, 1]
   for (int y = 111; y <= 113; ++y) EXPECT_EQ(HexAt(image, 200, y), ink) << y;
   EXPECT_EQ(HexAt(image, 200, 108), 0xffffffu);
@@ -91,7 +91,7 @@ TEST(WakeScene, BladeOccludesFilamentAndDiskOutlineIsAtItsRadius) {
   DrawWakeScene(scene, PresetCamera(ViewPreset::kTop, Eigen::Vector3d::Zero(), 2.0), style,
                 canvas.get());
   Image image;
-  ASSERT_TRUE(canvas->Render(&image).ok);
+  ASSERT_TRUE(canvas->Render(&image).ok());
   EXPECT_EQ(HexAt(image, 200, 150), 0x202020u);   // blade over the filament
   EXPECT_NE(HexAt(image, 240, 150), 0xffffffu);   // filament outside the blade
   EXPECT_LT(HexAt(image, 200, 75) >> 16, 0xd0u);  // disk outline (grey, anti-aliased)
@@ -128,7 +128,7 @@ Image RenderHelix(const Eigen::Vector3d& target, ColormapName colormap) {
   style.colormap = Colormap(colormap);
   DrawWakeScene(HelixScene(), PresetCamera(ViewPreset::kIso, target, 1.6), style, canvas.get());
   Image image;
-  EXPECT_TRUE(canvas->Render(&image).ok);
+  EXPECT_TRUE(canvas->Render(&image).ok());
   return image;
 }
 
@@ -187,7 +187,7 @@ TEST(WakeScene, GroundLineAndImageWakeAtTheMirroredPixels) {
   const Camera camera = PresetCamera(ViewPreset::kSide, Eigen::Vector3d::Zero(), 2.0);
   DrawWakeScene(scene, camera, style, canvas.get());
   Image image;
-  ASSERT_TRUE(canvas->Render(&image).ok);
+  ASSERT_TRUE(canvas->Render(&image).ok());
 
   const Eigen::Vector3d image_point = MirrorAboutGround(ground, {0.0, 0.0, 0.5});
   EXPECT_NEAR(image_point.z(), -1.5, 1e-12);
@@ -252,7 +252,7 @@ TEST(WakeScene, GroundFillsTheTopViewBehindTheWake) {
   EXPECT_NEAR((quad[1] - quad[0]).norm(), 2.0 * 2.0 * 400.0 / 300.0, 1e-12);
   DrawWakeScene(scene, camera, style, canvas.get());
   Image image;
-  ASSERT_TRUE(canvas->Render(&image).ok);
+  ASSERT_TRUE(canvas->Render(&image).ok());
   for (const auto& [x, y] : {std::pair{20, 50}, std::pair{380, 250}, std::pair{100, 130}}) {
     const std::uint32_t got = HexAt(image, x, y);
     for (int shift : {16, 8, 0}) {

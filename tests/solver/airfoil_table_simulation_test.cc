@@ -90,8 +90,8 @@ TEST(AirfoilTableSimulation, BladeSwitchesAirfoilAtTheSectionsStart) {
   std::optional<Simulation> plain = Simulation::Create(HoverCase(8.0, nullptr), &error);
   ASSERT_TRUE(plain) << error;
   for (int s = 0; s < sim->steps_per_revolution(); ++s) {
-    ASSERT_TRUE(sim->Step().ok);
-    ASSERT_TRUE(plain->Step().ok);
+    ASSERT_TRUE(sim->Step().ok());
+    ASSERT_TRUE(plain->Step().ok());
   }
   const std::vector<SectionOutput>& a = sim->rotors()[0].blades[0].sections;
   const std::vector<SectionOutput>& b = plain->rotors()[0].blades[0].sections;

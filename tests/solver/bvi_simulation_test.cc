@@ -31,7 +31,7 @@ TEST(BviSimulation, FindsAdvancingAndRetreatingSideInteractionsAtMu01) {
   ASSERT_TRUE(sim) << error;
   int advancing = 0, retreating = 0, supersonic = 0;
   for (int s = 0; s < 3 * sim->steps_per_revolution(); ++s) {
-    ASSERT_TRUE(sim->Step().ok);
+    ASSERT_TRUE(sim->Step().ok());
     if (s < 2 * sim->steps_per_revolution()) continue;  // starting wake gone after two revs
     const BviSummary bvi = FindBvi(*sim, 0);
     ASSERT_TRUE(bvi.ok) << bvi.message;

@@ -86,7 +86,7 @@ class HoverProbes : public ::testing::Test {
     std::string error;
     auto sim = Simulation::Create(c, &error);
     ASSERT_TRUE(sim) << error;
-    for (int s = 0; s < 3 * sim->steps_per_revolution(); ++s) ASSERT_TRUE(sim->Step().ok);
+    for (int s = 0; s < 3 * sim->steps_per_revolution(); ++s) ASSERT_TRUE(sim->Step().ok());
     sim_ = new Simulation(*sim);
     // The "side" point again as an inertial probe: its hub position mapped to the output frame.
     auto first = ProbeSet::Create(c, sim_->steps_per_revolution(), &error);

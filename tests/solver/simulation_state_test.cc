@@ -26,8 +26,8 @@ Simulation Created(const Case& c) {
 
 void StepN(Simulation* sim, int steps) {
   for (int s = 0; s < steps; ++s) {
-    const SimulationStatus st = sim->Step();
-    ASSERT_TRUE(st.ok) << st.message;
+    const Status st = sim->Step();
+    ASSERT_TRUE(st.ok()) << st.message();
   }
 }
 

@@ -20,7 +20,7 @@ Simulation March(const Case& c, int steps) {
   std::string error;
   auto sim = Simulation::Create(c, &error);
   EXPECT_TRUE(sim) << error;
-  for (int s = 0; s < steps; ++s) EXPECT_TRUE(sim->Step().ok);
+  for (int s = 0; s < steps; ++s) EXPECT_TRUE(sim->Step().ok());
   return *sim;
 }
 
@@ -92,10 +92,10 @@ TEST(Simulation, ThrustFollowsCollective) {
   std::string error;
   auto sim = Simulation::Create(ramp, &error);
   ASSERT_TRUE(sim) << error;
-  for (int s = 0; s < 24; ++s) ASSERT_TRUE(sim->Step().ok);
+  for (int s = 0; s < 24; ++s) ASSERT_TRUE(sim->Step().ok());
   const double before = sim->rotors()[0].loads.ct;
   sim->StartManeuver();
-  for (int s = 0; s < 24; ++s) ASSERT_TRUE(sim->Step().ok);
+  for (int s = 0; s < 24; ++s) ASSERT_TRUE(sim->Step().ok());
   EXPECT_NEAR(sim->rotors()[0].controls.collective_rad * 180.0 / M_PI, 9.0, 1e-9);
   EXPECT_GT(sim->rotors()[0].loads.ct, 1.2 * before);
 }
@@ -178,7 +178,7 @@ TEST(Simulation, GroundRaisesThrustAtFixedCollective) {
     Simulation sim = March(c, 48);
     double ct = 0.0, lambda = 0.0;
     for (int s = 0; s < 24; ++s) {
-      EXPECT_TRUE(sim.Step().ok);
+      EXPECT_TRUE(sim.Step().ok());
       ct += sim.rotors()[0].loads.ct / 24.0;
       lambda += sim.rotors()[0].loads.lambda0 / 24.0;
     }
@@ -216,8 +216,8 @@ TEST(Simulation, VerticalDynamicsBalanceAtRestAndClimbWithCollective) {
     sim.StartManeuver();
     const double downwash = sim.rotors()[0].loads.lambda0 * 50.0;
     for (int s = 0; s < 24; ++s) {
-      const SimulationStatus st = sim.Step();
-      EXPECT_TRUE(st.ok) << st.message;
+      const Status st = sim.Step();
+      EXPECT_TRUE(st.ok()) << st.message();
     }
     const FlightState f = sim.flight_state();
     return std::make_tuple(-f.velocity_m_s.z(), -f.displacement_m.z(), downwash);
@@ -242,10 +242,10 @@ TEST(Simulation, BodyRollTiltsTheHubAndTheDisk) {
   std::string error;
   auto sim = Simulation::Create(c, &error);
   ASSERT_TRUE(sim) << error;
-  for (int s = 0; s < 48; ++s) ASSERT_TRUE(sim->Step().ok);
+  for (int s = 0; s < 48; ++s) ASSERT_TRUE(sim->Step().ok());
   const FlapHarmonics steady = sim->rotors()[0].flap;
   sim->StartManeuver();
-  for (int s = 0; s < 24 * 3; ++s) ASSERT_TRUE(sim->Step().ok);  // 3 revolutions into the roll
+  for (int s = 0; s < 24 * 3; ++s) ASSERT_TRUE(sim->Step().ok());  // 3 revolutions into the roll
   const double bank = sim->flight_state().attitude.roll_rad;
   EXPECT_GT(bank, 0.0);
   // The hub's y axis (starboard) dips by the bank: z component sin φ (z down).

@@ -43,7 +43,7 @@ TEST(Trim, MeasurementAveragesTheLastRevolutions) {
   const int n = by_hand.steps_per_revolution();
   double ct2 = 0.0, cq2 = 0.0, ct1 = 0.0, b1s2 = 0.0, b1c2 = 0.0;
   for (int s = 0; s < 3 * n; ++s) {
-    ASSERT_TRUE(by_hand.Step().ok);
+    ASSERT_TRUE(by_hand.Step().ok());
     if (s >= n) {
       ct2 += by_hand.rotors()[0].loads.ct / (2 * n);
       cq2 += by_hand.rotors()[0].loads.cq / (2 * n);

@@ -48,8 +48,8 @@ RingResult MarchRing(bool self_induction_correction) {
   const int steps = 560;  // t ≈ 9.8 s: about three radii of travel
   double z_start = 0.0, t_start = 0.0;
   for (int n = 1; n <= steps; ++n) {
-    const WakeStatus st = marcher.Step({});
-    EXPECT_TRUE(st.ok()) << st.message;
+    const Status st = marcher.Step({});
+    EXPECT_TRUE(st.ok()) << st.message();
     if (!st.ok()) break;
     const auto& p = marcher.filaments()[0].position_m;
     Vector3d c = Vector3d::Zero();

@@ -47,20 +47,20 @@ TEST(WakeMarcher, RejectsInvalidOptionsAndInputsWithAMessage) {
   WakeOptions o = ShortWake();
   o.collocation_step_deg = 15.0;  // not a whole multiple of Δψ = 10°
   WakeMarcher bad(o, Stream(1.0));
-  WakeStatus st = bad.Initialize({StraightTrailing(ShortWake(), 0, 1, 1)}, 0.0);
-  EXPECT_EQ(st.code, WakeStatus::Code::kInvalidInput);
-  EXPECT_NE(st.message.find("whole multiple"), std::string::npos) << st.message;
+  Status st = bad.Initialize({StraightTrailing(ShortWake(), 0, 1, 1)}, 0.0);
+  EXPECT_EQ(st.code(), Status::Code::kInvalidInput);
+  EXPECT_NE(st.message().find("whole multiple"), std::string::npos) << st.message();
 
   WakeMarcher m(ShortWake(), Stream(1.0));
   FilamentInit f = StraightTrailing(ShortWake(), 0, 1, 1);
   f.position_m.pop_back();
   st = m.Initialize({f}, 0.0);
-  EXPECT_EQ(st.code, WakeStatus::Code::kInvalidInput);
-  EXPECT_NE(st.message.find("37 markers"), std::string::npos) << st.message;
+  EXPECT_EQ(st.code(), Status::Code::kInvalidInput);
+  EXPECT_NE(st.message().find("37 markers"), std::string::npos) << st.message();
 
   f = StraightTrailing(ShortWake(), 0, 1, 1);
   f.position_m[3].x() = std::nan("");
-  EXPECT_EQ(m.Initialize({f}, 0.0).code, WakeStatus::Code::kInvalidInput);
+  EXPECT_EQ(m.Initialize({f}, 0.0).code(), Status::Code::kInvalidInput);
 
   // Chords of a coarsened filament end on collocation points: 3 segments of Δψ = 5° are not a
   // whole number of Δζ = 10° steps, 4 are.
@@ -70,14 +70,15 @@ TEST(WakeMarcher, RejectsInvalidOptionsAndInputsWithAMessage) {
   f = StraightTrailing(fine, 0, 1, 1);
   f.coarsening = 3;
   st = mf.Initialize({f}, 0.0);
-  EXPECT_EQ(st.code, WakeStatus::Code::kInvalidInput);
-  EXPECT_NE(st.message.find("coarsening must be 1 or a multiple"), std::string::npos) << st.message;
+  EXPECT_EQ(st.code(), Status::Code::kInvalidInput);
+  EXPECT_NE(st.message().find("coarsening must be 1 or a multiple"), std::string::npos)
+      << st.message();
   f.coarsening = 4;
   EXPECT_TRUE(mf.Initialize({f}, 0.0).ok());
 
   ASSERT_TRUE(m.Initialize({StraightTrailing(ShortWake(), 0, 1, 1)}, 0.0).ok());
   st = m.Step({});  // no attachment for the trailing filament
-  EXPECT_EQ(st.code, WakeStatus::Code::kInvalidInput);
+  EXPECT_EQ(st.code(), Status::Code::kInvalidInput);
   EXPECT_EQ(m.step(), 0);
 }
 
@@ -203,12 +204,9 @@ TEST(WakeMarcher, ForcedBlowUpReportsStepFilamentAndMarker) {
   a.gamma_m2_s.assign(10, 1.0);
   b.gamma_m2_s.assign(10, 2.0);
   ASSERT_TRUE(m.Initialize({a, b}, 0.0).ok());
-  const WakeStatus st = m.Step({});
-  EXPECT_EQ(st.code, WakeStatus::Code::kBlowUp);
-  EXPECT_EQ(st.step, 1);
-  EXPECT_EQ(st.filament, 0);
-  EXPECT_EQ(st.marker, 5);
-  EXPECT_NE(st.message.find("filament 0, marker 5"), std::string::npos) << st.message;
+  const Status st = m.Step({});
+  EXPECT_EQ(st.code(), Status::Code::kNumericalFailure);
+  EXPECT_NE(st.message().find("step 1, filament 0, marker 5"), std::string::npos) << st.message();
   EXPECT_EQ(m.step(), 0);
   EXPECT_EQ(m.filaments()[0].position_m[5], Vector3d::Zero());
 }

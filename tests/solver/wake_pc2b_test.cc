@@ -63,8 +63,8 @@ std::vector<Vector3d> March(double dpsi_deg, int k, Source source, double* max_e
   const int steps = static_cast<int>(std::lround(360.0 / dpsi_deg));  // one revolution
   for (int n = 1; n <= steps; ++n) {
     in.attachment_m = {Tip(n * dt)};
-    const WakeStatus st = marcher.Step(in);
-    EXPECT_TRUE(st.ok()) << st.message;
+    const Status st = marcher.Step(in);
+    EXPECT_TRUE(st.ok()) << st.message();
   }
   const VortexFilament& fil = marcher.filaments()[0];
   *max_error = 0.0;

@@ -92,12 +92,12 @@ inline void ExpectMatchesGolden(const Image& image, const std::string& name) {
   const std::filesystem::path path =
       std::filesystem::path(ROTORWAKE_TEST_DATA_DIR) / "golden" / (name + ".png");
   if (const char* update = std::getenv("ROTORWAKE_UPDATE_GOLDEN"); update && *update == '1') {
-    ASSERT_TRUE(WritePng(path.string(), image).ok);
+    ASSERT_TRUE(WritePng(path.string(), image).ok());
     return;
   }
   Image golden;
-  const PngResult read = ReadPng(path.string(), &golden);
-  ASSERT_TRUE(read.ok) << read.message << " (regenerate with ROTORWAKE_UPDATE_GOLDEN=1)";
+  const Status read = ReadPng(path.string(), &golden);
+  ASSERT_TRUE(read.ok()) << read.message() << " (regenerate with ROTORWAKE_UPDATE_GOLDEN=1)";
   ASSERT_EQ(golden.width, image.width);
   ASSERT_EQ(golden.height, image.height);
   const ImageDifference d = CompareImages(image, golden);

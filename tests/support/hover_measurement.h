@@ -26,12 +26,12 @@ struct HoverMean {
 inline HoverMean MeasureHover(Simulation* sim, int settle, int mean) {
   HoverMean m;
   const int n = sim->steps_per_revolution();
-  for (int s = 0; s < settle * n; ++s) EXPECT_TRUE(sim->Step().ok);
+  for (int s = 0; s < settle * n; ++s) EXPECT_TRUE(sim->Step().ok());
   const double w = 1.0 / (mean * n);
   for (int s = 0; s < mean * n; ++s) {
-    const SimulationStatus st = sim->Step();
-    EXPECT_TRUE(st.ok) << st.message;
-    if (!st.ok) return m;
+    const Status st = sim->Step();
+    EXPECT_TRUE(st.ok()) << st.message();
+    if (!st.ok()) return m;
     const RotorOutput& o = sim->rotors()[0];
     m.ct += w * o.loads.ct;
     m.cpi += w * o.loads.cpi;

@@ -14,8 +14,8 @@ inline std::unique_ptr<Canvas> MakeCanvas(int width, int height, Color backgroun
   options.height_px = height;
   options.background = background;
   std::unique_ptr<Canvas> canvas;
-  const RenderStatus status = Canvas::Create(options, &canvas);
-  EXPECT_TRUE(status.ok) << status.message;
+  const Status status = Canvas::Create(options, &canvas);
+  EXPECT_TRUE(status.ok()) << status.message();
   return canvas;
 }
 

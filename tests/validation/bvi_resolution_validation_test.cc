@@ -59,7 +59,7 @@ StudyCounts RunStudy(Case c, const PitchControls& controls) {
   const int every = static_cast<int>(std::lround(10.0 / c.numerics.dpsi_deg));
   const double omega = c.rotors[0].omega_rad_s;
   for (int s = 1; s <= 3 * per_rev; ++s) {
-    EXPECT_TRUE(sim->Step().ok);
+    EXPECT_TRUE(sim->Step().ok());
     // The starting (prescribed) wake has left the disk after two revolutions (μ = 0.1 convects
     // it 1.26 R).
     if (s <= 2 * per_rev || s % every != 0) continue;

@@ -69,7 +69,7 @@ RampResponse RunRamp(double rate_deg_s) {
   if (!sim) return out;
   const int n = sim->steps_per_revolution();
   for (int s = 0; s < kRevsAtZero * n; ++s) {
-    if (!sim->Step().ok) {
+    if (!sim->Step().ok()) {
       ADD_FAILURE() << "step failed at θ0 = 0";
       return out;
     }
@@ -79,9 +79,9 @@ RampResponse RunRamp(double rate_deg_s) {
   const double rev_s = 2.0 * kPi / c.rotors[0].omega_rad_s;
   out.ramp_end_revs = 12.0 / rate_deg_s / rev_s;
   for (int s = 0; s < kRevsAfterStart * n; ++s) {
-    const SimulationStatus st = sim->Step();
-    if (!st.ok) {
-      ADD_FAILURE() << "step failed: " << st.message;
+    const Status st = sim->Step();
+    if (!st.ok()) {
+      ADD_FAILURE() << "step failed: " << st.message();
       return out;
     }
     const RotorOutput& o = sim->rotors()[0];

@@ -145,19 +145,19 @@ Response RunOscillation(double frequency_hz, int fit_revs, double blade_phase_de
   if (!probes) return out;
   const int n = sim->steps_per_revolution();
   for (int s = 0; s < kSettleRevs * n; ++s) {
-    if (!sim->Step().ok) return out;
+    if (!sim->Step().ok()) return out;
   }
   sim->StartManeuver();
   const double t0 = sim->time_s();
   for (int s = 0; s < kTransientRevs * n; ++s) {
-    if (!sim->Step().ok) return out;
+    if (!sim->Step().ok()) return out;
   }
   std::vector<double> t, ct, cp;
   std::vector<std::vector<double>> w(kStations);
   for (int s = 0; s < fit_revs * n; ++s) {
-    const SimulationStatus st = sim->Step();
-    if (!st.ok) {
-      ADD_FAILURE() << st.message;
+    const Status st = sim->Step();
+    if (!st.ok()) {
+      ADD_FAILURE() << st.message();
       return out;
     }
     probes->Sample(*sim, false, true);

@@ -41,8 +41,8 @@ Power MeanPower(Simulation* sim, int revolutions) {
   Power p;
   const int n = sim->steps_per_revolution() * revolutions;
   for (int s = 0; s < n; ++s) {
-    const SimulationStatus st = sim->Step();
-    EXPECT_TRUE(st.ok) << st.message;
+    const Status st = sim->Step();
+    EXPECT_TRUE(st.ok()) << st.message();
     p.cp += sim->rotors()[0].loads.cp / n;
     p.cpi += sim->rotors()[0].loads.cpi / n;
     p.ct += sim->rotors()[0].loads.ct / n;

@@ -30,7 +30,7 @@ Vector3d Tip(int blade, double t) {
 }
 
 struct HoverResult {
-  WakeStatus status;
+  Status status;
   long steps_done = 0;
   double max_radius = 0.0;           // over all markers and steps, R = 1
   double max_height = -1e9;          // highest marker (z up; the wake goes down)
@@ -112,7 +112,7 @@ HoverResult MarchHover(double dpsi_deg, double dzeta_deg, int revolutions, doubl
 }
 
 void ExpectHealthyHoverWake(const HoverResult& r, int steps) {
-  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  ASSERT_TRUE(r.status.ok()) << r.status.message();
   EXPECT_EQ(r.steps_done, steps);
   // Bounded: no marker runs away (the tip path is r = 1; the wake contracts below it).
   EXPECT_LT(r.max_radius, 1.2);
@@ -194,15 +194,22 @@ TEST(HelicalWakeValidation, TheCutDoesNotReachTheYoungWake) {
 TEST(HelicalWakeValidation, ForcedBlowUpIsReportedWithStepAndMarker) {
   // Forcing: circulation 30× the hover value with 1e-4 R cores and 10° steps makes the wake roll
   // up violently, markers passing through each other's cores; with a 2 ΩR limit (the healthy
-  // wake stays below 0.5 ΩR) the marcher must stop with kBlowUp, name a valid filament, marker
-  // and the step, and have kept the state of the step before.
+  // wake stays below 0.5 ΩR) the marcher must stop with kNumericalFailure, name a valid filament,
+  // marker and the step, and have kept the state of the step before.
   const HoverResult r = MarchHover(10.0, 10.0, 20, 1e-4, 30.0, 2.0);
-  std::printf("forced blow-up: %s\n", r.status.message.c_str());
-  ASSERT_EQ(r.status.code, WakeStatus::Code::kBlowUp) << r.status.message;
-  EXPECT_GE(r.status.filament, 0);
-  EXPECT_LT(r.status.filament, kBlades);
-  EXPECT_GE(r.status.marker, 1);
-  EXPECT_EQ(r.status.step, r.steps_done + 1);
+  std::printf("forced blow-up: %s\n", r.status.message().c_str());
+  ASSERT_EQ(r.status.code(), Status::Code::kNumericalFailure) << r.status.message();
+  long step = -1;
+  int filament = -1, marker = -1;
+  ASSERT_EQ(
+      std::sscanf(r.status.message().c_str(), "wake blow-up at step %ld, filament %d, marker %d",
+                  &step, &filament, &marker),
+      3)
+      << r.status.message();
+  EXPECT_GE(filament, 0);
+  EXPECT_LT(filament, kBlades);
+  EXPECT_GE(marker, 1);
+  EXPECT_EQ(step, r.steps_done + 1);
 }
 
 }  // namespace

@@ -36,9 +36,9 @@ std::vector<Revolution> RunRevolutions(bool coupling_corrector, int first, int l
   for (int rev = 1; rev <= last; ++rev) {
     Revolution r;
     for (int s = 0; s < n; ++s) {
-      const SimulationStatus st = sim->Step();
-      EXPECT_TRUE(st.ok) << st.message;
-      if (!st.ok) return {};
+      const Status st = sim->Step();
+      EXPECT_TRUE(st.ok()) << st.message();
+      if (!st.ok()) return {};
       r.ct.push_back(sim->rotors()[0].loads.ct);
       r.mean += sim->rotors()[0].loads.ct / n;
     }

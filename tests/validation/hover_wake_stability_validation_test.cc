@@ -71,8 +71,8 @@ struct HelicalHover {
     for (int n = first; n < first + count; ++n) {
       in.attachment_m.clear();
       for (int b = 0; b < blades; ++b) in.attachment_m.push_back(Tip(b, n * dt()));
-      const WakeStatus s = m->Step(in);
-      ASSERT_TRUE(s.ok()) << s.message;
+      const Status s = m->Step(in);
+      ASSERT_TRUE(s.ok()) << s.message();
     }
   }
 };

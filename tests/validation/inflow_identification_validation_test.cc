@@ -53,7 +53,7 @@ InflowSeries MarchRamp() {
   EXPECT_TRUE(sim) << error;
   InflowSeries s;
   if (!sim) return s;
-  for (int i = 0; i < kSettleSteps; ++i) EXPECT_TRUE(sim->Step().ok);
+  for (int i = 0; i < kSettleSteps; ++i) EXPECT_TRUE(sim->Step().ok());
   sim->StartManeuver();
   const double t_start = sim->time_s();
   auto record = [&] {
@@ -63,8 +63,8 @@ InflowSeries MarchRamp() {
   };
   record();
   for (int i = 0; i < kResponseSteps; ++i) {
-    const solver::SimulationStatus status = sim->Step();
-    EXPECT_TRUE(status.ok) << status.message;
+    const Status status = sim->Step();
+    EXPECT_TRUE(status.ok()) << status.message();
     record();
   }
   return s;

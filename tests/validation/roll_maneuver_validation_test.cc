@@ -62,7 +62,7 @@ RollRun FlyRoll(RollSequence sequence) {
   };
   std::vector<std::vector<double>> steady(4);
   for (int s = 0; s < 2 * n; ++s) {
-    EXPECT_TRUE(sim->Step().ok);
+    EXPECT_TRUE(sim->Step().ok());
     if (s >= n) record_crossings(&steady);
   }
   double lo = 1e9, hi = -1e9;
@@ -75,9 +75,9 @@ RollRun FlyRoll(RollSequence sequence) {
   out.steady_beta_spread_deg = hi - lo;
   sim->StartManeuver();
   for (int s = 0; s < 6 * n; ++s) {
-    const SimulationStatus st = sim->Step();
-    EXPECT_TRUE(st.ok) << st.message;
-    if (!st.ok) break;
+    const Status st = sim->Step();
+    EXPECT_TRUE(st.ok()) << st.message();
+    if (!st.ok()) break;
     out.cp.push_back(sim->rotors()[0].loads.cp);
     out.roll_deg.push_back(sim->flight_state().attitude.roll_rad / kDeg);
     record_crossings(&out.beta_at_90);

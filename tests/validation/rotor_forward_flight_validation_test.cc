@@ -55,7 +55,7 @@ TEST_P(ForwardFlightTrim, ConvergesToThrustWithLevelDisk) {
   double ct = 0.0, cpi = 0.0;
   const int n = 4 * sim->steps_per_revolution();
   for (int s = 0; s < n; ++s) {
-    ASSERT_TRUE(sim->Step().ok);
+    ASSERT_TRUE(sim->Step().ok());
     ct += sim->rotors()[0].loads.ct / n;
     cpi += sim->rotors()[0].loads.cpi / n;
   }

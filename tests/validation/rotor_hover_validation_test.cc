@@ -50,7 +50,7 @@ class Hover : public ::testing::Test {
     const double radius = c.rotors[0].radius_m;
     TipPath p;
     for (int s = 0; s < steps; ++s) {
-      EXPECT_TRUE(sim->Step().ok);
+      EXPECT_TRUE(sim->Step().ok());
       for (int k = 0; k < blades; ++k) {
         const VortexFilament& f = sim->wake().filaments()[k * sim->filaments_per_blade()];
         p.r.resize(f.markers(), 0.0);

@@ -40,7 +40,7 @@ TEST_F(AirfoilCommandTest, WritesTheBuiltInSectionAsAC81TableTheLoaderReads) {
   std::ostringstream out, err;
   ASSERT_EQ(RunAirfoil(AirfoilOptions{}, out, err), kExitOk) << err.str();
   solver::AirfoilTable table;
-  const IoStatus s = ParseC81(out.str(), "stdout", &table);
+  const Status s = ParseC81(out.str(), "stdout", &table);
   ASSERT_TRUE(s.ok()) << s.message();
   EXPECT_EQ(table.name, "naca0012");
   ExpectTableOfTheModel(table, AirfoilOptions{}.mach);

@@ -75,8 +75,8 @@ TEST_F(GallerySlowTest, QuickGalleryOfTwoCasesHasEveryFigureAndAWorkingPage) {
     for (const GalleryFigure& f : c.figures) {
       const fs::path png = gallery / c.name / (f.id + ".png");
       render::Image image;
-      const render::PngResult r = render::ReadPng(png.string(), &image);
-      ASSERT_TRUE(r.ok) << png << ": " << r.message;
+      const Status r = render::ReadPng(png.string(), &image);
+      ASSERT_TRUE(r.ok()) << png << ": " << r.message();
       EXPECT_EQ(image.width, manifest.width_px) << png;
       EXPECT_EQ(image.height, manifest.height_px) << png;
       EXPECT_GT(DistinctColours(image), 20u) << png << " looks blank";
@@ -130,7 +130,7 @@ TEST_F(GallerySlowTest, QuickGalleryOfTwoCasesHasEveryFigureAndAWorkingPage) {
           (browser + "--screenshot='" + shot.string() + "' " + page + " >/dev/null 2>&1").c_str()),
       0);
   render::Image screenshot;
-  ASSERT_TRUE(render::ReadPng(shot.string(), &screenshot).ok);
+  ASSERT_TRUE(render::ReadPng(shot.string(), &screenshot).ok());
   EXPECT_EQ(screenshot.width, 1280);
   EXPECT_EQ(screenshot.height, 2000);
   EXPECT_GT(DistinctColours(screenshot), 20u);

@@ -15,7 +15,7 @@
 #include <sstream>
 #include <string>
 
-#include "io_status.h"
+#include "message_text.h"
 #include "scratch_dir.h"
 
 namespace rotorwake::cli {

@@ -40,7 +40,7 @@ struct Invocation {
 
 CsvTable ReadCsv(const fs::path& path) {
   CsvTable table;
-  const IoStatus s = CsvTable::Read(path, &table);
+  const Status s = CsvTable::Read(path, &table);
   EXPECT_TRUE(s.ok()) << s.message();
   return table;
 }

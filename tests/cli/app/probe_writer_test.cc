@@ -49,14 +49,14 @@ output:
 
 std::vector<double> Column(const CsvTable& t, std::string_view name) {
   std::vector<double> v;
-  const IoStatus s = t.Column(name, &v);
+  const Status s = t.Column(name, &v);
   EXPECT_TRUE(s.ok()) << s.message();
   return v;
 }
 
 CsvTable Read(const fs::path& path) {
   CsvTable t;
-  const IoStatus s = CsvTable::Read(path, &t);
+  const Status s = CsvTable::Read(path, &t);
   EXPECT_TRUE(s.ok()) << s.message();
   return t;
 }

@@ -66,7 +66,7 @@ TEST(SpanwiseHarmonic, RecoversAnalyticAmplitudeAndLagTo1e9) {
     EXPECT_DOUBLE_EQ(h.station[k], station[k]);
   }
   // Less than a period after the earliest start: an error that says so.
-  const IoStatus short_data = FitSpanwiseHarmonic(t, inflow, station, excitation, 0.95, &h);
+  const Status short_data = FitSpanwiseHarmonic(t, inflow, station, excitation, 0.95, &h);
   EXPECT_FALSE(short_data.ok());
   EXPECT_NE(short_data.message().find("less than one period"), std::string::npos)
       << short_data.message();
@@ -126,7 +126,7 @@ output:
 TEST_F(ProfileRenderTest, LoadsTheRakeAndRecoversTheHarmonic) {
   WriteRun(true);
   ProfileFigure figure;
-  const IoStatus s = LoadProfileFigure(dir(), {}, "synthetic-osc", &figure);
+  const Status s = LoadProfileFigure(dir(), {}, "synthetic-osc", &figure);
   ASSERT_TRUE(s.ok()) << s.message();
   EXPECT_EQ(figure.stem, "profile_rake");
   EXPECT_EQ(figure.x_label, "r/R [-]");
@@ -148,7 +148,7 @@ TEST_F(ProfileRenderTest, WritesTheTwoPanelPng) {
   EXPECT_NE(out_.str().find(png.string()), std::string::npos) << out_.str();
   render::Image image;
   std::map<std::string, std::string> text;
-  ASSERT_TRUE(render::ReadPng(png.string(), &image, &text).ok);
+  ASSERT_TRUE(render::ReadPng(png.string(), &image, &text).ok());
   EXPECT_EQ(image.width, 320);
   EXPECT_EQ(image.height, 240);
   EXPECT_EQ(text["figure"], "profile");

@@ -125,7 +125,7 @@ TEST_F(RenderCommandTest, WakeLatestStepToFiguresWithMetadata) {
   ASSERT_TRUE(std::filesystem::exists(png)) << out_.str();
   render::Image image;
   std::map<std::string, std::string> text;
-  ASSERT_TRUE(render::ReadPng(png.string(), &image, &text).ok);
+  ASSERT_TRUE(render::ReadPng(png.string(), &image, &text).ok());
   EXPECT_EQ(image.width, 320);
   EXPECT_EQ(text["case"], "synthetic-hover");
   EXPECT_EQ(text["time_s"], std::to_string(0.02));
@@ -190,9 +190,9 @@ TEST_F(RenderCommandTest, HistoryChartsFromHistoryCsv) {
   for (const char* panel : {"history_thrust", "history_power", "history_flapping"}) {
     render::Image image;
     std::map<std::string, std::string> text;
-    ASSERT_TRUE(render::ReadPng((dir() / "figures" / (std::string(panel) + ".png")).string(),
-                                &image, &text)
-                    .ok)
+    ASSERT_TRUE(
+        render::ReadPng((dir() / "figures" / (std::string(panel) + ".png")).string(), &image, &text)
+            .ok())
         << panel;
     EXPECT_EQ(image.width, 320);
     EXPECT_EQ(image.height, 240);
@@ -254,7 +254,7 @@ rotors: [{name: main, blades: 4, radius_m: 1.0, chord_m: 0.08, omega_rad_s: 100,
   options.what = "lift";
   ASSERT_EQ(Run(options), kExitOk) << err_.str();
   render::Image image;
-  ASSERT_TRUE(render::ReadPng((dir() / "figures" / "lift_main.png").string(), &image).ok);
+  ASSERT_TRUE(render::ReadPng((dir() / "figures" / "lift_main.png").string(), &image).ok());
   const render::DiskMapGeometry g = render::LayoutDiskMap(320, 240);
   const auto hex_at = [&](const Eigen::Vector2d& p) {
     const std::size_t i =
@@ -304,13 +304,13 @@ TEST_F(RenderCommandTest, RendersARealRunDirectory) {
   render::Image image;
   std::map<std::string, std::string> text;
   ASSERT_TRUE(
-      render::ReadPng((run / "figures" / "wake_top_000018.png").string(), &image, &text).ok);
+      render::ReadPng((run / "figures" / "wake_top_000018.png").string(), &image, &text).ok());
   EXPECT_EQ(text["case"], "tiny_hover");
   std::printf("wake: coloured fraction %.4f\n", ColouredFraction(image));
   EXPECT_GT(ColouredFraction(image), 0.002) << "the wake's filaments are coloured by age";
   // The lift map fills the disk with its colour map: measured 31 % of the figure, bound 10 %
   // (the wake: 2.0 %, bound 0.2 %, as the charts).
-  ASSERT_TRUE(render::ReadPng((run / "figures" / "lift_main.png").string(), &image, &text).ok);
+  ASSERT_TRUE(render::ReadPng((run / "figures" / "lift_main.png").string(), &image, &text).ok());
   EXPECT_EQ(text["figure"], "lift");
   std::printf("lift: coloured fraction %.4f\n", ColouredFraction(image));
   EXPECT_GT(ColouredFraction(image), 0.1);
@@ -321,11 +321,10 @@ TEST_F(RenderCommandTest, MissingFfmpegIsAClearError) {
   render::VideoOptions options;
   options.ffmpeg = "/nonexistent/ffmpeg";
   std::unique_ptr<render::VideoEncoder> encoder;
-  const render::RenderStatus status =
-      render::VideoEncoder::Open((dir() / "x.mp4").string(), options, &encoder);
-  EXPECT_FALSE(status.ok);
-  EXPECT_TRUE(status.unavailable);
-  EXPECT_NE(status.message.find("install ffmpeg"), std::string::npos);
+  const Status status = render::VideoEncoder::Open((dir() / "x.mp4").string(), options, &encoder);
+  EXPECT_FALSE(status.ok());
+  EXPECT_TRUE((status.code() == Status::Code::kUnavailable));
+  EXPECT_NE(status.message().find("install ffmpeg"), std::string::npos);
 }
 
 // --what flow (cli/figures/flow_figure.h) on a synthetic run: a plane probe "xz" in the hub frame
@@ -390,7 +389,7 @@ TEST_F(RenderFlowTest, LastRevolutionMeanAtDefaultSize) {
   const auto png = dir() / "figures" / "flow_xz_rev2.png";
   render::Image image;
   std::map<std::string, std::string> text;
-  ASSERT_TRUE(render::ReadPng(png.string(), &image, &text).ok) << out_.str();
+  ASSERT_TRUE(render::ReadPng(png.string(), &image, &text).ok()) << out_.str();
   EXPECT_EQ(image.width, 1600);
   EXPECT_EQ(image.height, 1200);
   EXPECT_EQ(text["figure"], "flow");
@@ -482,7 +481,7 @@ TEST_F(RenderCommandTest, DirectivityMapsOfABviRun) {
     const auto png = run / "figures" / ("directivity_" + step + ".png");
     render::Image image;
     std::map<std::string, std::string> text;
-    ASSERT_TRUE(render::ReadPng(png.string(), &image, &text).ok) << png;
+    ASSERT_TRUE(render::ReadPng(png.string(), &image, &text).ok()) << png;
     EXPECT_EQ(image.width, 320);
     EXPECT_EQ(text["figure"], "directivity");
     EXPECT_EQ(text["case"], "resolution-study");

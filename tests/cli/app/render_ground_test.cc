@@ -112,7 +112,7 @@ TEST_F(RenderGroundTest, TinyHoverInGroundEffectDrawsGroundAndImageWake) {
                                .Project(ground.At(std::nullopt)->point_m, 1600, 1200)
                                .y();
   render::Image frame;
-  ASSERT_TRUE(render::ReadPng((run / "figures" / "wake_side_000018.png").string(), &frame).ok);
+  ASSERT_TRUE(render::ReadPng((run / "figures" / "wake_side_000018.png").string(), &frame).ok());
   for (int x : {100, 1200}) {
     // The 2 px line straddles frame_row (rows frame_row − 1 and frame_row, ± MSAA).
     std::uint32_t darkest = 0xffffff;
@@ -132,7 +132,7 @@ TEST_F(RenderGroundTest, TinyHoverInGroundEffectDrawsGroundAndImageWake) {
   std::ostringstream out, err;
   ASSERT_EQ(RunRender(options, out, err), kExitOk) << err.str();
   render::Image image;
-  ASSERT_TRUE(render::ReadPng(options.out, &image).ok);
+  ASSERT_TRUE(render::ReadPng(options.out, &image).ok());
   ASSERT_EQ(image.width, 320);
 
   // The camera the command used: the last snapshot's framing with the ground.

@@ -64,21 +64,21 @@ struct Invocation {
 // The values of column `name`; a failure (and an empty vector) when it is missing.
 std::vector<double> Column(const CsvTable& table, std::string_view name) {
   std::vector<double> values;
-  const IoStatus s = table.Column(name, &values);
+  const Status s = table.Column(name, &values);
   EXPECT_TRUE(s.ok()) << s.message();
   return values;
 }
 
 CsvTable ReadCsv(const fs::path& path) {
   CsvTable table;
-  const IoStatus s = CsvTable::Read(path, &table);
+  const Status s = CsvTable::Read(path, &table);
   EXPECT_TRUE(s.ok()) << s.message();
   return table;
 }
 
 nlohmann::json Manifest(const fs::path& run) {
   nlohmann::json m;
-  const IoStatus s = ReadManifest(run / "manifest.json", &m);
+  const Status s = ReadManifest(run / "manifest.json", &m);
   EXPECT_TRUE(s.ok()) << s.message();
   return m;
 }

@@ -51,7 +51,7 @@ std::string HandWrittenC81() {
 
 TEST(C81Table, ReadsFixedColumnsWithTouchingFieldsAndContinuationLines) {
   solver::AirfoilTable t;
-  const IoStatus s = ParseC81(HandWrittenC81(), "hand.c81", &t);
+  const Status s = ParseC81(HandWrittenC81(), "hand.c81", &t);
   ASSERT_TRUE(s.ok()) << s.message();
   EXPECT_EQ(t.name, "TEST SECTION");
   ASSERT_EQ(t.cl.mach.size(), 10u);
@@ -71,7 +71,7 @@ TEST(C81Table, WriterRoundTripsTheBuiltInModelsTable) {
   // Every line after the header is whole 7-column fields.
   EXPECT_EQ(text.substr(0, 42), "NACA 0012" + std::string(21, ' ') + " 591 591 591");
   solver::AirfoilTable read;
-  const IoStatus s = ParseC81(text, "naca0012.c81", &read);
+  const Status s = ParseC81(text, "naca0012.c81", &read);
   ASSERT_TRUE(s.ok()) << s.message();
   ASSERT_EQ(read.cl.values.size(), written.cl.values.size());
   for (std::size_t i = 0; i < read.cl.values.size(); ++i) {
@@ -95,7 +95,7 @@ TEST(C81Table, ReadsWhitespaceSeparatedFilesAndCountsAfterAShortTitle) {
       "-180 0\n"
       "180 0\n";
   solver::AirfoilTable t;
-  const IoStatus s = ParseC81(text, "flat.c81", &t);
+  const Status s = ParseC81(text, "flat.c81", &t);
   ASSERT_TRUE(s.ok()) << s.message();
   EXPECT_EQ(t.name, "flat");
   EXPECT_DOUBLE_EQ(t.cd.At(1, 0), 0.02);
@@ -103,7 +103,7 @@ TEST(C81Table, ReadsWhitespaceSeparatedFilesAndCountsAfterAShortTitle) {
 
 TEST(C81Table, ErrorsNameTheFileLineAndTable) {
   solver::AirfoilTable t;
-  IoStatus s = ParseC81("no counts here\n", "a.c81", &t);
+  Status s = ParseC81("no counts here\n", "a.c81", &t);
   EXPECT_FALSE(s.ok());
   EXPECT_NE(s.message().find("a.c81:1: expected a C81 header"), std::string::npos) << s.message();
   std::string text = HandWrittenC81();

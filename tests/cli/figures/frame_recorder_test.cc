@@ -68,7 +68,7 @@ TEST_F(FrameRecorderTest, TwoFramesAndAVideo) {
   }
   render::Image image;
   std::map<std::string, std::string> text;
-  ASSERT_TRUE(render::ReadPng((Figures() / "wake_top_000018.png").string(), &image, &text).ok);
+  ASSERT_TRUE(render::ReadPng((Figures() / "wake_top_000018.png").string(), &image, &text).ok());
   EXPECT_EQ(image.width, 1600);
   EXPECT_EQ(image.height, 1200);
   EXPECT_NEAR(std::stod(text["time_s"]), 18 * kDtS, 1e-6);
@@ -140,7 +140,7 @@ TEST_F(FrameRecorderTest, DirectivityFramesFromTheRunsBviFiles) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
   for (const char* name : {"directivity_top_000000.png", "directivity_top_000018.png"}) {
     render::Image image;
-    ASSERT_TRUE(render::ReadPng((Figures() / name).string(), &image).ok) << name;
+    ASSERT_TRUE(render::ReadPng((Figures() / name).string(), &image).ok()) << name;
     EXPECT_EQ(image.width, 1600);
     EXPECT_EQ(image.height, 1200);
   }

@@ -97,7 +97,7 @@ TEST_F(AtomicFileTest, PartialNameIsVisibleAndDetachKeepsIt) {
 
 TEST_F(AtomicFileTest, OpenInMissingDirectoryReportsThePath) {
   AtomicFile file;
-  const IoStatus status = file.Open(dir() / "no_such_dir" / "x.csv");
+  const Status status = file.Open(dir() / "no_such_dir" / "x.csv");
   ASSERT_FALSE(status.ok());
   EXPECT_NE(status.message().find("no_such_dir"), std::string::npos) << status.message();
   EXPECT_NE(status.message().find("No such file or directory"), std::string::npos)

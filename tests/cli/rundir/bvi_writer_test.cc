@@ -54,7 +54,7 @@ TEST_F(BviRecorderTest, SnapshotsAndRevolutionCountsMatchFindBvi) {
   int count = 0, supersonic = 0, snapshots_checked = 0, rows_total = 0;
   for (int n = 0; n <= 2 * per_rev; ++n) {
     if (n > 0) {
-      ASSERT_TRUE(sim->Step().ok);
+      ASSERT_TRUE(sim->Step().ok());
     }
     const bool snapshot = n % 9 == 0;
     ASSERT_TRUE(recorder.Record(run, *sim, sim->time_s(), snapshot).ok());
@@ -132,7 +132,7 @@ TEST_F(BviRecorderTest, MissDistanceKeyLimitsTheInteractions) {
     *max_miss = 0.0;
     for (int n = 0; n <= sim->steps_per_revolution(); ++n) {
       if (n > 0) {
-        EXPECT_TRUE(sim->Step().ok);
+        EXPECT_TRUE(sim->Step().ok());
       }
       EXPECT_TRUE(recorder.Record(run, *sim, sim->time_s(), n % 9 == 0).ok());
       if (n % 9 != 0) continue;

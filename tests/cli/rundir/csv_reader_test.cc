@@ -43,7 +43,7 @@ TEST(CsvReader, MissingColumnErrorListsTheColumns) {
   CsvTable table;
   ASSERT_TRUE(CsvTable::Parse("time_s,main.CT\n0,0.008\n", "history.csv", &table).ok());
   std::vector<double> values;
-  const IoStatus status = table.Column("main.CQ", &values);
+  const Status status = table.Column("main.CQ", &values);
   ASSERT_FALSE(status.ok());
   EXPECT_EQ(status.message(), "history.csv: no column 'main.CQ' (columns: time_s, main.CT)");
   EXPECT_FALSE(table.HasColumn("main.CQ"));
@@ -53,11 +53,11 @@ TEST(CsvReader, BadCellAndRaggedRowNameTheLine) {
   CsvTable table;
   ASSERT_TRUE(CsvTable::Parse("# units: a=s\na\n1\nfoo\n", "t.csv", &table).ok());
   std::vector<double> values;
-  const IoStatus bad_cell = table.Column("a", &values);
+  const Status bad_cell = table.Column("a", &values);
   ASSERT_FALSE(bad_cell.ok());
   EXPECT_EQ(bad_cell.message(), "t.csv:4: column 'a': 'foo' is not a number");
 
-  const IoStatus ragged = CsvTable::Parse("a,b\n1,2\n3\n", "r.csv", &table);
+  const Status ragged = CsvTable::Parse("a,b\n1,2\n3\n", "r.csv", &table);
   ASSERT_FALSE(ragged.ok());
   EXPECT_EQ(ragged.message(), "r.csv:3: 1 fields, header has 2");
   EXPECT_EQ(table.num_rows(), 0u);  // left empty on error
@@ -69,7 +69,7 @@ TEST(CsvReader, BadCellAndRaggedRowNameTheLine) {
 
 TEST(CsvReader, MissingFileNamesThePath) {
   CsvTable table;
-  const IoStatus status = CsvTable::Read("/nonexistent/rotorwake/roll.csv", &table);
+  const Status status = CsvTable::Read("/nonexistent/rotorwake/roll.csv", &table);
   ASSERT_FALSE(status.ok());
   EXPECT_NE(status.message().find("/nonexistent/rotorwake/roll.csv"), std::string::npos);
 }

@@ -138,7 +138,7 @@ TEST_F(CsvWriterTest, RowOfWrongWidthIsAnErrorNamingTheFile) {
   CsvWriter writer;
   ASSERT_TRUE(
       writer.Open(dir() / "blades.csv", {{"time_s", "s"}, {"main.b1.beta_deg", "deg"}}).ok());
-  const IoStatus status = writer.WriteRow({1.0, 2.0, 3.0});
+  const Status status = writer.WriteRow({1.0, 2.0, 3.0});
   ASSERT_FALSE(status.ok());
   EXPECT_NE(status.message().find("blades.csv"), std::string::npos) << status.message();
   EXPECT_NE(status.message().find("3 values, header has 2"), std::string::npos) << status.message();

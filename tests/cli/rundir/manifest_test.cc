@@ -123,7 +123,7 @@ TEST_F(ManifestTest, InterruptedRunSaysWhereItStoppedAndResumeClearsIt) {
 TEST_F(ManifestTest, EndingAsRunningOrWithoutAStartIsAnError) {
   const auto path = dir() / "manifest.json";
   ManifestEnd end;
-  const IoStatus missing = WriteManifestEnd(path, end);
+  const Status missing = WriteManifestEnd(path, end);
   ASSERT_FALSE(missing.ok());
   EXPECT_NE(missing.message().find("manifest.json"), std::string::npos) << missing.message();
 

@@ -63,7 +63,7 @@ TEST_F(RunDirectoryTest, PreviousRunIsRefusedOrReplaced) {
   Touch(root / ".blades.csv.tmp.4242");  // a killed writer's temporary file
   run = RunDirectory(root);              // the first run has ended: its lock is released
 
-  const IoStatus refused = RunDirectory::Create(root, RunDirectoryOptions(), &run);
+  const Status refused = RunDirectory::Create(root, RunDirectoryOptions(), &run);
   ASSERT_FALSE(refused.ok());
   EXPECT_NE(refused.message().find("already holds a run"), std::string::npos);
   EXPECT_TRUE(std::filesystem::exists(run.manifest_json()));
@@ -91,7 +91,7 @@ TEST_F(RunDirectoryTest, UsersOwnCaseYamlIsNotReplaced) {
   std::filesystem::create_directories(root);
   Touch(root / "case.yaml");
   RunDirectory run(root);
-  const IoStatus refused = RunDirectory::Create(root, RunDirectoryOptions(), &run);
+  const Status refused = RunDirectory::Create(root, RunDirectoryOptions(), &run);
   ASSERT_FALSE(refused.ok());
   EXPECT_NE(refused.message().find("case.yaml that no run wrote"), std::string::npos);
   RunDirectoryOptions force;
@@ -109,7 +109,7 @@ TEST_F(RunDirectoryTest, SecondWriterIsRefusedWhileTheFirstHoldsTheLock) {
   RunDirectoryOptions replace;
   replace.replace_previous_run = true;
   RunDirectory second(root);
-  const IoStatus refused = RunDirectory::Create(root, replace, &second);
+  const Status refused = RunDirectory::Create(root, replace, &second);
   ASSERT_FALSE(refused.ok());
   EXPECT_NE(refused.message().find("is being written by process " + std::to_string(::getpid())),
             std::string::npos)
@@ -157,7 +157,7 @@ TEST_F(RunDirectoryTest, OpenExistingRemovesWhatAKilledWriterLeftHalfWritten) {
 TEST_F(RunDirectoryTest, RootThatIsAFileIsAnError) {
   Touch(dir() / "file");
   RunDirectory run(dir());
-  const IoStatus status = RunDirectory::Create(dir() / "file", RunDirectoryOptions(), &run);
+  const Status status = RunDirectory::Create(dir() / "file", RunDirectoryOptions(), &run);
   ASSERT_FALSE(status.ok());
   EXPECT_NE(status.message().find("not a directory"), std::string::npos);
 }

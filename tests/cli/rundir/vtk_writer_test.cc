@@ -314,7 +314,7 @@ TEST_F(VtkWriterTest, InconsistentInputIsRefusedAndNothingIsWritten) {
   VtkPolyData cells = TwoFilaments();
   cells.vertices = {0};  // adds a cell, so cell data needs 3 tuples
   for (const VtkPolyData* bad : {&range, &length, &components, &cells}) {
-    const IoStatus status = WriteVtp(dir() / "bad.vtp", *bad);
+    const Status status = WriteVtp(dir() / "bad.vtp", *bad);
     EXPECT_FALSE(status.ok());
     EXPECT_NE(status.message().find("bad.vtp"), std::string::npos) << status.message();
   }
@@ -350,7 +350,7 @@ TEST_F(VtkWriterTest, StructuredGridFileCarriesTheExtentsPointsAndArrays) {
   EXPECT_EQ(FindArray(xml, "FieldData", "TimeValue")->text, "0.5");
 
   grid.points.pop_back();
-  const IoStatus bad = WriteVts(dir() / "bad.vts", grid);
+  const Status bad = WriteVts(dir() / "bad.vts", grid);
   EXPECT_FALSE(bad.ok());
   EXPECT_NE(bad.message().find("a 3 × 2 grid needs 6 points, got 5"), std::string::npos)
       << bad.message();

@@ -31,7 +31,7 @@ TEST_P(VtpEncodingTest, RoundTripsWhatTheWriterWrites) {
   const auto path = dir() / "main_000003.vtp";
   ASSERT_TRUE(WriteVtp(path, data, GetParam()).ok());
   VtkPolyData back;
-  const IoStatus status = ReadVtp(path, &back);
+  const Status status = ReadVtp(path, &back);
   ASSERT_TRUE(status.ok()) << status.message();
   EXPECT_EQ(back.points, data.points);
   ASSERT_EQ(back.polylines.size(), 2u);
@@ -67,7 +67,7 @@ TEST_P(VtpEncodingTest, RoundTripsArraysOfSeveralBlocks) {
     const auto path = dir() / "big.vtp";
     ASSERT_TRUE(WriteVtp(path, data, GetParam()).ok());
     VtkPolyData back;
-    const IoStatus status = ReadVtp(path, &back);
+    const Status status = ReadVtp(path, &back);
     ASSERT_TRUE(status.ok()) << status.message();
     EXPECT_EQ(back.points, data.points);
     EXPECT_EQ(back.point_data[0].values, data.point_data[0].values);
@@ -97,7 +97,7 @@ TEST(VtpReader, ImpossibleCompressedArraysAreErrors) {
   };
   const auto message = [](const std::string& xml) {
     VtkPolyData data;
-    const IoStatus s = ParseVtp(xml, "z.vtp", &data);
+    const Status s = ParseVtp(xml, "z.vtp", &data);
     EXPECT_FALSE(s.ok());
     EXPECT_NE(s.message().find("z.vtp"), std::string::npos) << s.message();
     return s.message();
@@ -118,13 +118,13 @@ TEST(VtpReader, ImpossibleCompressedArraysAreErrors) {
 TEST_F(VtpReaderTest, RejectsForeignFiles) {
   VtkPolyData data;
   EXPECT_FALSE(ParseVtp("<VTKFile type=\"UnstructuredGrid\">", "x.vtp", &data).ok());
-  const IoStatus compressed = ParseVtp(
+  const Status compressed = ParseVtp(
       "<VTKFile type=\"PolyData\" header_type=\"UInt64\" compressor=\"vtkLZ4DataCompressor\">",
       "z.vtp", &data);
   EXPECT_FALSE(compressed.ok());
   EXPECT_NE(compressed.message().find("z.vtp"), std::string::npos);
   // A byte count that disagrees with the payload (8 bytes claimed, 16 present).
-  const IoStatus bad = ParseVtp(
+  const Status bad = ParseVtp(
       "<VTKFile type=\"PolyData\" header_type=\"UInt64\"><PolyData><Piece><Points>"
       "<DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\" format=\"binary\">"
       "CAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAA</DataArray></Points></Piece></PolyData></VTKFile>",
@@ -134,7 +134,7 @@ TEST_F(VtpReaderTest, RejectsForeignFiles) {
 
 TEST_F(VtpReaderTest, MissingFileNamesThePath) {
   VtkPolyData data;
-  const IoStatus status = ReadVtp(dir() / "nope.vtp", &data);
+  const Status status = ReadVtp(dir() / "nope.vtp", &data);
   EXPECT_FALSE(status.ok());
   EXPECT_NE(status.message().find("nope.vtp"), std::string::npos);
 }
@@ -157,7 +157,7 @@ TEST_F(VtpReaderTest, NumberOfComponentsThatIsNotACountIsAnError) {
     edited.replace(at, from.size(),
                    std::string("Name=\"age_deg\" NumberOfComponents=\"") + bad + "\"");
     VtkPolyData back;
-    const IoStatus s = ParseVtp(edited, "edited.vtp", &back);
+    const Status s = ParseVtp(edited, "edited.vtp", &back);
     ASSERT_FALSE(s.ok()) << bad;
     EXPECT_NE(s.message().find("NumberOfComponents"), std::string::npos) << s.message();
   }
@@ -177,7 +177,7 @@ TEST(VtpReader, PolylineStartOutsideThePointsIsAnError) {
         " 0</DataArray><DataArray type=\"Int64\" Name=\"offsets\" "
         "format=\"ascii\">2</DataArray></Lines></Piece></VTKFile>";
     VtkPolyData data;
-    const IoStatus s = ParseVtp(xml, "edited.vtp", &data);
+    const Status s = ParseVtp(xml, "edited.vtp", &data);
     ASSERT_FALSE(s.ok()) << first;
     EXPECT_NE(s.message().find("edited.vtp: Lines connectivity[0] (polyline 0) is point"),
               std::string::npos)

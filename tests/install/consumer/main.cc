@@ -31,9 +31,9 @@ int main() {
     return 1;
   }
   for (int s = 0; s < sim->steps_per_revolution(); ++s) {
-    const SimulationStatus st = sim->Step();
-    if (!st.ok) {
-      std::fprintf(stderr, "step failed: %s\n", st.message.c_str());
+    const rotorwake::Status st = sim->Step();
+    if (!st.ok()) {
+      std::fprintf(stderr, "step failed: %s\n", st.message().c_str());
       return 1;
     }
   }

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "rotorwake/status.h"
+
 namespace rotorwake::analysis {
 
 struct InflowSeries {
@@ -19,19 +21,14 @@ struct InflowSeries {
   std::size_t size() const { return time_s.size(); }
 };
 
-struct SeriesStatus {
-  bool ok = true;
-  std::string message;
-};
-
 // Checks that every column has the length of time_s, holds finite values, and that time_s
 // increases strictly. Columns left empty are allowed only when `require_moments` is false for
 // cmx, cmy, lambda1c, lambda1s.
-SeriesStatus ValidateSeries(const InflowSeries& series, bool require_moments);
+Status ValidateSeries(const InflowSeries& series, bool require_moments);
 
 // The samples with t0_s ≤ t ≤ t1_s. Fails (message says why) when the window is empty, reversed
 // or outside [t_first, t_last] of the data.
-SeriesStatus SelectWindow(const InflowSeries& series, double t0_s, double t1_s, InflowSeries* out);
+Status SelectWindow(const InflowSeries& series, double t0_s, double t1_s, InflowSeries* out);
 
 // Centred moving average over `width_s` (e.g. one blade passage, 1/N_b rev = 2π/(N_b Ω)): removes
 // the N_b/rev ripple of the free-wake loads without the half-window lag a trailing average would

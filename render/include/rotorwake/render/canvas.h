@@ -11,7 +11,7 @@
 #include "rotorwake/render/color.h"
 #include "rotorwake/render/gl_backend.h"
 #include "rotorwake/render/png_image.h"
-#include "rotorwake/render/render_status.h"
+#include "rotorwake/status.h"
 
 namespace rotorwake::render {
 
@@ -41,7 +41,7 @@ class Canvas {
  public:
   // Creates the GL context, framebuffers and font atlas. Unavailable (not an error) when the
   // backend has no display/device or the font is missing.
-  static RenderStatus Create(const CanvasOptions& options, std::unique_ptr<Canvas>* canvas);
+  static Status Create(const CanvasOptions& options, std::unique_ptr<Canvas>* canvas);
   ~Canvas();
   Canvas(const Canvas&) = delete;
   Canvas& operator=(const Canvas&) = delete;
@@ -71,7 +71,7 @@ class Canvas {
 
   // Draws the scene, then the overlay, resolves the multisampled buffer and reads it back
   // (top row first). The queue is kept; call Clear() for the next frame.
-  RenderStatus Render(Image* image);
+  Status Render(Image* image);
 
  private:
   struct Impl;

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "rotorwake/status.h"
+
 namespace rotorwake::render {
 
 struct Image {
@@ -16,18 +18,13 @@ struct Image {
   Image(int w, int h) : width(w), height(h), rgba(static_cast<std::size_t>(w) * h * 4, 255) {}
 };
 
-struct PngResult {
-  bool ok = false;
-  std::string message;
-};
-
 // Writes `image` to `path` through a temporary file that is renamed at the end, so a killed
 // process never leaves a truncated PNG under the final name. `text` becomes tEXt chunks.
-PngResult WritePng(const std::string& path, const Image& image,
-                   const std::map<std::string, std::string>& text = {});
+Status WritePng(const std::string& path, const Image& image,
+                const std::map<std::string, std::string>& text = {});
 
 // Reads a PNG into RGBA8 (any colour type libpng can expand); `text` receives its tEXt chunks.
-PngResult ReadPng(const std::string& path, Image* image,
-                  std::map<std::string, std::string>* text = nullptr);
+Status ReadPng(const std::string& path, Image* image,
+               std::map<std::string, std::string>* text = nullptr);
 
 }  // namespace rotorwake::render

@@ -1,14 +1,14 @@
 #pragma once
 // MP4 video from rendered frames: raw RGBA frames piped to ffmpeg (libx264, yuv420p,
 // +faststart). ffmpeg runs as a child process reading stdin; a missing ffmpeg is reported as
-// RenderStatus::Unavailable with a clear message.
+// Status::Unavailable with a clear message.
 #include <sys/types.h>
 
 #include <memory>
 #include <string>
 
 #include "rotorwake/render/png_image.h"
-#include "rotorwake/render/render_status.h"
+#include "rotorwake/status.h"
 
 namespace rotorwake::render {
 
@@ -21,23 +21,23 @@ struct VideoOptions {
 
 class VideoEncoder {
  public:
-  static RenderStatus Open(const std::string& path, const VideoOptions& options,
-                           std::unique_ptr<VideoEncoder>* encoder);
+  static Status Open(const std::string& path, const VideoOptions& options,
+                     std::unique_ptr<VideoEncoder>* encoder);
   ~VideoEncoder();  // without Close: waits for ffmpeg and removes what it wrote
   VideoEncoder(const VideoEncoder&) = delete;
   VideoEncoder& operator=(const VideoEncoder&) = delete;
 
   // The frame must have the options' size.
-  RenderStatus AddFrame(const Image& frame);
+  Status AddFrame(const Image& frame);
   // Ends the stream, waits for ffmpeg and publishes the video under its path (written under a
   // hidden temporary name until then); ffmpeg's exit status and last stderr lines on failure.
-  RenderStatus Close();
+  Status Close();
   int frames() const { return frames_; }
 
  private:
   VideoEncoder() = default;
   // Ends the stream, waits for ffmpeg and renames its file to path_ (publish) or removes it.
-  RenderStatus Finish(bool publish);
+  Status Finish(bool publish);
   VideoOptions options_;
   std::string path_;
   std::string temp_path_;  // what ffmpeg writes until Close() renames it to path_

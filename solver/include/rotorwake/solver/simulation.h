@@ -29,6 +29,7 @@
 #include "rotorwake/solver/unsteady_airfoil.h"
 #include "rotorwake/solver/wake_marcher.h"
 #include "rotorwake/solver/weissinger.h"
+#include "rotorwake/status.h"
 
 namespace rotorwake::solver {
 
@@ -74,12 +75,6 @@ struct RotorOutput {
   std::vector<BladeOutput> blades;
 };
 
-struct SimulationStatus {
-  bool ok = true;
-  std::string message;
-  bool interrupted = false;  // refused by the stop request (set_stop_request); state unchanged
-};
-
 class Simulation {
  public:
   // Builds the rotors and the initial wake (a prescribed helix convected by the momentum-theory
@@ -88,10 +83,10 @@ class Simulation {
   static std::optional<Simulation> Create(const Case& c, std::string* error);
 
   // One step of Δψ for every rotor and the wake.
-  SimulationStatus Step();
+  Status Step();
   // A cooperative stop (e.g. a signal): while `stop` returns true, Step() refuses to begin a
-  // step (status `interrupted`), so whatever is stepping (the trim, the march) ends at the last
-  // completed step. Empty: never.
+  // step (Status::Code::kInterrupted), so whatever is stepping (the trim, the march) ends at the
+  // last completed step. Empty: never.
   void set_stop_request(std::function<bool()> stop) { stop_request_ = std::move(stop); }
 
   // The march's whole dynamic state — wake markers, circulation, ages, cores and strain, the
@@ -186,7 +181,7 @@ class Simulation {
     std::vector<std::vector<Eigen::VectorXd>> state;  // [rotor][blade] (β, β')
   };
   FlapPrediction PredictFlap();
-  SimulationStatus CorrectFlap(const FlapPrediction& predicted);
+  Status CorrectFlap(const FlapPrediction& predicted);
   WakeStepInput ShedAt(const Transforms& next) const;
 
   // Create's steps (simulation_setup.cc), in order; a false return sets *why.

@@ -17,6 +17,7 @@
 #include "rotorwake/solver/velocity_field.h"
 #include "rotorwake/solver/vortex_filament.h"
 #include "rotorwake/solver/wake_extension.h"
+#include "rotorwake/status.h"
 
 namespace rotorwake::solver {
 
@@ -41,16 +42,6 @@ struct WakeOptions {
 
   bool IsValid(std::string* error) const;
   int MarkersPerTrailingFilament() const;  // wake_length / Δψ + 1
-};
-
-struct WakeStatus {
-  enum class Code { kOk, kInvalidInput, kBlowUp };
-  Code code = Code::kOk;
-  std::string message;
-  long step = -1;     // step that failed (1 = first step after Initialize)
-  int filament = -1;  // where, for a blow-up
-  int marker = -1;
-  bool ok() const { return code == Code::kOk; }
 };
 
 // Initial filament: markers (marker 0 on the attachment for a trailing filament; a trailing one
@@ -87,9 +78,9 @@ class WakeMarcher {
   WakeMarcher(const WakeOptions& options, std::shared_ptr<const BodyMotion> motion);
 
   // Validates the options and the filaments and sets the state at `time_s`.
-  WakeStatus Initialize(const std::vector<FilamentInit>& filaments, double time_s);
+  Status Initialize(const std::vector<FilamentInit>& filaments, double time_s);
   // One predictor–corrector step. On failure the state is left at the last good step.
-  WakeStatus Step(const WakeStepInput& input);
+  Status Step(const WakeStepInput& input);
 
   double time_s() const { return time_s_; }
   long step() const { return step_; }
@@ -108,13 +99,13 @@ class WakeMarcher {
  private:
   friend void Visit(StateArchive& a, WakeMarcher& wake);    // checkpoints (simulation_state.cc)
   using Field = std::vector<std::vector<Eigen::Vector3d>>;  // per filament, per marker
-  WakeStatus Check(const WakeStepInput& input) const;
+  Status Check(const WakeStepInput& input) const;
   void Velocities(const std::vector<VortexFilament>& wake, double time_s,
                   const WakeStepInput& input, Field* v) const;
   void Convect(const Field& v_old, const Field* v_new, const WakeStepInput& input,
                std::vector<VortexFilament>* next) const;
   void ViscousSubsteps(const WakeStepInput& input, std::vector<VortexFilament>* next) const;
-  WakeStatus DetectBlowUp(const std::vector<VortexFilament>& next) const;
+  Status DetectBlowUp(const std::vector<VortexFilament>& next) const;
   // Holds markers at least one core radius above a ground plane (no-op without ground).
   void KeepAboveGround(double time_s, const WakeStepInput& input,
                        std::vector<VortexFilament>* next) const;
