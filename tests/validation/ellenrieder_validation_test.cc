@@ -16,9 +16,10 @@
 // Open gaps (docs/validation.md "Open gaps"): the three hot-wire comparisons are DISABLED. The
 // default far wake lumps each blade's inboard sheet into three trailers; 0.2 R below the disk
 // the rake's inboard stations (0.1–0.3 R) lie in the path of the root-most ones, whose passage
-// dominates what a point probe sees there (5 Hz amplitude 2.0–2.9 m/s at 0.1–0.3 R against
-// 0.24–0.32 m/s at 0.4–0.7 R), so the span-wise shape and phase of the rake's response are the
-// lumping's, not the flow's. The thrust and power harmonics (below) are unaffected.
+// dominates what a point probe sees there (5 Hz amplitude 1.1–1.7 m/s at 0.1–0.2 R against
+// 0.4–1.2 m/s at 0.3–0.7 R, and 1.9–3.1 m/s at 0.8–0.9 R where the tip vortices pass), so the
+// span-wise shape and phase of the rake's response are the lumping's, not the flow's. The thrust
+// and power harmonics (below) are unaffected.
 //
 // Stations. At 0.2 R below the disk the contracted slipstream ends near 0.83 R (Landgrebe's
 // contraction at that depth; the probe sees the tip vortices pass between 0.7 and 0.9 R), so the
@@ -220,7 +221,7 @@ TEST_F(Ellenrieder, MeanThrustIsThatOfTheExperiment) {
 }
 
 // Seed fig. 3.11a: at 5 Hz the amplitude is nominally constant over the span. Tolerance: over
-// 0.3–0.7 R max/min ≤ 1.5. Open gap (above): measured 8.4.
+// 0.3–0.7 R max/min ≤ 1.5. Open gap (above): measured 2.97.
 TEST_F(Ellenrieder, DISABLED_LowFrequencyAmplitudeIsNearlyUniform) {
   ASSERT_EQ(low_->stations.size(), static_cast<std::size_t>(kStations));
   double lo = 1e300, hi = 0.0;
@@ -235,7 +236,7 @@ TEST_F(Ellenrieder, DISABLED_LowFrequencyAmplitudeIsNearlyUniform) {
 
 // Seed fig. 3.11c: at 17.2 Hz the response is concentrated toward the tip. Tolerance: the
 // outboard-to-inboard amplitude ratio A(0.7 R)/A(0.4 R) at 17.2 Hz is at least 1.3 times the same
-// ratio at 5 Hz. Open gap (above): measured 0.80 at 17.2 Hz against 0.97 at 5 Hz.
+// ratio at 5 Hz. Open gap (above): measured 1.54 at 17.2 Hz against 1.92 at 5 Hz.
 TEST_F(Ellenrieder, DISABLED_HighFrequencyResponseMovesToTheTip) {
   ASSERT_EQ(low_->stations.size(), static_cast<std::size_t>(kStations));
   ASSERT_EQ(high_->stations.size(), static_cast<std::size_t>(kStations));
@@ -248,8 +249,8 @@ TEST_F(Ellenrieder, DISABLED_HighFrequencyResponseMovesToTheTip) {
 // Seed fig. 3.12: at low frequency the inflow is much more in phase with the pitch; as the
 // frequency rises the lag grows quickly over the inboard part of the blade. Tolerances: at 5 Hz the
 // lag is below 90° and varies by at most 15° over 0.3–0.7 R; at 17.2 Hz the lag at 0.3 R exceeds
-// that at 0.7 R by at least 30°. Open gap (above): measured 5 Hz −117° / 49° at 0.3 / 0.7 R,
-// 17.2 Hz 53° / 39°.
+// that at 0.7 R by at least 30°. Open gap (above): measured 5 Hz −16° / 60° at 0.3 / 0.7 R,
+// 17.2 Hz 63° / 89°.
 TEST_F(Ellenrieder, DISABLED_PhaseLagGrowsInboardWithFrequency) {
   ASSERT_EQ(low_->stations.size(), static_cast<std::size_t>(kStations));
   ASSERT_EQ(high_->stations.size(), static_cast<std::size_t>(kStations));

@@ -95,7 +95,9 @@ TEST_P(HoverThrust, DoesNotAlternateFromStepToStep) {
 
 // Open gap (docs/validation.md "Open gaps"): the hover wake's own slow unsteadiness. Over one
 // revolution the tip-vortex far wake's C_T ranged over 4.0 % (off) / 4.6 % (on) of the mean; the
-// default trailer wake ranges over 8.7 % / 14.5 % at Δψ = 10°. Bound: 8 %, twice the tip wake's.
+// default trailer wake ranges over 7.5 % / 4.0 % in the 8th revolution at Δψ = 10°, but over
+// 2.3–13.1 % in revolutions 2–23 (corrector off), so passing here depends on the revolution.
+// Bound: 8 %, twice the tip wake's.
 TEST_P(HoverThrust, DISABLED_RangesLittleOverARevolution) {
   const std::vector<Revolution> revs = RunRevolutions(GetParam(), 8, 8);
   ASSERT_EQ(revs.size(), 1u);
