@@ -34,8 +34,9 @@ std::string MachError(const std::vector<double>& mach) {
 }  // namespace
 
 int RunAirfoil(const AirfoilOptions& options, std::ostream& out, std::ostream& err) {
-  if (options.name != "naca0012") {
-    err << "airfoil: unknown built-in airfoil '" << options.name << "' (allowed: naca0012)\n";
+  if (!solver::IsBuiltInAirfoil(options.name)) {
+    err << "airfoil: unknown built-in airfoil '" << options.name
+        << "' (allowed: " << solver::BuiltInAirfoilNames() << ")\n";
     return kExitBadInput;
   }
   if (const std::string error = MachError(options.mach); !error.empty()) {
@@ -61,7 +62,7 @@ void RegisterAirfoilCommand(CLI::App& app, CommandRunner* runner) {
   CLI::App* airfoil = app.add_subcommand(
       "airfoil",
       "Write a built-in airfoil's C_l, C_d as a C81 table (to edit into your section's)");
-  airfoil->add_option("name", options->name, "Built-in airfoil (naca0012)")->capture_default_str();
+  airfoil->add_option("name", options->name, "Built-in airfoil (" + solver::BuiltInAirfoilNames() + ")")->capture_default_str();
   airfoil->add_option("--mach", options->mach, "The table's Mach numbers, increasing, in [0, 0.95)")
       ->delimiter(',')
       ->capture_default_str();

@@ -71,6 +71,22 @@ double FoldAngleOfAttack(double alpha_rad, bool* reverse) {
   return a;
 }
 
+namespace {
+// The Beddoes constants of this file (seed eq. 2.16 and its table) are the NACA 0012's.
+constexpr std::string_view kBuiltInAirfoils[] = {"naca0012"};
+}  // namespace
+
+bool IsBuiltInAirfoil(std::string_view name) {
+  return std::find(std::begin(kBuiltInAirfoils), std::end(kBuiltInAirfoils), name) !=
+         std::end(kBuiltInAirfoils);
+}
+
+std::string BuiltInAirfoilNames() {
+  std::string out;
+  for (std::string_view name : kBuiltInAirfoils) out.append(out.empty() ? "" : ", ").append(name);
+  return out;
+}
+
 bool CheckAirfoilTable(const AirfoilTable& table, std::string* error) {
   if (!table.IsValid(error)) return false;
   for (double m : table.cl.mach) {

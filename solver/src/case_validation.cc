@@ -10,16 +10,6 @@ namespace rotorwake::solver {
 
 namespace {
 
-// The airfoil models the blade solve has (airfoil.h).
-constexpr const char* kAirfoils[] = {"naca0012"};
-
-bool KnownAirfoil(const std::string& name) {
-  for (const char* a : kAirfoils) {
-    if (name == a) return true;
-  }
-  return false;
-}
-
 // Beddoes parameters given for a table (airfoil_fit.h): Mach numbers increasing where
 // Prandtl–Glauert holds, α0 where a fit looks for it, C_nα up to 2π/β at M 0.95 (20 /rad) with
 // room, a skin friction of a section.
@@ -68,10 +58,9 @@ void CheckAirfoilSections(const RotorCase& r, const std::string& key,
     std::string error;
     if (s.table && !CheckAirfoilTable(*s.table, &error)) {
       issues->push_back({at, (s.c81_file.empty() ? s.name : s.c81_file) + ": " + error});
-    } else if (!s.table && !KnownAirfoil(s.name)) {
-      issues->push_back({at, "'" + s.name +
-                                 "' has no model; allowed: naca0012 (Beddoes fits, seed eq. "
-                                 "2.16), or a C81 table"});
+    } else if (!s.table && !IsBuiltInAirfoil(s.name)) {
+      issues->push_back({at, "'" + s.name + "' has no model; allowed: " + BuiltInAirfoilNames() +
+                                 " (Beddoes fits, seed eq. 2.16), or a C81 table"});
     }
     CheckGivenBeddoes(s, at + ".beddoes", issues);
   }

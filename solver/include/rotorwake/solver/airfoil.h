@@ -13,6 +13,7 @@
 // the chord force points the other way (C_c(α) = −C_c(π − α)); docs/blade-aerodynamics.md §3.
 #include <limits>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "rotorwake/solver/airfoil_fit.h"
@@ -62,6 +63,11 @@ struct BeddoesAirfoilOptions {
 
 // The table is complete and has Beddoes parameters at each of its C_l Mach numbers.
 bool CheckAirfoilTable(const AirfoilTable& table, std::string* error);
+
+// The built-in sections BeddoesAirfoil models without a table (the case key rotors.*.airfoil,
+// `rotorwake airfoil NAME`): whether `name` is one, and all of them, comma-separated.
+bool IsBuiltInAirfoil(std::string_view name);
+std::string BuiltInAirfoilNames();
 
 class BeddoesAirfoil {
  public:
