@@ -95,7 +95,7 @@ TEST(InflowIdentificationValidation, FreeWakeCollectiveRampTimeConstant) {
   EXPECT_GT(tau.ci95_low, 0.0);
   // Reproducible: the march and the fit are deterministic, so the same run gives the same τ.
   EXPECT_EQ(tau.value, Find(rb, "tau_s").value);
-  // The first-order model describes the λ0 transient of the window (measured R² 0.98; τ 1.26 times
+  // The first-order model describes the λ0 transient of the window (measured R² 0.98; τ 1.18 times
   // the apparent-mass value).
   EXPECT_GT(ra.fit[0].r_squared, 0.8);
   const double ratio = tau.value / ra.tau_theory_s;

@@ -41,8 +41,9 @@ TEST(RotorConvergence, ThrustConvergesWithTimeStep) {
   // Converging: the change from 5° to 2.5° is smaller than from 10° to 5°, and the finest
   // solution differs from the Richardson estimate by less than 1 % of C_T.
   EXPECT_LT(std::abs(d2), std::abs(d1));
-  // The order itself: PC2B is second order (seed eqs. 2.69–2.73); measured 1.80 on the defaults
-  // (C_T 0.007338 / 0.006889 / 0.006759). The band 1.4–2.6 takes the ±0.3 an order estimated from
+  // The order itself: PC2B is second order (seed eqs. 2.69–2.73); measured 2.40 on the defaults
+  // (C_T 0.007360 / 0.006873 / 0.006781; 1.80 while the blades saw the tip vortex's first φ_TE
+  // twice, docs/rotor-coupling.md). The band 1.4–2.6 takes the ±0.3 an order estimated from
   // three grids carries here (the core radius follows the grid), and fails a scheme that has
   // fallen to first order.
   EXPECT_GT(order, 1.4);
