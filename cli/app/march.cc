@@ -264,7 +264,7 @@ int RunMarch(const MarchContext& m, MarchState* state) {
     const long n = state->done + 1;
     const auto step_start = std::chrono::steady_clock::now();
     const Status st = m.sim->Step();
-    if ((st.code() == Status::Code::kInterrupted)) return InterruptMarch(m, state);
+    if (st.code() == Status::Code::kInterrupted) return InterruptMarch(m, state);
     if (!st.ok()) {
       return FailRun(*m.dir, m.writers, "march step " + std::to_string(n) + ": " + st.message(),
                      state->summary);

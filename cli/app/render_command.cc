@@ -222,7 +222,7 @@ int OpenWakeVideo(Context& c, std::unique_ptr<render::VideoEncoder>* video) {
                     std::to_string(video_options.height_px));
   }
   if (Status s = render::VideoEncoder::Open(c.options.video, video_options, video); !s.ok()) {
-    return Fail(c, (s.code() == Status::Code::kUnavailable) ? kExitBadInput : kExitRunFailed,
+    return Fail(c, s.code() == Status::Code::kUnavailable ? kExitBadInput : kExitRunFailed,
                 s.message());
   }
   return kExitOk;
@@ -664,7 +664,7 @@ int RunRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
   if (!backend) return Fail(c, kExitBadInput, "--backend must be osmesa or egl");
   canvas_options.backend = *backend;
   if (Status s = render::Canvas::Create(canvas_options, &c.canvas); !s.ok()) {
-    return Fail(c, (s.code() == Status::Code::kUnavailable) ? kExitBadInput : kExitRunFailed,
+    return Fail(c, s.code() == Status::Code::kUnavailable ? kExitBadInput : kExitRunFailed,
                 s.message());
   }
   switch (*kind) {

@@ -47,7 +47,7 @@ TEST(Canvas, EglClearColourReadsBackOrSkips) {
   options.background = ColorFromHex(0x804020);
   std::unique_ptr<Canvas> canvas;
   const Status status = Canvas::Create(options, &canvas);
-  if ((status.code() == Status::Code::kUnavailable)) GTEST_SKIP() << status.message();
+  if (status.code() == Status::Code::kUnavailable) GTEST_SKIP() << status.message();
   ASSERT_TRUE(status.ok()) << status.message();
   Image image;
   ASSERT_TRUE(canvas->Render(&image).ok());

@@ -323,7 +323,7 @@ TEST_F(RenderCommandTest, MissingFfmpegIsAClearError) {
   std::unique_ptr<render::VideoEncoder> encoder;
   const Status status = render::VideoEncoder::Open((dir() / "x.mp4").string(), options, &encoder);
   EXPECT_FALSE(status.ok());
-  EXPECT_TRUE((status.code() == Status::Code::kUnavailable));
+  EXPECT_EQ(status.code(), Status::Code::kUnavailable);
   EXPECT_NE(status.message().find("install ffmpeg"), std::string::npos);
 }
 
