@@ -229,7 +229,8 @@ int OpenWakeVideo(Context& c, std::unique_ptr<render::VideoEncoder>* video) {
 }
 
 int RenderWake(Context& c) {
-  const auto steps = RunReader(c.dir).WakeSnapshots();
+  const RunReader reader(c.dir);
+  const auto steps = reader.WakeSnapshots();
   if (steps.empty()) return Fail(c, kExitBadInput, "no wake/*.vtp files in " + Quoted(c.dir));
   const auto view = render::ParseViewPreset(c.options.view);
   if (!view) return Fail(c, kExitBadInput, "--view must be top, side, rear or iso");
@@ -249,11 +250,18 @@ int RenderWake(Context& c) {
   std::vector<SnapshotGeometry> geometries;
   double value_min = INFINITY, value_max = -INFINITY, extent = 0.0;
   for (const std::int64_t step : selected) {
-    std::vector<VtkPolyData> rotors;
+    std::vector<RotorSnapshot> rotors;
     for (const fs::path& file : steps.at(step)) {
-      VtkPolyData data;
-      if (Status s = ReadVtp(file, &data); !s.ok()) return Fail(c, kExitBadInput, s.message());
-      rotors.push_back(std::move(data));
+      RotorSnapshot rotor;
+      if (Status s = ReadVtp(file, &rotor.wake); !s.ok())
+        return Fail(c, kExitBadInput, s.message());
+      if (const std::optional<fs::path> lines = reader.BladeLinesOf(file)) {
+        rotor.blade_lines.emplace();
+        if (Status s = ReadVtp(*lines, &*rotor.blade_lines); !s.ok()) {
+          return Fail(c, kExitBadInput, s.message());
+        }
+      }
+      rotors.push_back(std::move(rotor));
     }
     SnapshotGeometry geometry;
     scenes.push_back(WakeSceneFromSnapshots(rotors, color_by->array, &geometry));

@@ -26,6 +26,7 @@
 #include "run_directory.h"
 #include "run_schema.h"
 #include "snapshot_ground.h"
+#include "wake_blades.h"
 
 namespace rotorwake::cli {
 namespace fs = std::filesystem;
@@ -221,8 +222,8 @@ void FrameRecorder::VisitState(solver::StateArchive& a) {
 namespace {
 
 // The live simulation as `render --what wake` draws a snapshot: every rotor's tip vortices
-// (blade k's first far-wake filament) coloured by age, its blades' planforms (root cut-out to
-// tip, ± half the local chord) at ψ_k, β_k, its disk, the ground and image wake.
+// (blade k's first far-wake filament) coloured by age, its blades (wake_blades.h) at ψ_k, β_k,
+// its disk, the ground and image wake.
 render::WakeScene LiveWakeScene(const solver::Simulation& sim, const std::string& case_name,
                                 FrameView view, double age_max_deg, bool banks, double time_s,
                                 double rev) {
@@ -240,23 +241,12 @@ render::WakeScene LiveWakeScene(const solver::Simulation& sim, const std::string
       }
       scene.filaments.push_back(std::move(points));
     }
-    // Blades: the planform (root cut-out to tip, ± half the local chord) at ψ_k, β_k.
+    const std::vector<render::BladeQuad> blades = BladesFromSimulation(sim, static_cast<int>(r));
+    scene.blades.insert(scene.blades.end(), blades.begin(), blades.end());
     const Eigen::Affine3d wake_from_hub = sim.WakeFromHub(static_cast<int>(r));
-    const double radius = c.rotors[r].radius_m;
-    for (const solver::BladeOutput& b : sim.rotors()[r].blades) {
-      const Eigen::Affine3d t =
-          wake_from_hub *
-          solver::HubFromBladeTransform(sim.mount(static_cast<int>(r)), b.azimuth_rad, b.flap_rad);
-      const double r0 = c.rotors[r].root_cutout * radius;
-      const double c0 = 0.5 * solver::ChordAt(c.rotors[r], c.rotors[r].root_cutout);
-      const double c1 = 0.5 * solver::ChordAt(c.rotors[r], 1.0);
-      scene.blades.push_back({{Output(t * Eigen::Vector3d(r0, -c0, 0.0)),
-                               Output(t * Eigen::Vector3d(radius, -c1, 0.0)),
-                               Output(t * Eigen::Vector3d(radius, c1, 0.0)),
-                               Output(t * Eigen::Vector3d(r0, c0, 0.0))}});
-    }
     scene.rotors.push_back({Output(wake_from_hub.translation()),
-                            Output(wake_from_hub.linear() * Eigen::Vector3d::UnitZ()), radius});
+                            Output(wake_from_hub.linear() * Eigen::Vector3d::UnitZ()),
+                            c.rotors[r].radius_m});
   }
   scene.title = case_name + " — tip vortices, " + std::string(EnumName(view)) + " view";
   scene.scalar_min = 0.0;

@@ -92,6 +92,14 @@ std::map<std::int64_t, std::vector<fs::path>> RunReader::WakeSnapshots() const {
   return steps;
 }
 
+std::optional<fs::path> RunReader::BladeLinesOf(const fs::path& wake_vtp) const {
+  // Both folders name a rotor's snapshot <rotor>_<step>.vtp.
+  fs::path lines = dir_.blade_lines_dir() / wake_vtp.filename();
+  std::error_code ec;
+  if (!fs::is_regular_file(lines, ec)) return std::nullopt;
+  return lines;
+}
+
 std::map<std::int64_t, double> ParseSnapshotTimes(std::string_view pvd_text) {
   std::map<std::int64_t, double> times;
   const std::regex entry(R"re(timestep="([^"]+)"[^>]*file="wake/[^"]*_([0-9]+)\.vtp")re");

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -33,6 +34,8 @@ class RunReader {
   std::string IncompleteNote() const;
   // wake/<rotor>_<step>.vtp grouped by step (all rotors of one step form one frame), sorted.
   std::map<std::int64_t, std::vector<std::filesystem::path>> WakeSnapshots() const;
+  // blade_lines/<rotor>_<step>.vtp beside one of WakeSnapshots()' files, when the run wrote it.
+  std::optional<std::filesystem::path> BladeLinesOf(const std::filesystem::path& wake_vtp) const;
   // The time of each snapshot step that wake.pvd lists (empty without wake.pvd).
   std::map<std::int64_t, double> SnapshotTimes() const;
   // bvi/<step>.csv by step.

@@ -348,12 +348,9 @@ Status RunWriters::WriteBladeLines(const RunDirectory& dir, const solver::Simula
   for (std::size_t k = 0; k < blades.size(); ++k) {
     for (const solver::SectionOutput& s : blades[k].sections) {
       pd.polygons.push_back(VtkPolyData::PointRange{pd.points.size(), 4});
-      const double r = s.r_over_radius * radius, half = 0.5 * s.width_m;
-      for (const auto& [span, chordwise] :
-           {std::pair{r - half, 0.25}, std::pair{r + half, 0.25}, std::pair{r + half, -0.75},
-            std::pair{r - half, -0.75}}) {
-        add_point(to_wake[k], solver::BladeSectionPoint(span, chordwise * s.chord_m, s.pitch_rad),
-                  s);
+      for (const Eigen::Vector3d& corner :
+           solver::BladePanelCorners(s.r_over_radius * radius, s.width_m, s.chord_m, s.pitch_rad)) {
+        add_point(to_wake[k], corner, s);
       }
       add_cell(k);
     }

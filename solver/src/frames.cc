@@ -87,4 +87,14 @@ Eigen::Vector3d BladeSectionPoint(double span_m, double chordwise_m, double pitc
   return {span_m, chordwise_m * std::cos(pitch_rad), chordwise_m * std::sin(pitch_rad)};
 }
 
+std::array<Eigen::Vector3d, 4> BladePanelCorners(double span_m, double width_m, double chord_m,
+                                                 double pitch_rad) {
+  const double inboard_m = span_m - 0.5 * width_m, outboard_m = span_m + 0.5 * width_m;
+  const double leading_m = 0.25 * chord_m, trailing_m = -0.75 * chord_m;
+  return {BladeSectionPoint(inboard_m, leading_m, pitch_rad),
+          BladeSectionPoint(outboard_m, leading_m, pitch_rad),
+          BladeSectionPoint(outboard_m, trailing_m, pitch_rad),
+          BladeSectionPoint(inboard_m, trailing_m, pitch_rad)};
+}
+
 }  // namespace rotorwake::solver

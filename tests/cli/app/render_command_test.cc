@@ -99,7 +99,7 @@ rotors: [{name: main, blades: 4, radius_m: 1.0, chord_m: 0.08, omega_rad_s: 100}
 };
 
 TEST_F(RenderCommandTest, SceneGeometryComesFromTheAgeZeroMarkers) {
-  const std::vector<VtkPolyData> rotors = {Snapshot(0.0, 0.0)};
+  const std::vector<RotorSnapshot> rotors = {{Snapshot(0.0, 0.0), std::nullopt}};
   SnapshotGeometry geometry;
   const render::WakeScene scene = WakeSceneFromSnapshots(rotors, "age_deg", &geometry);
   ASSERT_EQ(scene.rotors.size(), 1u);

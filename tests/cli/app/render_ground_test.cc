@@ -100,8 +100,8 @@ TEST_F(RenderGroundTest, TinyHoverInGroundEffectDrawsGroundAndImageWake) {
   // The frame's camera, from the step-0 snapshot (the frame recorder's first frame): centred on
   // the hub with the rotor's R = 1 m as the starting extent.
   const Eigen::Vector3d kHub = Eigen::Vector3d::Zero();
-  std::vector<VtkPolyData> first(1);
-  ASSERT_TRUE(ReadVtp(run / "wake" / "main_000000.vtp", &first[0]).ok());
+  std::vector<RotorSnapshot> first(1);
+  ASSERT_TRUE(ReadVtp(run / "wake" / "main_000000.vtp", &first[0].wake).ok());
   SnapshotGeometry first_geometry;
   const render::WakeScene first_scene = WakeSceneFromSnapshots(first, "age_deg", &first_geometry);
   const double frame_extent =
@@ -136,8 +136,8 @@ TEST_F(RenderGroundTest, TinyHoverInGroundEffectDrawsGroundAndImageWake) {
   ASSERT_EQ(image.width, 320);
 
   // The camera the command used: the last snapshot's framing with the ground.
-  std::vector<VtkPolyData> rotors(1);
-  ASSERT_TRUE(ReadVtp(run / "wake" / "main_000018.vtp", &rotors[0]).ok());
+  std::vector<RotorSnapshot> rotors(1);
+  ASSERT_TRUE(ReadVtp(run / "wake" / "main_000018.vtp", &rotors[0].wake).ok());
   SnapshotGeometry geometry;
   const render::WakeScene last = WakeSceneFromSnapshots(rotors, "age_deg", &geometry);
   const double extent =

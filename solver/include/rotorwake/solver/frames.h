@@ -22,6 +22,7 @@
 // under it (see WeissingerBlade::AppendSegments and HubAngularMotion in flapping.h).
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
 
 #include "rotorwake/solver/case.h"  // Rotation
 
@@ -77,5 +78,12 @@ Eigen::Affine3d InertialFromBladeTransform(const RotorMount& mount, const BodyPo
 // A point of the blade section at span r [m], `chordwise_m` ahead of the quarter-chord pitch axis
 // along the chord, with the section pitched nose-up by `pitch_rad` about x_b; blade frame.
 Eigen::Vector3d BladeSectionPoint(double span_m, double chordwise_m, double pitch_rad);
+
+// The flat surface of the blade panel centred at span r [m] of width `width_m` and chord `chord_m`,
+// pitched by `pitch_rad`; blade frame, in order: inboard and outboard leading edge (a quarter chord
+// ahead of the pitch axis), outboard and inboard trailing edge. The run directory's blade surfaces
+// and the wake figures' blades are drawn from it.
+std::array<Eigen::Vector3d, 4> BladePanelCorners(double span_m, double width_m, double chord_m,
+                                                 double pitch_rad);
 
 }  // namespace rotorwake::solver
