@@ -20,6 +20,7 @@
 #include "csv_reader.h"
 #include "directivity_figure.h"
 #include "flow_figure.h"
+#include "lift_disk.h"
 #include "manifest.h"
 #include "png_metadata.h"
 #include "profile_figure.h"
@@ -488,7 +489,8 @@ double RotationSign(const fs::path& dir, const std::string& rotor) {
 }
 
 // C_l M² over the disk in the last revolution of spanwise.csv (revolutions from history.csv;
-// every row when it has none), averaged per (ψ, r/R) station: one figure per rotor.
+// every row when it has none), the newest value per (ψ, r/R) cell as the frames during the run
+// show it (lift_disk.h): one figure per rotor.
 int RenderLift(Context& c) {
   CsvTable table;
   if (Status s = CsvTable::Read(RunDirectory(c.dir).spanwise_csv(), &table); !s.ok()) {
@@ -519,35 +521,16 @@ int RenderLift(Context& c) {
     if (std::find(rotors.begin(), rotors.end(), name) == rotors.end()) rotors.push_back(name);
   }
   for (const std::string& name : rotors) {
-    // (ψ in half degrees, r/R in millionths) → sum, count.
-    std::map<long long, std::map<long long, std::pair<double, int>>> cells;
+    render::DiskMap map;
     for (std::size_t i = 0; i < time_s.size(); ++i) {
       if (rotor[i] != name || time_s[i] < t_start || time_s[i] > t_end) continue;
-      const double psi = std::fmod(std::fmod(psi_deg[i], 360.0) + 360.0, 360.0);
-      auto& cell = cells[std::llround(psi * 2.0) % 720][std::llround(r_R[i] * 1e6)];
-      cell.first += value[i];
-      cell.second += 1;
+      SetLiftCell(psi_deg[i], r_R[i], value[i], &map);
     }
-    render::DiskMap map;
     map.rotation_sign = RotationSign(c.dir, name);
     map.title = c.case_name + " — " + name + ": C_l M² over the " +
                 (c.options.rev && std::isfinite(rev_end)
                      ? fmt::format("revolution ending at rev {:.2f}", rev_end)
                      : std::string("last revolution"));
-    std::map<long long, std::size_t> r_index;
-    for (const auto& [psi_key, column] : cells) {
-      for (const auto& [r_key, cell] : column) r_index.emplace(r_key, 0);
-    }
-    for (auto& [r_key, index] : r_index) {
-      index = map.r_R.size();
-      map.r_R.push_back(r_key * 1e-6);
-    }
-    for (const auto& [psi_key, column] : cells) {
-      map.psi_deg.push_back(psi_key * 0.5);
-      std::vector<double> row(map.r_R.size(), NAN);
-      for (const auto& [r_key, cell] : column) row[r_index[r_key]] = cell.first / cell.second;
-      map.values.insert(map.values.end(), row.begin(), row.end());
-    }
     c.canvas->Clear();
     render::DrawDiskMap(map, c.canvas.get());
     render::Image image;

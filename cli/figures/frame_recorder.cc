@@ -12,6 +12,7 @@
 #include "case_loader.h"
 #include "directivity_figure.h"
 #include "flow_figure.h"
+#include "lift_disk.h"
 #include "png_metadata.h"
 #include "rotorwake/render/canvas.h"
 #include "rotorwake/render/chart.h"
@@ -58,14 +59,6 @@ int FirstPlaneProbe(const solver::Case& c) {
   return -1;
 }
 
-// C_l M² of the last revolution over the disk of one rotor: the newest value in each (ψ bin of
-// Δψ, section) cell, filled as the blades pass.
-struct LiftBuffer {
-  std::vector<double> r_R;
-  int bins = 0;
-  std::vector<double> values;  // [bin * r_R.size() + section], NaN until a blade passed
-};
-
 }  // namespace
 
 struct FrameRecorder::State {
@@ -87,8 +80,8 @@ struct FrameRecorder::State {
   double extent_m = 1.0;
   std::optional<render::GroundPlane> camera_ground;  // the ground at the start frames the camera
   double age_max_deg = 360.0;
-  std::vector<LiftBuffer> lift;
-  double dpsi_deg = 5.0;
+  std::vector<render::DiskMap> lift;  // each rotor's, filled as the blades pass (lift_disk.h)
+  double dpsi_deg = 5.0;              // its azimuth spacing, the time step's
   // History: C_T of each rotor so far, on a time axis fixed to the whole march.
   std::vector<double> time_s;
   std::vector<std::vector<double>> ct;
@@ -129,7 +122,6 @@ Status FrameRecorder::Open(const fs::path& run_root, const solver::Simulation& s
   State& st = *state_;
   st.figures = RunDirectory(run_root).figures_dir();
   st.case_name = c.name;
-  st.dpsi_deg = c.numerics.dpsi_deg;
   for (const FrameCase& f : frames) {
     const std::string view(EnumName(f.view));
     const long every = std::max(1L, std::lround(f.every_deg / c.numerics.dpsi_deg));
@@ -165,15 +157,15 @@ Status FrameRecorder::Open(const fs::path& run_root, const solver::Simulation& s
       st.banks = true;
     }
   }
+  st.dpsi_deg = c.numerics.dpsi_deg;
   for (const solver::RotorOutput& o : sim.rotors()) {
-    LiftBuffer b;
+    std::vector<double> psi_deg, r_R;
+    for (int k = 0; k < sim.steps_per_revolution(); ++k) psi_deg.push_back(k * c.numerics.dpsi_deg);
     if (!o.blades.empty()) {
       for (const solver::SectionOutput& s : o.blades.front().sections)
-        b.r_R.push_back(s.r_over_radius);
+        r_R.push_back(s.r_over_radius);
     }
-    b.bins = std::max(1, sim.steps_per_revolution());
-    b.values.assign(static_cast<std::size_t>(b.bins) * b.r_R.size(), std::nan(""));
-    st.lift.push_back(std::move(b));
+    st.lift.push_back(EmptyLiftDisk(std::move(psi_deg), std::move(r_R)));
   }
   st.ct.assign(c.rotors.size(), {});
   st.march_s = c.run.revolutions * sim.steps_per_revolution() * sim.time_step_s();
@@ -214,8 +206,8 @@ void FrameRecorder::VisitState(solver::StateArchive& a) {
     render::GroundPlane& g = *st.camera_ground;
     solver::VisitAll(a, g.point_m, g.normal, g.image_wake, g.image_blades);
   }
-  a.ExpectCount(st.lift.size(), "lift buffers");
-  for (LiftBuffer& b : st.lift) solver::VisitAll(a, b.r_R, b.bins, b.values);
+  a.ExpectCount(st.lift.size(), "lift maps");
+  for (render::DiskMap& m : st.lift) solver::VisitAll(a, m.psi_deg, m.r_R, m.values);
   if (st.probes) solver::Visit(a, *st.probes);
 }
 
@@ -258,13 +250,9 @@ render::WakeScene LiveWakeScene(const solver::Simulation& sim, const std::string
   return scene;
 }
 
-// C_l M² over the disk from the last revolution's ψ bins of one rotor.
-render::DiskMap LiftDiskMap(const LiftBuffer& b, double dpsi_deg, const solver::RotorCase& rotor,
-                            const std::string& case_name, double rev) {
-  render::DiskMap map;
-  for (int k = 0; k < b.bins; ++k) map.psi_deg.push_back(k * dpsi_deg);
-  map.r_R = b.r_R;
-  map.values = b.values;
+// C_l M² over the disk of one rotor, as the blades left it over the last revolution.
+render::DiskMap LiftFigure(render::DiskMap map, const solver::RotorCase& rotor,
+                           const std::string& case_name, double rev) {
   map.rotation_sign = solver::RotationSign(rotor.rotation);
   char title[160];
   std::snprintf(title, sizeof(title), "%s — %s: C_l M² over the last revolution, rev %.2f",
@@ -298,13 +286,11 @@ render::Chart ThrustHistoryChart(const solver::Case& c, const std::string& case_
 
 void FrameRecorder::State::Accumulate(const solver::Simulation& sim, double now_s) {
   for (std::size_t r = 0; r < sim.rotors().size() && r < lift.size(); ++r) {
-    LiftBuffer& b = lift[r];
     for (const solver::BladeOutput& blade : sim.rotors()[r].blades) {
-      const double psi_deg =
-          std::fmod(std::fmod(blade.azimuth_rad * kRadToDeg, 360.0) + 360.0, 360.0);
-      const long bin = std::lround(psi_deg / dpsi_deg) % b.bins;
-      for (std::size_t j = 0; j < blade.sections.size() && j < b.r_R.size(); ++j) {
-        b.values[bin * b.r_R.size() + j] = blade.sections[j].cl_mach2;
+      // Onto the grid's nearest azimuth, so a rotor speed that varies keeps the grid's size.
+      const double psi_deg = dpsi_deg * std::round(blade.azimuth_rad * kRadToDeg / dpsi_deg);
+      for (const solver::SectionOutput& s : blade.sections) {
+        SetLiftCell(psi_deg, s.r_over_radius, s.cl_mach2, &lift[r]);
       }
     }
     ct[r].push_back(sim.rotors()[r].loads.ct);
@@ -357,9 +343,8 @@ Status FrameRecorder::Record(const solver::Simulation& sim, long march_step, dou
         break;
       }
       case FigureKind::kLift:
-        render::DrawDiskMap(
-            LiftDiskMap(st.lift[g.rotor], st.dpsi_deg, c.rotors[g.rotor], st.case_name, rev),
-            st.canvas.get());
+        render::DrawDiskMap(LiftFigure(st.lift[g.rotor], c.rotors[g.rotor], st.case_name, rev),
+                            st.canvas.get());
         break;
       case FigureKind::kHistory:
         render::DrawChart(ThrustHistoryChart(c, st.case_name, st.march_s, st.time_s, st.ct),
