@@ -4,12 +4,11 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
-#include <nlohmann/json.hpp>
 
+#include "bvi_writer.h"
 #include "case_diagnostics.h"
 #include "case_loader.h"
 #include "csv_reader.h"
-#include "csv_sidecar.h"
 #include "manifest.h"
 #include "number_format.h"
 #include "run_directory.h"
@@ -31,16 +30,6 @@ Status RotorsFromManifest(const fs::path& dir, std::map<std::string, RotorInfo>*
     (*rotors)[r.name] = {r.radius_m, r.rotation == solver::Rotation::kCw ? -1.0 : 1.0};
   }
   return Status::Ok();
-}
-
-// The time of a file written by BviRecorder, from its units sidecar (present even when the file
-// has no rows).
-std::optional<double> SidecarTime(const fs::path& path) {
-  nlohmann::json sidecar;
-  if (!ReadCsvSidecar(path, &sidecar).ok()) return std::nullopt;
-  const auto t = sidecar.find("time_s");
-  if (t == sidecar.end() || !t->is_number()) return std::nullopt;
-  return t->get<double>();
 }
 
 // Numeric columns and the rotor column of one CSV.
@@ -75,7 +64,7 @@ Status LoadStep(const fs::path& dir, std::int64_t step, const fs::path& bvi_path
       !s.ok()) {
     return s;
   }
-  const std::optional<double> time_s = SidecarTime(bvi_path);
+  const std::optional<double> time_s = BviFileTime(bvi_path);
   for (const auto& [name, rotor] : info) {
     DirectivityFigure figure;
     render::DirectivityMap& map = figure.map;

@@ -6,11 +6,15 @@
 #include <string>
 #include <string_view>
 
+#include "csv_sidecar.h"
 #include "number_format.h"
 #include "rotorwake/solver/bvi_simulation.h"
 #include "rotorwake/solver/wave_tracing.h"
+#include "run_schema.h"
 
 namespace rotorwake::cli {
+
+namespace schema = run_schema;
 namespace {
 
 double SecondsSince(std::chrono::steady_clock::time_point start) {
@@ -18,9 +22,9 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
 }
 
 // The sidecar's step and time let a reader of a file without rows (no BVI at that step) still
-// know its time; directivity_figure.cc reads it.
+// know its time (BviFileTime).
 nlohmann::ordered_json Metadata(const solver::Case& c, double time_s, long step) {
-  return {{"case", c.name}, {"step", step}, {"time_s", time_s}};
+  return {{"case", c.name}, {"step", step}, {std::string(schema::kTime), time_s}};
 }
 
 // Wave tracing in rotor r's hub frame: the air crosses it at the free stream seen from the hub
@@ -35,6 +39,14 @@ solver::WaveTracingOptions TracingOptions(const solver::Simulation& sim, int rot
 }
 
 }  // namespace
+
+std::optional<double> BviFileTime(const std::filesystem::path& csv_path) {
+  nlohmann::json sidecar;
+  if (!ReadCsvSidecar(csv_path, &sidecar).ok()) return std::nullopt;
+  const auto t = sidecar.find(schema::kTime);
+  if (t == sidecar.end() || !t->is_number()) return std::nullopt;
+  return t->get<double>();
+}
 
 void BviRecorder::AppendHistoryColumns(const solver::Case& c, std::vector<CsvColumn>* columns) {
   if (!c.output.bvi) return;

@@ -8,6 +8,8 @@
 // Detection runs at every step (the counts need every step; it costs little next to the march,
 // docs/bvi.md §Cost); wave tracing and the files only at the snapshot steps. Every file is
 // written whole and atomically, so there is nothing to close or abandon.
+#include <filesystem>
+#include <optional>
 #include <vector>
 
 #include "csv_writer.h"
@@ -18,6 +20,10 @@
 #include "run_directory.h"
 
 namespace rotorwake::cli {
+
+// The time of a file BviRecorder wrote (bvi/<step>.csv, directivity/*.csv), from its units
+// sidecar, which has it even when the file has no rows; nullopt when the sidecar lacks it.
+std::optional<double> BviFileTime(const std::filesystem::path& csv_path);
 
 class BviRecorder {
  public:
