@@ -1,13 +1,16 @@
 // A hovering 4-bladed rotor without cyclic has a steady thrust: every blade sees the same flow, so
 // C_T may drift with the (unstable, seed §3.1.1) hover wake but must not alternate from one time
-// step to the next (docs/rotor-coupling.md "Odd-even thrust"). Case: gallery/hover.yaml's
-// UH-60-like rotor at θ0 = 22.65° (C_T ≈ 0.0099 at this fixed control),
-// Δψ = Δζ = 10°, 3 wake turns, default core and far wake, measured over the 8th revolution.
+// step to the next (docs/rotor-coupling.md "Odd-even thrust"), and once the starting wake has
+// gone its loads converge regardless of the wake's aperiodicity (seed §3.1.1: after four to six
+// revolutions "any further instability has a small influence on the rotor aerodynamics").
+// Case: gallery/hover.yaml's UH-60-like rotor at θ0 = 22.65° (C_T ≈ 0.0100 at this fixed
+// control), Δψ = Δζ = 10°, 3 wake turns, default core and far wake, revolutions 6–30 measured.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <vector>
 
 #include "rotor_cases.h"
@@ -22,8 +25,9 @@ struct Revolution {
   double mean = 0.0;
 };
 
-// Revolutions first … last (1-based) of the march.
-std::vector<Revolution> RunRevolutions(bool coupling_corrector, int first, int last) {
+// Revolutions 6 … 30 of the march, one march per coupling-corrector setting, shared by the tests.
+constexpr int kFirstRevolution = 6, kLastRevolution = 30;
+std::vector<Revolution> RunRevolutions(bool coupling_corrector) {
   Case c = testing::Uh60Case(10.0);
   c.controls[0].collective_deg.base = 22.65;
   c.numerics.coupling_corrector = coupling_corrector;
@@ -33,7 +37,7 @@ std::vector<Revolution> RunRevolutions(bool coupling_corrector, int first, int l
   std::vector<Revolution> out;
   if (!sim) return out;
   const int n = sim->steps_per_revolution();
-  for (int rev = 1; rev <= last; ++rev) {
+  for (int rev = 1; rev <= kLastRevolution; ++rev) {
     Revolution r;
     for (int s = 0; s < n; ++s) {
       const Status st = sim->Step();
@@ -42,9 +46,24 @@ std::vector<Revolution> RunRevolutions(bool coupling_corrector, int first, int l
       r.ct.push_back(sim->rotors()[0].loads.ct);
       r.mean += sim->rotors()[0].loads.ct / n;
     }
-    if (rev >= first) out.push_back(std::move(r));
+    if (rev >= kFirstRevolution) out.push_back(std::move(r));
   }
   return out;
+}
+
+const std::vector<Revolution>& Revolutions(bool coupling_corrector) {
+  static std::map<bool, std::vector<Revolution>> marches;
+  auto it = marches.find(coupling_corrector);
+  if (it == marches.end()) {
+    it = marches.emplace(coupling_corrector, RunRevolutions(coupling_corrector)).first;
+  }
+  return it->second;
+}
+
+// Range of a revolution's C_T over its mean.
+double RelativeRange(const Revolution& rev) {
+  const auto [lo, hi] = std::minmax_element(rev.ct.begin(), rev.ct.end());
+  return (*hi - *lo) / rev.mean;
 }
 
 // Amplitude of the (−1)^i mode of a revolution's C_T: its Fourier coefficient at the Nyquist
@@ -78,9 +97,9 @@ class HoverThrust : public ::testing::TestWithParam<bool> {};  // coupling corre
 // measures the mode alone: 0.003–0.10 % of the mean in revolutions 6–10, corrector off and on.
 // Bound: 0.5 %, a twelfth of the undamped mode's and five times the largest measured.
 TEST_P(HoverThrust, DoesNotAlternateFromStepToStep) {
-  const std::vector<Revolution> revs = RunRevolutions(GetParam(), 6, 10);
-  ASSERT_EQ(revs.size(), 5u);
-  for (std::size_t r = 0; r < revs.size(); ++r) {
+  const std::vector<Revolution>& revs = Revolutions(GetParam());
+  ASSERT_GE(revs.size(), 5u);
+  for (std::size_t r = 0; r < 5; ++r) {
     const Revolution& rev = revs[r];
     const double alternating = AlternatingAmplitude(rev.ct) / rev.mean;
     std::printf(
@@ -93,20 +112,52 @@ TEST_P(HoverThrust, DoesNotAlternateFromStepToStep) {
   }
 }
 
-// Open gap (docs/validation.md "Open gaps"): the hover wake's own slow unsteadiness. Over one
-// revolution the tip-vortex far wake's C_T ranged over 4.0 % (off) / 4.6 % (on) of the mean; the
-// default trailer wake ranges over 7.5 % / 4.0 % in the 8th revolution at Δψ = 10°, but over
-// 2.3–13.1 % in revolutions 2–23 (corrector off), so passing here depends on the revolution.
-// Bound: 8 %, twice the tip wake's.
-TEST_P(HoverThrust, DISABLED_RangesLittleOverARevolution) {
-  const std::vector<Revolution> revs = RunRevolutions(GetParam(), 8, 8);
-  ASSERT_EQ(revs.size(), 1u);
-  const Revolution& rev = revs.front();
-  ASSERT_FALSE(rev.ct.empty());
-  const auto [lo, hi] = std::minmax_element(rev.ct.begin(), rev.ct.end());
-  std::printf("coupling corrector %s: C_T range over the 8th revolution %.2f %%\n",
-              GetParam() ? "on" : "off", 100.0 * (*hi - *lo) / rev.mean);
-  EXPECT_LT((*hi - *lo) / rev.mean, 0.08);
+// The hover wake's own slow unsteadiness within a revolution. One revolution of an aperiodic
+// wake is one sample: over revolutions 6–30 the per-revolution range of C_T (over the mean) had
+// a median of 5.4 % (corrector off) / 5.5 % (on), three quarters of the revolutions under 7.1 % /
+// 7.2 %, but single revolutions up to 13.1 % / 15.5 %, when a vortex of the pairing wake
+// (docs/validation.md "Hover wake stability") returns to within a few hundredths of a chord of a
+// blade. The tip-vortex far wake ranged over 4.0 % / 4.6 % in its 8th revolution. Bound on the
+// median: 8 %, twice the tip wake's.
+TEST_P(HoverThrust, RangesLittleOverARevolution) {
+  const std::vector<Revolution>& revs = Revolutions(GetParam());
+  ASSERT_EQ(revs.size(), static_cast<std::size_t>(kLastRevolution - kFirstRevolution + 1));
+  std::vector<double> ranges;
+  for (const Revolution& rev : revs) ranges.push_back(RelativeRange(rev));
+  std::sort(ranges.begin(), ranges.end());
+  const double median = ranges[ranges.size() / 2];
+  std::printf(
+      "coupling corrector %s: C_T range over a revolution, revolutions %d-%d: median %.2f %%, "
+      "largest %.2f %%\n",
+      GetParam() ? "on" : "off", kFirstRevolution, kLastRevolution, 100.0 * median,
+      100.0 * ranges.back());
+  EXPECT_LT(median, 0.08);
+}
+
+// The loads converge although the wake does not repeat: the means of five-revolution blocks
+// (revolutions 6–10, …, 26–30) lay within −0.40 / +0.57 % (off) and −0.36 / +0.29 % (on) of
+// their mean, while single revolutions' means scatter by 1.2–1.4 % (standard deviation). Bound:
+// ±1.5 %, about three times the largest measured and under the 2 % that the numerical-
+// independence tests allow, so a five-revolution mean is a converged load.
+TEST_P(HoverThrust, FiveRevolutionMeansConverge) {
+  const std::vector<Revolution>& revs = Revolutions(GetParam());
+  constexpr std::size_t kBlock = 5;
+  ASSERT_EQ(revs.size() % kBlock, 0u);
+  std::vector<double> blocks;
+  for (std::size_t b = 0; b < revs.size(); b += kBlock) {
+    double mean = 0.0;
+    for (std::size_t r = b; r < b + kBlock; ++r) mean += revs[r].mean / kBlock;
+    blocks.push_back(mean);
+  }
+  double overall = 0.0;
+  for (double m : blocks) overall += m / static_cast<double>(blocks.size());
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
+    std::printf("coupling corrector %s: revolutions %zu-%zu mean C_T %.5f (%+.2f %%)\n",
+                GetParam() ? "on" : "off", kFirstRevolution + b * kBlock,
+                kFirstRevolution + (b + 1) * kBlock - 1, blocks[b],
+                100.0 * (blocks[b] / overall - 1.0));
+    EXPECT_NEAR(blocks[b] / overall, 1.0, 0.015) << "block " << b;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(CouplingCorrector, HoverThrust, ::testing::Bool(),
