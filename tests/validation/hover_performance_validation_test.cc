@@ -29,14 +29,17 @@ struct HoverPoint {
 
 std::ostream& operator<<(std::ostream& os, const HoverPoint& p) { return os << p.name; }
 
-// 6 revolutions settle the prescribed start (the starting vortex leaves the rotor, seed §3.1.1)
-// and 12 more are averaged: the hover wake is unsteady (docs/validation.md "Open gaps"), and one
-// revolution's C_T scatters by up to 10 % on the lightly loaded 2-blade rotor, whose tip vortex
-// passes close below the next blade; 6-revolution means of κ there still differ by 2.5 %.
+// 12 revolutions settle the prescribed start and 12 more are averaged. The starting vortex
+// leaves the rotor in 4–6 revolutions (seed §3.1.1), but its passage still shows after that: on
+// the untwisted rotor at 12° the 6-revolution mean of κ over revolutions 7–12 is 1.308 and
+// 1.290–1.298 over the next five blocks to revolution 42 (the UH-60-like rotor at Δψ = 5° loses
+// a quarter of its C_T in the 6th revolution, docs/validation.md "Hover wake"). The hover wake is
+// unsteady ("Hover thrust steadiness"): one revolution's C_T scatters by up to 10 % on the
+// lightly loaded 2-blade rotor, whose tip vortex passes close below the next blade.
 testing::HoverMean Measure(const HoverPoint& p) {
   Case c = p.make();
   c.controls[0].collective_deg.base = p.collective_deg;
-  return testing::MeasureHover(c, 6, 12);
+  return testing::MeasureHover(c, 12, 12);
 }
 
 class HoverPerformance : public ::testing::TestWithParam<HoverPoint> {};
@@ -48,7 +51,7 @@ class HoverPerformance : public ::testing::TestWithParam<HoverPoint> {};
 // rotors' 1.1–1.2 (Leishman §2.3): its Γ ∝ r loading is far from the ideal one. BEMT with
 // Prandtl's tip loss is not a bound: its annuli are independent and its tip loss is that of an
 // uncontracted helicoidal sheet, so a free wake may lie a few percent either side of it
-// (measured 0.97–1.07 κ_BEMT, both printed). From above, not absurdly more: κ ≤ 1.35. For the
+// (measured 0.97–1.07 κ_BEMT, both printed). From above, real rotors' upper end: κ ≤ 1.30. For the
 // −16°-twisted rotor BEMT itself gives κ = 1.05–1.07, so κ ≥ 1.10 cannot be asked of it
 // (docs/validation.md "Hover performance"). C_T between 0.70 and 1.00 of BEMT at the same
 // collective: blade-element theory ignores the wake's contraction and the previous blade's tip
@@ -72,7 +75,7 @@ TEST_P(HoverPerformance, InducedPowerAndThrustAgreeWithBladeElementMomentumTheor
   if (c.rotors[0].twist_deg == 0.0) {
     EXPECT_GE(m.kappa(), 1.10);
   }
-  EXPECT_LT(m.kappa(), 1.35);
+  EXPECT_LE(m.kappa(), 1.30);
   EXPECT_GT(m.ct / bemt.ct, 0.70);
   EXPECT_LT(m.ct / bemt.ct, 1.00);
 }
