@@ -71,9 +71,9 @@ TEST(HoverIndependence, SpanwisePanels24To48) {
 // wake grows. Means of revolutions 13–42: C_T 0.00484 with 4 turns, 0.00466 with 8 (−3.7 %),
 // 0.00462 with 12 (κ 1.22 → 1.29 → 1.30); this test's 10-revolution mean −2.5 %. With 6
 // revolutions to settle it passed (−0.9 %): the 8-turn wake was still in its starting transient.
-// The far-wake extension closes part of it: 8 extension turns instead of 4 give 0.00480, the tip
-// vortices' extension drifting at λ_i ΩR (the mean of the velocities either side of the
-// slipstream boundary) instead of 2 λ_i ΩR 0.00476 with 4 turns against 0.00470 with 8.
+// The far-wake extension closes part of it (8 extension turns instead of 4: 0.00480); the tip
+// vortices' extension drifting at λ_i ΩR, the slipstream boundary's speed, instead of 2 λ_i ΩR
+// gives −1.3 % (+0.7 % here) but moves three other validations out of their bands.
 TEST(HoverIndependence, DISABLED_WakeTurns4To8) {
   const testing::HoverMean m = MeasureAt8(testing::CaradonnaTungCase(5.0, 8.0));
   Report("8 wake turns", m);
