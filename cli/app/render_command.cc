@@ -20,6 +20,7 @@
 #include "csv_reader.h"
 #include "directivity_figure.h"
 #include "flow_figure.h"
+#include "history_figure.h"
 #include "lift_disk.h"
 #include "manifest.h"
 #include "png_metadata.h"
@@ -331,84 +332,33 @@ int RenderWake(Context& c) {
   return kExitOk;
 }
 
-// Which columns a panel draws: body columns ("phi_deg"), per-rotor ones ("main.CT") or
-// per-blade ones of blades.csv ("main.b2.beta_deg").
-enum class ColumnScope { kBody, kRotor, kBlade };
-
-struct HistoryPanel {
-  const char* stem;
-  const char* title;
-  const char* y_label;
-  std::vector<std::string_view> quantities;
-  ColumnScope scope = ColumnScope::kRotor;
-};
-
-// Whether `column` is `quantity` of the panel's scope: ".CP" must not also pick ".CPi", nor
-// "theta_deg" "main.theta0_deg", so the prefix before the quantity is checked whole.
-bool PanelDraws(const HistoryPanel& panel, const std::string& column, std::string_view quantity) {
-  if (panel.scope == ColumnScope::kBody) return column == quantity;
-  if (column.size() <= quantity.size() + 1 || !column.ends_with(quantity)) return false;
-  const std::string_view prefix(column.data(), column.size() - quantity.size());
-  if (!prefix.ends_with('.')) return false;
-  const auto dots = std::count(prefix.begin(), prefix.end(), '.');
-  return dots == (panel.scope == ColumnScope::kBlade ? 2 : 1);
-}
-
-template <std::size_t N>
-std::vector<std::string_view> Quantities(const std::array<std::string_view, N>& names) {
-  return {names.begin(), names.end()};
-}
-
 int RenderHistory(Context& c) {
   const RunReader run(c.dir);
-  const std::vector<HistoryPanel> panels = {
-      {"history_thrust", "Thrust coefficient", "C_T [-]", {schema::kThrustCoefficient}},
-      {"history_power", "Power coefficients", "C_P [-]", Quantities(schema::kPowerCoefficients)},
-      {"history_flapping", "Flapping (multiblade)", "β [deg]", Quantities(schema::kFlapping)},
-      {"history_inflow", "Inflow ratio", "λ [-]", Quantities(schema::kInflow)},
-      {"history_controls", "Blade pitch controls (seed eq. 2.22)", "θ [deg]",
-       Quantities(schema::kControls)},
-      {"history_attitude", "Body attitude", "angle [deg]", Quantities(schema::kAttitude),
-       ColumnScope::kBody},
-      {"history_height",
-       "Hub height (above ground, or altitude gained)",
-       "h [m]",
-       {schema::kHeight},
-       ColumnScope::kBody},
-      {"history_speed", "Flight speed", "V [m/s]", {schema::kSpeed}, ColumnScope::kBody},
-      {"history_blade_flapping",
-       "Flapping of each blade",
-       "β [deg]",
-       {schema::kBladeFlap},
-       ColumnScope::kBlade},
-  };
   CsvTable history, blades;
   if (Status s = run.History(&history); !s.ok()) return Fail(c, kExitBadInput, s.message());
   (void)CsvTable::Read(run.dir().blades_csv(), &blades);  // optional for this figure set
   int written = 0;
-  for (const HistoryPanel& panel : panels) {
+  for (const HistoryPanel& panel : HistoryPanels()) {
     const CsvTable& table = panel.scope == ColumnScope::kBlade ? blades : history;
     if (table.column_names().empty()) continue;
     std::vector<double> time_s;
     if (Status s = table.Column(schema::kTime, &time_s); !s.ok()) {
       return Fail(c, kExitBadInput, s.message());
     }
-    render::Chart chart;
-    chart.title = c.case_name + " — " + panel.title;
-    chart.x_label = "time [s]";
-    chart.y_label = panel.y_label;
+    std::vector<render::ChartSeries> series;
     for (const std::string& column : table.column_names()) {
       for (std::string_view quantity : panel.quantities) {
         if (!PanelDraws(panel, column, quantity)) continue;
-        render::ChartSeries series;
-        series.label = column;
-        series.x = time_s;
-        if (Status s = table.Column(column, &series.y); !s.ok()) {
+        render::ChartSeries line;
+        line.label = column;
+        line.x = time_s;
+        if (Status s = table.Column(column, &line.y); !s.ok()) {
           return Fail(c, kExitBadInput, s.message());
         }
-        chart.series.push_back(std::move(series));
+        series.push_back(std::move(line));
       }
     }
+    const render::Chart chart = HistoryChart(c.case_name, panel, std::move(series));
     if (chart.series.empty()) continue;
     c.canvas->Clear();
     render::DrawChart(chart, render::ChartStyle{}, c.canvas.get());

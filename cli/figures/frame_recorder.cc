@@ -12,6 +12,7 @@
 #include "case_loader.h"
 #include "directivity_figure.h"
 #include "flow_figure.h"
+#include "history_figure.h"
 #include "lift_disk.h"
 #include "png_metadata.h"
 #include "rotorwake/render/canvas.h"
@@ -265,20 +266,17 @@ render::DiskMap LiftFigure(render::DiskMap map, const solver::RotorCase& rotor,
 render::Chart ThrustHistoryChart(const solver::Case& c, const std::string& case_name,
                                  double march_s, const std::vector<double>& time_s,
                                  const std::vector<std::vector<double>>& ct) {
-  render::Chart chart;
-  chart.title = case_name + " — Thrust coefficient";
-  chart.x_label = "time [s]";
-  chart.y_label = "C_T [-]";
+  std::vector<render::ChartSeries> series;
+  for (std::size_t r = 0; r < c.rotors.size(); ++r) {
+    render::ChartSeries line;
+    line.label = run_schema::RotorColumn(c.rotors[r].name, run_schema::kThrustCoefficient);
+    line.x = time_s;
+    line.y = ct[r];
+    series.push_back(std::move(line));
+  }
+  render::Chart chart = HistoryChart(case_name, ThrustPanel(), std::move(series));
   chart.x_min = 0.0;
   chart.x_max = march_s;
-  for (std::size_t r = 0; r < c.rotors.size(); ++r) {
-    chart.series.push_back(
-        {run_schema::RotorColumn(c.rotors[r].name, run_schema::kThrustCoefficient),
-         time_s,
-         ct[r],
-         {},
-         2.5});
-  }
   return chart;
 }
 
