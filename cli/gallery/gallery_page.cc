@@ -8,6 +8,7 @@
 #include "atomic_file.h"
 #include "manifest.h"
 #include "rotorwake/cli/version.h"
+#include "run_schema.h"
 
 namespace rotorwake::cli {
 namespace {
@@ -93,7 +94,7 @@ void WriteCase(std::ostream& out, const GalleryCase& c, const GalleryCaseRecord*
   out << "<li>case fingerprint <code>" << EscapeHtml(record->fingerprint) << "</code></li>";
   if (!record->log_file.empty()) {
     out << "<li><a href=\"" << EscapeHtml(record->log_file) << "\">log</a>, <a href=\""
-        << EscapeHtml(c.name) << "/run/manifest.json\">run manifest</a></li>";
+        << EscapeHtml(c.name) << "/run/" << run_schema::kManifestJson << "\">run manifest</a></li>";
   }
   out << "</ul><pre>";
   for (const std::string& command : record->commands) out << EscapeHtml(command) << '\n';

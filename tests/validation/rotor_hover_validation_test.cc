@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <numbers>
 
-#include "hover_measurement.h"
 #include "rotor_cases.h"
 #include "rotorwake/solver/simulation.h"
 
