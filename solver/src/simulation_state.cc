@@ -79,7 +79,7 @@ void Visit(StateArchive& a, SegmentArrays& s) {
 void Visit(StateArchive& a, VortexFilament& f) {
   VisitAll(a, f.kind, f.position_m, f.history_m, f.age_s, f.previous_velocity_m_s, f.gamma_m2_s,
            f.core_radius_m, f.strain_integral_s, f.birth_length_m, f.strain,
-           f.initial_core_radius_m, f.coarsening);
+           f.initial_core_radius_m, f.extension_gamma_m2_s, f.coarsening);
 }
 
 void Visit(StateArchive& a, WakeMarcher& wake) {

@@ -133,6 +133,10 @@ Status WakeMarcher::Initialize(const std::vector<FilamentInit>& init, double tim
       fil.age_s[j] = trailing ? static_cast<double>(j) * dt : in.age_s;
     }
     fil.gamma_m2_s = in.gamma_m2_s;
+    // The initial wake stands for one that has always been shed with its circulation.
+    if (trailing) {
+      fil.extension_gamma_m2_s.assign(ExtensionSegments(ExtensionOptions()), fil.gamma_m2_s.back());
+    }
     fil.coarsening = in.coarsening;
     fil.initial_core_radius_m = in.initial_core_radius_m >= 0.0
                                     ? in.initial_core_radius_m
@@ -165,11 +169,15 @@ void WakeMarcher::AppendSegments(SegmentArrays* out) const {
 }
 
 void WakeMarcher::AppendExtension(SegmentArrays* out) const {
+  AppendWakeExtension(filaments_, extension_drift_m_s_,
+                      2.0 * std::numbers::pi / options_.rotor_speed_rad_s, ExtensionOptions(),
+                      extension_ground_z_m_, out);
+}
+
+WakeExtensionOptions WakeMarcher::ExtensionOptions() const {
   WakeExtensionOptions ext = options_.extension;
   ext.time_step_deg = options_.time_step_deg;
-  AppendWakeExtension(filaments_, extension_drift_m_s_,
-                      2.0 * std::numbers::pi / options_.rotor_speed_rad_s, ext,
-                      extension_ground_z_m_, out);
+  return ext;
 }
 
 void WakeMarcher::set_extension(std::vector<Eigen::Vector3d> drift_m_s,
@@ -222,11 +230,9 @@ void WakeMarcher::Velocities(const std::vector<VortexFilament>& wake, double tim
   const BodyMotionState body = input.motion ? input.motion(time_s) : motion_->At(time_s);
   SegmentArrays sources;
   solver::AppendCoarseSegments(wake, &sources);
-  WakeExtensionOptions ext = options_.extension;
-  ext.time_step_deg = options_.time_step_deg;
   AppendWakeExtension(wake, extension_drift_m_s_,
-                      2.0 * std::numbers::pi / options_.rotor_speed_rad_s, ext, body.ground_z_m,
-                      &sources);
+                      2.0 * std::numbers::pi / options_.rotor_speed_rad_s, ExtensionOptions(),
+                      body.ground_z_m, &sources);
   if (body.ground_z_m) {
     const SegmentArrays real = sources;
     AppendGroundImages(real, *body.ground_z_m, &sources);
@@ -367,6 +373,13 @@ void WakeMarcher::ViscousSubsteps(const WakeStepInput& input,
       nx.strain_integral_s[0] = 0.5 * dt;
       nx.birth_length_m[0] = nx.SegmentLength(0);
       nx.strain[0] = 0.0;
+      // The oldest segment leaves the free wake into its extension.
+      std::vector<double>& shed = nx.extension_gamma_m2_s;
+      if (!shed.empty()) {
+        std::copy(cur.extension_gamma_m2_s.begin(), cur.extension_gamma_m2_s.end() - 1,
+                  shed.begin() + 1);
+        shed[0] = cur.gamma_m2_s.back();
+      }
     } else {
       for (std::size_t j = 0; j < nx.age_s.size(); ++j) nx.age_s[j] = cur.age_s[j] + dt;
     }

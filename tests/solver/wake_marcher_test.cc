@@ -8,6 +8,7 @@
 #include <cmath>
 #include <memory>
 #include <numbers>
+#include <optional>
 
 namespace rotorwake::solver {
 namespace {
@@ -209,6 +210,32 @@ TEST(WakeMarcher, ForcedBlowUpReportsStepFilamentAndMarker) {
   EXPECT_NE(st.message().find("step 1, filament 0, marker 5"), std::string::npos) << st.message();
   EXPECT_EQ(m.step(), 0);
   EXPECT_EQ(m.filaments()[0].position_m[5], Vector3d::Zero());
+}
+
+TEST(WakeMarcher, ExtensionCarriesTheCirculationShedWhenEachAgeLeftTheFreeWake) {
+  // Helmholtz beyond the free wake's end: the far-wake extension's segment k Δψ-steps past the
+  // end holds the Γ that left the free wake k steps ago. Shed Γ_n = n at step n; the 36-segment
+  // wake passes Γ_{n−36} (the initial 0.5 before) into its one-turn extension at step n, so after
+  // N = 50 steps extension segment k holds Γ_{14−k} for k < 14 and 0.5 beyond.
+  WakeOptions o = ShortWake();
+  o.extension.turns = 1.0;
+  o.extension.step_deg = 10.0;  // one extension segment per Δψ
+  WakeMarcher m(o, Stream(2.0));
+  ASSERT_TRUE(m.Initialize({StraightTrailing(o, 0.0, 2.0, 0.5)}, 0.0).ok());
+  m.set_extension({Vector3d(2.0, 0, 0)}, std::nullopt);
+  const int steps = 50;
+  for (int n = 1; n <= steps; ++n) {
+    ASSERT_TRUE(m.Step({{Vector3d::Zero()}, {static_cast<double>(n)}, nullptr, {}}).ok());
+  }
+  SegmentArrays ext;
+  m.AppendExtension(&ext);
+  ASSERT_EQ(ext.size(), 36u);
+  for (std::size_t k = 0; k < ext.size(); ++k) {
+    EXPECT_EQ(ext.gamma_m2_s[k], k < 14 ? static_cast<double>(14 - k) : 0.5) << k;
+  }
+  // Continuous with the free wake's last marker and carried on along the stream.
+  EXPECT_EQ(ext.ax[0], m.filaments()[0].position_m.back().x());
+  EXPECT_GT(ext.bx[35], ext.ax[0]);
 }
 
 TEST(WakeMarcher, AppendSegmentsExposesTheWholeWake) {

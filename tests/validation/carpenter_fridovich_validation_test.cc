@@ -246,8 +246,10 @@ TEST_F(CarpenterFridovich, SlowRampOvershootIsTheSmallLagOfAFirstOrderInflow) {
 
 // Seed §3.1.1: "reaches its final value in about two to four rotor revolutions". Tolerance: the
 // per-revolution mean C_T within ±5 % of the final value for good no later than 4 revolutions
-// after the end of the ramp, and the same final C_T for both rates (±5 %). Measured: 3.8
-// revolutions (200 °/s) and 0.8 (20 °/s), finals 0.00506 and 0.00513.
+// after the end of the ramp, and the same final C_T for both rates (±5 %). Measured: 0.78
+// revolutions (200 °/s) and 0.80 (20 °/s), finals 0.00514 and 0.00513. (3.8 at 200 °/s while
+// the far-wake extension took the free wake's last Γ: the ramp's starting vorticity then became
+// 4 turns of extension at once, 4 revolutions after the ramp.)
 TEST_F(CarpenterFridovich, FinalThrustIsReachedWithinFourRevolutions) {
   ASSERT_FALSE(fast_->ct.empty());
   ASSERT_FALSE(slow_->ct.empty());

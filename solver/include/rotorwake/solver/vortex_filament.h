@@ -33,6 +33,9 @@ struct VortexFilament {
   std::vector<double> birth_length_m;     // segment length when shed (or at the start)
   std::vector<double> strain;             // ε = l / l_birth − 1, for output
   double initial_core_radius_m = 0.0;     // r_c0 of the segments it sheds (eq. 2.78)
+  // Trailing filaments: Γ of the segments that have left the free wake's end, youngest first,
+  // one per Δψ — the circulation its far-wake extension carries at each age (wake_extension.h).
+  std::vector<double> extension_gamma_m2_s;
   // The wake's own induction sees a filament as chords of `coarsening` segments, and a trailing
   // filament's collocation points are at their ends: every max(Δζ/Δψ, coarsening)-th marker
   // (wake_marcher.h; a coarsening above 1 is a multiple of Δζ/Δψ).

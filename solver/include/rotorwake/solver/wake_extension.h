@@ -5,7 +5,8 @@
 // and pile into a ring cloud about one radius below a hovering rotor, whose downwash at the disk
 // grows with the wake length. The extension repeats the shape of the filament's last turn (its own
 // drift removed) `turns` more times, each shifted by the prescribed far-wake drift over one
-// revolution, so it carries on the wake's geometry without feeding its own pitch back on itself.
+// revolution, so it carries on the wake's geometry without feeding its own pitch back on itself,
+// and the circulation the blades shed when each of its ages left the free wake.
 #include <Eigen/Core>
 #include <optional>
 #include <vector>
@@ -21,11 +22,16 @@ struct WakeExtensionOptions {
   double time_step_deg = 5;  // Δψ of the trailing grid (ζ of consecutive markers)
 };
 
-// Appends the extension of every trailing filament that holds at least one turn, with its last
-// segment's Γ and core. `drift_m_s` per filament is the velocity the far wake moves at (wake frame,
-// free stream included); `revolution_s` the period of one turn. With a ground plane at
-// z = ground_z_m (wake frame, z down) an extension ends where it reaches the plane: a vortex line
-// may end on a wall, and with its image it is continuous there (ground_images.h).
+// Δψ steps of age the extension covers: the length of a trailing filament's
+// extension_gamma_m2_s.
+std::size_t ExtensionSegments(const WakeExtensionOptions& options);
+
+// Appends the extension of every trailing filament that holds at least one turn, with the Γ its
+// segments were shed with (VortexFilament::extension_gamma_m2_s; the last segment's Γ where that
+// is empty) and the last segment's core. `drift_m_s` per filament is the velocity the far wake
+// moves at (wake frame, free stream included); `revolution_s` the period of one turn. With a ground
+// plane at z = ground_z_m (wake frame, z down) an extension ends where it reaches the plane: a
+// vortex line may end on a wall, and with its image it is continuous there (ground_images.h).
 void AppendWakeExtension(const std::vector<VortexFilament>& filaments,
                          const std::vector<Eigen::Vector3d>& drift_m_s, double revolution_s,
                          const WakeExtensionOptions& options, std::optional<double> ground_z_m,

@@ -35,7 +35,7 @@ struct WakeOptions {
   // Local self-induction with the core's thin-ring constant (docs/wake-core.md §2).
   bool self_induction_correction = true;
   // Source-only continuation beyond the wake's end (wake_extension.h); its time step is set from
-  // time_step_deg. It exists once set_extension_drift has been given a drift per filament.
+  // time_step_deg. It exists once set_extension has been given a drift per filament.
   WakeExtensionOptions extension;
   // A marker moving faster than this is a blow-up (non-finite positions always are).
   double max_marker_speed_m_s = std::numeric_limits<double>::infinity();
@@ -100,6 +100,7 @@ class WakeMarcher {
   friend void Visit(StateArchive& a, WakeMarcher& wake);    // checkpoints (simulation_state.cc)
   using Field = std::vector<std::vector<Eigen::Vector3d>>;  // per filament, per marker
   Status Check(const WakeStepInput& input) const;
+  WakeExtensionOptions ExtensionOptions() const;  // options_.extension on the marker grid
   void Velocities(const std::vector<VortexFilament>& wake, double time_s,
                   const WakeStepInput& input, Field* v) const;
   void Convect(const Field& v_old, const Field* v_new, const WakeStepInput& input,
