@@ -4,11 +4,14 @@
 // The reference grid is Δψ = Δζ = 5°, 24 panels, 4 turns, 30° near wake, 4 trailers.
 //
 // Each run settles 12 revolutions (the starting wake, hover_performance_validation_test.cc) and
-// averages 10 (hover_measurement.h): one revolution's C_T of this 2-blade wake scatters by about
-// 1.5 %, so a 10-revolution mean carries about ±0.5 % and the difference of two means ±0.7 %
-// (1σ); the bounds (2 %, and 3 % for the near wake) are the project's independence requirement.
-// Measured: Δψ 2.5° +0.20 %, 48 panels −0.46 %, 12 panels +2.2 %, 8 turns −2.5 % (open gap,
-// below), 8 trailers +0.59 %, near wake 60° +0.25 %, 15° −0.84 %.
+// averages 24 (hover_measurement.h). The aperiodic wake's thrust wanders slowly as well as from
+// revolution to revolution: on one code, 10-revolution means of the reference after 12, 24 and
+// 40 revolutions were 0.00483, 0.00484 and 0.00477, of the Δψ = 2.5° run 0.00484, 0.00485 and
+// 0.00497 (+0.2 % to +4.1 % against its reference), and the largest root-Γ difference of 24 and
+// 48 panels 2.8 % to 8.5 % of Γ_max; 10 revolutions resolved neither the 2 % bound nor the 5 %
+// one. The bounds (2 %, and 3 % for the near wake) are the project's independence requirement.
+// Measured: Δψ 2.5° +1.75 %, 48 panels +0.15 %, 12 panels +1.67 %, 8 turns −2.5 % (open gap,
+// below, 10-revolution means), 8 trailers +1.41 %, near wake 60° +0.63 %, 15° −0.53 %.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -27,7 +30,7 @@ constexpr double kCollectiveDeg = 8.0;
 
 testing::HoverMean MeasureAt8(Case c) {
   c.controls[0].collective_deg.base = kCollectiveDeg;
-  return testing::MeasureHover(c, 12, 10);
+  return testing::MeasureHover(c, 12, 24);
 }
 
 const testing::HoverMean& Reference() {
