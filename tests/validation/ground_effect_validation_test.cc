@@ -115,7 +115,7 @@ Power* GroundEffect::oge_ = nullptr;
 std::map<double, Power>* GroundEffect::ige_ = nullptr;
 
 // Seed fig. 3.19 (read: P/P_OGE ≈ 1, 0.97, 0.93, 0.8 at h/R = 3, 1.5, 1, 0.5). Measured (Δψ = 10°,
-// at C_T = 0.008, 24-revolution means): 0.994, 0.983, 0.977, 0.810; the induced power carries
+// at C_T = 0.008, 24-revolution means): 0.995, 0.983, 0.977, 0.812; the induced power carries
 // the drop.
 TEST_F(GroundEffect, PowerRatioFallsTowardTheGroundAndVanishesHigh) {
   // The trims hold C_T within 4 % (one revolution scatters by about 2 %; a 4-revolution mean by 1).
@@ -140,7 +140,8 @@ TEST_F(GroundEffect, PowerRatioFallsTowardTheGroundAndVanishesHigh) {
 
 // Seed fig. 3.19: 0.93 at h/R = 1 (Cheeseman–Bennett: T_IGE/T_OGE = 1.067 at equal power, an
 // induced power 0.94 times OGE's at equal thrust), clearly below the 0.97 at 1.5. Tolerance: the
-// seed's value ± 0.03 (twice the scatter of the measured ratio, below). Measured: 0.973–0.993
+// seed's value ± 0.03 (three times the ±1 % the measured ratio moves between samples of the
+// aperiodic wake, below). Measured: 0.973–0.993
 // with 8-revolution means and 0.977–0.987 with 24 (4 and 6 wake turns), while h/R = 1.5 gives
 // 0.961–0.989: the model's ground effect at one radius is half the seed's and no larger than at
 // 1.5 radii (docs/validation.md "Open gaps").
