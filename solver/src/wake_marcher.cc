@@ -169,15 +169,20 @@ void WakeMarcher::AppendSegments(SegmentArrays* out) const {
 }
 
 void WakeMarcher::AppendExtension(SegmentArrays* out) const {
-  AppendWakeExtension(filaments_, extension_drift_m_s_,
-                      2.0 * std::numbers::pi / options_.rotor_speed_rad_s, ExtensionOptions(),
-                      extension_ground_z_m_, out);
+  AppendExtensionOf(filaments_, extension_ground_z_m_, out);
 }
 
 WakeExtensionOptions WakeMarcher::ExtensionOptions() const {
   WakeExtensionOptions ext = options_.extension;
   ext.time_step_deg = options_.time_step_deg;
   return ext;
+}
+
+void WakeMarcher::AppendExtensionOf(const std::vector<VortexFilament>& wake,
+                                    std::optional<double> ground_z_m, SegmentArrays* out) const {
+  AppendWakeExtension(wake, extension_drift_m_s_,
+                      2.0 * std::numbers::pi / options_.rotor_speed_rad_s, ExtensionOptions(),
+                      ground_z_m, out);
 }
 
 void WakeMarcher::set_extension(std::vector<Eigen::Vector3d> drift_m_s,
@@ -230,9 +235,7 @@ void WakeMarcher::Velocities(const std::vector<VortexFilament>& wake, double tim
   const BodyMotionState body = input.motion ? input.motion(time_s) : motion_->At(time_s);
   SegmentArrays sources;
   solver::AppendCoarseSegments(wake, &sources);
-  AppendWakeExtension(wake, extension_drift_m_s_,
-                      2.0 * std::numbers::pi / options_.rotor_speed_rad_s, ExtensionOptions(),
-                      body.ground_z_m, &sources);
+  AppendExtensionOf(wake, body.ground_z_m, &sources);
   if (body.ground_z_m) {
     const SegmentArrays real = sources;
     AppendGroundImages(real, *body.ground_z_m, &sources);

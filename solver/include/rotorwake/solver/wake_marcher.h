@@ -101,6 +101,9 @@ class WakeMarcher {
   using Field = std::vector<std::vector<Eigen::Vector3d>>;  // per filament, per marker
   Status Check(const WakeStepInput& input) const;
   WakeExtensionOptions ExtensionOptions() const;  // options_.extension on the marker grid
+  // The far-wake extension of `wake` (the current filaments or a predicted level).
+  void AppendExtensionOf(const std::vector<VortexFilament>& wake, std::optional<double> ground_z_m,
+                         SegmentArrays* out) const;
   void Velocities(const std::vector<VortexFilament>& wake, double time_s,
                   const WakeStepInput& input, Field* v) const;
   void Convect(const Field& v_old, const Field* v_new, const WakeStepInput& input,
