@@ -2,6 +2,13 @@
 # `validation` (experiments and long physics runs), *_slow_test.cc are `slow`; all others `unit`.
 include(GoogleTest)
 
+# ctest runs each discovered gtest case in a process of its own, so the tests of these files, which
+# share the runs of one fixture (SetUpTestSuite or a static cache of runs), run as one ctest named
+# after the executable: each run is then computed once instead of once per case (about 10 min of
+# test time). gtest's output names each case; a disabled case is counted there, not by ctest.
+set(one_process_tests carpenter_fridovich_validation_test ellenrieder_validation_test
+  hover_independence_validation_test rotor_hover_validation_test)
+
 # rotorwake_add_test(<source> <libraries>…): a test executable of one file, linked to the module it
 # tests and nothing else, with the helpers of tests/support.
 function(rotorwake_add_test source)
@@ -23,7 +30,12 @@ function(rotorwake_add_test source)
   else()
     set(label unit)
   endif()
-  gtest_discover_tests(${target} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  if(name IN_LIST one_process_tests)
+    add_test(NAME ${target} COMMAND ${target})
+    set_tests_properties(${target} PROPERTIES LABELS ${label})
+  else()
+    gtest_discover_tests(${target} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  endif()
   add_dependencies(${target} rotorwake)
   add_dependencies(${label}-tests ${target})
 endfunction()
