@@ -76,7 +76,8 @@ TEST(HoverIndependence, SpanwisePanels24To48) {
 // revolutions to settle it passed (−0.9 %): the 8-turn wake was still in its starting transient.
 // The far-wake extension closes part of it (8 extension turns instead of 4: 0.00480); the tip
 // vortices' extension drifting at λ_i ΩR, the slipstream boundary's speed, instead of 2 λ_i ΩR
-// gives −1.3 % (+0.7 % here) but moves three other validations out of their bands.
+// passes (−0.69 % here) but puts the untwisted rotor's κ at 12° over 1.30 and the hover thrust's
+// median range over a revolution at 9.7 % (bound 8 %; docs/validation.md "Open gaps").
 TEST(HoverIndependence, DISABLED_WakeTurns4To8) {
   const testing::HoverMean m = MeasureAt8(testing::CaradonnaTungCase(5.0, 8.0));
   Report("8 wake turns", m);
