@@ -4,7 +4,7 @@ include(GoogleTest)
 
 # ctest runs each discovered gtest case in a process of its own, so the tests of these files, which
 # share the runs of one fixture (SetUpTestSuite or a static cache of runs), run as one ctest named
-# after the executable: each run is then computed once instead of once per case (about 10 min of
+# after the executable: each run is then computed once instead of once per case (about 15 min of
 # test time). gtest's output names each case; a disabled case is counted there, not by ctest.
 set(one_process_tests carpenter_fridovich_validation_test ellenrieder_validation_test
   hover_independence_validation_test rotor_hover_validation_test)
