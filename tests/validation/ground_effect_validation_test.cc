@@ -144,7 +144,8 @@ TEST_F(GroundEffect, PowerRatioFallsTowardTheGroundAndVanishesHigh) {
 // aperiodic wake, below). Measured: 0.973–0.993
 // with 8-revolution means and 0.977–0.987 with 24 (4 and 6 wake turns), while h/R = 1.5 gives
 // 0.961–0.989: the model's ground effect at one radius is half the seed's and no larger than at
-// 1.5 radii (docs/validation.md "Open gaps").
+// 1.5 radii. It weakens as the free wake grows (0.977 / 0.987 / 1.008 / 1.023 with 4 / 6 / 8 / 12
+// turns): the old vortices stay near the rotor (docs/validation.md "Open gaps").
 TEST_F(GroundEffect, DISABLED_PowerAtOneRadiusIsTheSeeds) {
   EXPECT_NEAR(Ratio(1.0), 0.93, 0.03);
   EXPECT_LT(Ratio(1.0), Ratio(1.5));
