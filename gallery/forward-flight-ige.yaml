@@ -35,6 +35,8 @@ numerics:
   spanwise_panels: 10
   spacing: cosine_tip
   near_wake_deg: 30
+  # the inboard sheet resolved as in hover-ige.yaml (docs/validation.md "Hover in ground effect")
+  far_wake: {model: trailers, trailers: 8}
 run: {revolutions: 4}
 output:
   every_deg: 90

@@ -33,6 +33,9 @@ numerics:
   spanwise_panels: 10
   spacing: cosine_tip
   near_wake_deg: 30
+  # the inboard sheet in 7 trailers: the ground effect at one radius is converged from
+  # about that many on, 3 give half of it (docs/validation.md "Hover in ground effect")
+  far_wake: {model: trailers, trailers: 8}
 run: {revolutions: 4}
 output:
   every_deg: 90

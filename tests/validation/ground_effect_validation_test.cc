@@ -24,10 +24,15 @@ struct Power {
 
 // The seed's rotor on R = 1 m, ΩR = 100 m/s; coarse numerics (Δψ = 10°, 4 wake turns): the wake
 // reaches 1.5–2 R below the disk, past the lowest ground plane, and its far-wake extension ends on
-// the ground (docs/validation.md "Hover in ground effect").
-Case IgeRotor() {
-  Case c = testing::SeedGroundEffectRotor(10.0, 4.0);
+// the ground (docs/validation.md "Hover in ground effect"). The inboard sheet in 7 trailers per
+// blade: the ground effect at one radius is converged in their number from about that many on
+// (P/P_OGE at h/R 1: 0.977–0.993 / 0.966 / 0.942 / 0.938 with 3 / 5 / 7 / 15), where the
+// default 3 suffice out of ground effect (Caradonna & Tung's thrust +1.4 % with 7,
+// hover_independence_validation_test.cc).
+Case IgeRotor(double wake_turns = 4.0) {
+  Case c = testing::SeedGroundEffectRotor(10.0, wake_turns);
   c.numerics.spanwise_panels = 10;
+  c.numerics.far_wake.trailers = 8;
   c.trim.mode = TrimMode::kThrust;
   c.trim.thrust_coefficient = 0.008;
   c.trim.tolerance = 2e-5;
@@ -57,8 +62,8 @@ Power MeanPower(Simulation* sim, int revolutions) {
 // finite-difference slope from noisy means sent the collective into stall), steps capped at 1°;
 // then the power averaged over 24 more revolutions (8 left the ratio at h/R = 1 scattering by
 // ±1 % between runs that differ only in their transients).
-Power TrimmedPower(std::optional<double> height_over_radius) {
-  Case c = IgeRotor();
+Power TrimmedPower(std::optional<double> height_over_radius, double wake_turns = 4.0) {
+  Case c = IgeRotor(wake_turns);
   if (height_over_radius) c.ground = GroundCase{*height_over_radius * c.rotors[0].radius_m};
   std::string error;
   auto sim = Simulation::Create(c, &error);
@@ -115,7 +120,7 @@ Power* GroundEffect::oge_ = nullptr;
 std::map<double, Power>* GroundEffect::ige_ = nullptr;
 
 // Seed fig. 3.19 (read: P/P_OGE ≈ 1, 0.97, 0.93, 0.8 at h/R = 3, 1.5, 1, 0.5). Measured (Δψ = 10°,
-// at C_T = 0.008, 24-revolution means): 0.995, 0.983, 0.977, 0.812; the induced power carries
+// at C_T = 0.008, 24-revolution means): 0.995, 0.975, 0.942, 0.792; the induced power carries
 // the drop.
 TEST_F(GroundEffect, PowerRatioFallsTowardTheGroundAndVanishesHigh) {
   // The trims hold C_T within 4 % (one revolution scatters by about 2 %; a 4-revolution mean by 1).
@@ -141,14 +146,22 @@ TEST_F(GroundEffect, PowerRatioFallsTowardTheGroundAndVanishesHigh) {
 // Seed fig. 3.19: 0.93 at h/R = 1 (Cheeseman–Bennett: T_IGE/T_OGE = 1.067 at equal power, an
 // induced power 0.94 times OGE's at equal thrust), clearly below the 0.97 at 1.5. Tolerance: the
 // seed's value ± 0.03 (three times the ±1 % the measured ratio moves between samples of the
-// aperiodic wake, below). Measured: 0.973–0.993
-// with 8-revolution means and 0.977–0.987 with 24 (4 and 6 wake turns), while h/R = 1.5 gives
-// 0.961–0.989: the model's ground effect at one radius is half the seed's and no larger than at
-// 1.5 radii. It weakens as the free wake grows (0.977 / 0.987 / 1.008 / 1.023 with 4 / 6 / 8 / 12
-// turns): the old vortices stay near the rotor (docs/validation.md "Open gaps").
-TEST_F(GroundEffect, DISABLED_PowerAtOneRadiusIsTheSeeds) {
+// aperiodic wake that differ only in their transients). Measured: 0.942, against 0.975 at 1.5.
+TEST_F(GroundEffect, PowerAtOneRadiusIsTheSeeds) {
   EXPECT_NEAR(Ratio(1.0), 0.93, 0.03);
   EXPECT_LT(Ratio(1.0), Ratio(1.5));
+}
+
+// A numerical parameter that should not matter: the free wake's length. Bound: the ±1.5 % two
+// samples of the ratio differ by. Measured: 0.942 with 4 turns, 0.971 with 8 (with 3 inboard
+// trailers 0.977 / 1.008, and 0.987 / 1.023 with 6 / 12): the wake's old vortices stay beside the
+// ground near the rotor and each turn kept adds their downwash at the disk (docs/validation.md
+// "Open gaps").
+TEST_F(GroundEffect, DISABLED_PowerAtOneRadiusDoesNotDependOnTheWakeLength) {
+  const double longer =
+      PowerAtTarget(TrimmedPower(1.0, 8.0)) / PowerAtTarget(TrimmedPower(std::nullopt, 8.0));
+  std::printf("h/R 1.0 with 8 wake turns: P/P_OGE at C_T 0.008 %.4f\n", longer);
+  EXPECT_NEAR(longer, Ratio(1.0), 0.015);
 }
 
 }  // namespace
