@@ -127,8 +127,8 @@ TEST_F(GroundEffect, PowerRatioFallsTowardTheGroundAndVanishesHigh) {
   for (const auto& [h, p] : *ige_) EXPECT_NEAR(p.ct, 0.008, 3.2e-4) << h;
   // Within 2 % of out of ground effect at h/R = 3 (seed fig. 3.19a: → 1 above 2.5).
   EXPECT_NEAR(Ratio(3.0), 1.0, 0.02);
-  // Falling as the ground comes closer, from 3 to 1.5 and from 1 to 0.5 (h/R 1.5 against 1: the
-  // open gap below).
+  // Falling as the ground comes closer, from 3 to 1.5 and from 1 to 0.5 (h/R 1.5 against 1:
+  // PowerAtOneRadiusIsTheSeeds).
   EXPECT_LT(Ratio(1.5), Ratio(3.0));
   EXPECT_LT(Ratio(0.5), Ratio(1.0));
   // A real ground effect at h/R = 0.5: Cheeseman–Bennett's image-source estimate
@@ -153,10 +153,10 @@ TEST_F(GroundEffect, PowerAtOneRadiusIsTheSeeds) {
 }
 
 // A numerical parameter that should not matter: the free wake's length. Bound: the ±1.5 % two
-// samples of the ratio differ by. Measured: 0.942 with 4 turns, 0.971 with 8 (with 3 inboard
-// trailers 0.977 / 1.008, and 0.987 / 1.023 with 6 / 12): the wake's old vortices stay beside the
-// ground near the rotor and each turn kept adds their downwash at the disk (docs/validation.md
-// "Open gaps").
+// samples of the ratio differ by. Measured: 0.942 with 4 turns, 1.006 with 8 here (0.971 in
+// another sample; with 3 inboard trailers 0.977 / 1.008, and 0.987 / 1.023 with 6 / 12): the
+// wake's old vortices stay beside the ground near the rotor and each turn kept adds their
+// downwash at the disk (docs/validation.md "Open gaps").
 TEST_F(GroundEffect, DISABLED_PowerAtOneRadiusDoesNotDependOnTheWakeLength) {
   const double longer =
       PowerAtTarget(TrimmedPower(1.0, 8.0)) / PowerAtTarget(TrimmedPower(std::nullopt, 8.0));
