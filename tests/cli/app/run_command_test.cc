@@ -719,11 +719,9 @@ TEST_F(RunCommandTest, ThreadCountDoesNotChangeTheNumbers) {
   }
 }
 
-// BUG (solver/src/simulation.cc:563, reported to the lead): the frozen wake tail is
-// min(90°, Δψ·⌊0.25·ζ_max/Δψ⌋), and 90° is not a multiple of Δψ = 20°, so any case with
-// Δψ = 20° and ζ_max ≥ 480° (wake_turns ≥ 2) is refused at start ("invalid WakeOptions:
-// frozen_tail_deg must be a whole multiple of time_step_deg"), although `check` accepts it and
-// docs/design.md §4 allows any Δψ. The test asserts the correct behaviour: the case runs.
+// The frozen wake tail (wake_marcher.h) is the oldest quarter of the wake, at most 90°, in whole
+// steps: with Δψ = 20°, which does not divide 90°, a 2-turn wake freezes 80° and runs, as
+// `check` and docs/design.md §4 (any Δψ) promise.
 TEST_F(RunCommandTest, TwoWakeTurnsAtTwentyDegreeStepsRun) {
   const Invocation r = Rotorwake(TinyArgs(Out(), {"--set", "numerics.wake_turns=2"}));
   EXPECT_EQ(r.exit_code, kExitOk) << r.err;
