@@ -11,7 +11,8 @@
 // 48 panels 2.8 % to 8.5 % of Γ_max; 10 revolutions resolved neither the 2 % bound nor the 5 %
 // one. The bounds (2 %, and 3 % for the near wake) are the project's independence requirement.
 // Measured: Δψ 2.5° +1.75 %, 48 panels +0.15 %, 12 panels +1.67 %, 8 turns −2.5 % (open gap,
-// below, 10-revolution means), 8 trailers +1.41 %, near wake 60° +0.63 %, 15° −0.53 %.
+// below, 10-revolution means; 8 → 12 turns 0.0 %), 8 trailers +1.41 %, near wake 60° +0.63 %,
+// 15° −0.53 %.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -70,6 +71,13 @@ TEST(HoverIndependence, SpanwisePanels24To48) {
   EXPECT_LT(Change(m), 0.02);
 }
 
+// Runs on other wake lengths, each once for the tests that share them.
+const testing::HoverMean& WithTurns(double turns) {
+  static std::map<double, testing::HoverMean> runs;
+  if (!runs.count(turns)) runs[turns] = MeasureAt8(testing::CaradonnaTungCase(5.0, turns));
+  return runs[turns];
+}
+
 // Open gap (docs/validation.md "Open gaps"): the settled hover thrust still falls as the free
 // wake grows. Means of revolutions 13–42: C_T 0.00484 with 4 turns, 0.00466 with 8 (−3.7 %),
 // 0.00462 with 12 (κ 1.22 → 1.29 → 1.30); this test's 10-revolution mean −2.5 %, and −2.54 %
@@ -77,12 +85,27 @@ TEST(HoverIndependence, SpanwisePanels24To48) {
 // revolutions to settle it passed (−0.9 %): the 8-turn wake was still in its starting transient.
 // The far-wake extension closes part of it (8 extension turns instead of 4: 0.00480); the tip
 // vortices' extension drifting at λ_i ΩR, the slipstream boundary's speed, instead of 2 λ_i ΩR
-// passes (−0.69 % here) but puts the untwisted rotor's κ at 12° over 1.30 and the hover thrust's
-// median range over a revolution at 9.7 % (bound 8 %; docs/validation.md "Open gaps").
+// passed with the trailers on their centre lines (−0.69 %) but put the untwisted rotor's κ at 12°
+// over 1.30 and the hover thrust's median range over a revolution at 9.7 % (bound 8 %); with the
+// spread it gives −2.07 % (κ at 12° 1.304). What the cut end spoils is the older turns' radius:
+// with 4 turns they widen to r/R 0.92–0.97 and enclose the young tip vortex (docs/validation.md
+// "Open gaps").
 TEST(HoverIndependence, DISABLED_WakeTurns4To8) {
-  const testing::HoverMean m = MeasureAt8(testing::CaradonnaTungCase(5.0, 8.0));
+  const testing::HoverMean& m = WithTurns(8.0);
   Report("8 wake turns", m);
   EXPECT_LT(Change(m), 0.02);
+}
+
+// From 8 free turns on, the free wake's own continuation holds the older turns where a longer
+// wake has them, and the thrust no longer moves: 8 → 12 turns within the project's 2 % (measured
+// 0.00472 / 0.00472 at 8°, 0.00479 / 0.00478 at 8.1°; the 12-turn wake's tip path follows the
+// 8-turn one within 0.015 R to 720° of age and 0.03 R to 1440°). Caradonna & Tung measured 0.00459.
+TEST(HoverIndependence, WakeTurns8To12) {
+  const testing::HoverMean& eight = WithTurns(8.0);
+  const testing::HoverMean& twelve = WithTurns(12.0);
+  std::printf("8 / 12 wake turns: C_T %.5f / %.5f (%+.2f %%), kappa %.3f / %.3f\n", eight.ct,
+              twelve.ct, 100.0 * (twelve.ct / eight.ct - 1.0), eight.kappa(), twelve.kappa());
+  EXPECT_LT(std::abs(twelve.ct / eight.ct - 1.0), 0.02);
 }
 
 void ExpectNearWakeIndependence(double near_wake_deg) {
