@@ -153,10 +153,11 @@ TEST_F(GroundEffect, PowerAtOneRadiusIsTheSeeds) {
 }
 
 // A numerical parameter that should not matter: the free wake's length. Bound: the ±1.5 % two
-// samples of the ratio differ by. Measured: 0.942 with 4 turns, 1.006 with 8 here (0.971 in
-// another sample; with 3 inboard trailers 0.977 / 1.008, and 0.987 / 1.023 with 6 / 12): the
-// wake's old vortices stay beside the ground near the rotor and each turn kept adds their
-// downwash at the disk (docs/validation.md "Open gaps").
+// samples of the ratio differ by. Measured: 0.941 with 4 turns, 0.986 with 8 here (with the
+// inboard trailers on their centre lines 0.942 / 1.006, and 0.971 in another sample; with 3
+// inboard trailers 0.977 / 1.008, and 0.987 / 1.023 with 6 / 12): the wake's old vortices stay
+// beside the ground near the rotor and each turn kept adds their downwash at the disk
+// (docs/validation.md "Open gaps").
 TEST_F(GroundEffect, DISABLED_PowerAtOneRadiusDoesNotDependOnTheWakeLength) {
   const double longer =
       PowerAtTarget(TrimmedPower(1.0, 8.0)) / PowerAtTarget(TrimmedPower(std::nullopt, 8.0));
