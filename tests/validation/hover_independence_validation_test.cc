@@ -88,8 +88,10 @@ const testing::HoverMean& WithTurns(double turns) {
 // passed with the trailers on their centre lines (−0.69 %) but put the untwisted rotor's κ at 12°
 // over 1.30 and the hover thrust's median range over a revolution at 9.7 % (bound 8 %); with the
 // spread it gives −2.07 % (κ at 12° 1.304). What the cut end spoils is the older turns' radius:
-// with 4 turns they widen to r/R 0.92–0.97 and enclose the young tip vortex (docs/validation.md
-// "Open gaps").
+// with 4 turns they widen to r/R 0.92–0.97 and enclose the young tip vortex. Two more free turns
+// behind the user's (collocated every 30°, a prototype) closed it (−1.7 % / +0.4 % at 8° / 8.1°)
+// but put the untwisted rotor's κ at 12° at 1.307: a complete wake's κ there is about 1.31
+// (docs/validation.md "Open gaps").
 TEST(HoverIndependence, DISABLED_WakeTurns4To8) {
   const testing::HoverMean& m = WithTurns(8.0);
   Report("8 wake turns", m);
