@@ -54,10 +54,8 @@ struct WakeOffsets {
 
 WakeOffsets Offsets(const std::vector<VortexFilament>& wake,
                     const std::vector<std::vector<std::size_t>>& points) {
-  WakeOffsets o{std::vector<std::size_t>(wake.size() + 1, 0),
-                std::vector<std::size_t>(wake.size() + 1, 0)};
+  WakeOffsets o{PointOffsets(points), std::vector<std::size_t>(wake.size() + 1, 0)};
   for (std::size_t f = 0; f < wake.size(); ++f) {
-    o.point[f + 1] = o.point[f] + points[f].size();
     o.chord[f + 1] = o.chord[f] + CoarseSegments(wake[f]);
   }
   return o;
@@ -122,6 +120,12 @@ void AddGroupVelocity(const SpreadGroup& group, const WakeOffsets& at, const Seg
 }
 
 }  // namespace
+
+std::vector<std::size_t> PointOffsets(const std::vector<std::vector<std::size_t>>& points) {
+  std::vector<std::size_t> first(points.size() + 1, 0);
+  for (std::size_t f = 0; f < points.size(); ++f) first[f + 1] = first[f] + points[f].size();
+  return first;
+}
 
 void AddWakeVelocityAtMarkers(const std::vector<VortexFilament>& wake,
                               const std::vector<std::vector<std::size_t>>& points,

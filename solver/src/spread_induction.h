@@ -20,6 +20,10 @@ namespace rotorwake::solver::internal {
 // filaments in order, points[f].size() of filament f. `sources` begins with the filaments'
 // chords as AppendCoarseSegments lays them out (any further segments after them: extension,
 // images). Without spread filaments this is EvaluateInducedVelocity itself.
+// Where each filament's collocation points begin in that layout of `targets`: entry f is the
+// index of filament f's first point, entry points.size() the total.
+std::vector<std::size_t> PointOffsets(const std::vector<std::vector<std::size_t>>& points);
+
 void AddWakeVelocityAtMarkers(const std::vector<VortexFilament>& wake,
                               const std::vector<std::vector<std::size_t>>& points,
                               const SegmentArrays& sources, CoreModel model,

@@ -251,8 +251,7 @@ void WakeMarcher::Velocities(const std::vector<VortexFilament>& wake, double tim
   if (input.external) input.external(time_s, targets, &induced);
 
   v->resize(wake.size());
-  std::vector<std::size_t> first_free(wake.size() + 1, 0);
-  for (std::size_t f = 0; f < wake.size(); ++f) first_free[f + 1] = first_free[f] + free[f].size();
+  const std::vector<std::size_t> first_free = internal::PointOffsets(free);
   // Per filament and independent (each writes its own (*v)[f]): in parallel, so the local
   // self-induction sums do not hold the second thread idle between sweeps.
   const auto filaments = static_cast<std::ptrdiff_t>(wake.size());
