@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <numbers>
 
 #include <Eigen/Dense>
 
@@ -345,6 +346,21 @@ bool RunAndMeasure(Simulation* sim, int revolutions, std::vector<TrimMeasurement
 
 namespace {
 
+// Runs the march until the starting wake has left: the prescribed initial wake is all replaced
+// by free wake after `wake_turns` revolutions (seed §3.1.1: hover loads settle after 4–6). A trim
+// that measured before then took the start's transient for the response to its first step (the
+// UH-60-like hover's Jacobian learned 1/12 of the thrust slope from it, and the Newton steps
+// then cycled at their 2° limit). Returns the revolutions run.
+int SettleTheStart(Simulation* sim, std::string* error) {
+  const Case& c = sim->case_definition();
+  const double revolutions_run =
+      sim->time_s() * c.rotors.front().omega_rad_s / (2.0 * std::numbers::pi);
+  const int missing = static_cast<int>(std::ceil(c.numerics.wake_turns - revolutions_run - 1e-6));
+  if (missing <= 0) return 0;
+  std::vector<std::vector<TrimMeasurement>> revs;
+  return RunAndSample(sim, missing, &revs, error) ? missing : -1;
+}
+
 // Why `options` cannot trim the case of `sim`; empty if they can.
 std::string TrimSetupError(const Simulation& sim, const TrimOptions& options) {
   std::string error;
@@ -413,6 +429,12 @@ TrimSummary Trim(Simulation* sim, const TrimOptions& options,
   Eigen::VectorXd previous_y, previous_dx;
   int growing = 0;
   double previous_norm = std::numeric_limits<double>::infinity();
+  const int settled = SettleTheStart(sim, &error);
+  if (settled < 0) {
+    summary.message = "trim, settling the starting wake: " + error;
+    return summary;
+  }
+  summary.revolutions_run += settled;
 
   for (int it = 1; it <= options.max_iterations; ++it) {
     TrimIteration rec;
