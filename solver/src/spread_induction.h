@@ -16,14 +16,14 @@
 
 namespace rotorwake::solver::internal {
 
-// Adds to `out` the velocity `sources` induce at `targets`: the collocation points of the wake's
-// filaments in order, points[f].size() of filament f. `sources` begins with the filaments'
-// chords as AppendCoarseSegments lays them out (any further segments after them: extension,
-// images). Without spread filaments this is EvaluateInducedVelocity itself.
-// Where each filament's collocation points begin in that layout of `targets`: entry f is the
-// index of filament f's first point, entry points.size() the total.
+// Where each filament's collocation points begin when they are laid out in order, points[f].size()
+// of filament f: entry f is the index of filament f's first point, entry points.size() the total.
 std::vector<std::size_t> PointOffsets(const std::vector<std::vector<std::size_t>>& points);
 
+// Adds to `out` the velocity `sources` induce at `targets`: the collocation points of the wake's
+// filaments in that layout. `sources` begins with the filaments' chords as AppendCoarseSegments
+// lays them out (any further segments after them: extension, images). Without spread filaments
+// this is EvaluateInducedVelocity itself.
 void AddWakeVelocityAtMarkers(const std::vector<VortexFilament>& wake,
                               const std::vector<std::vector<std::size_t>>& points,
                               const SegmentArrays& sources, CoreModel model,

@@ -10,9 +10,10 @@
 // 0.00497 (+0.2 % to +4.1 % against its reference), and the largest root-Γ difference of 24 and
 // 48 panels 2.8 % to 8.5 % of Γ_max; 10 revolutions resolved neither the 2 % bound nor the 5 %
 // one. The bounds (2 %, and 3 % for the near wake) are the project's independence requirement.
-// Measured: Δψ 2.5° +1.75 %, 48 panels +0.15 %, 12 panels +1.67 %, 8 turns −2.5 % (open gap,
-// below, 10-revolution means; 8 → 12 turns 0.0 %), 8 trailers +1.41 %, near wake 60° +0.63 %,
-// 15° −0.53 %.
+// Measured: Δψ 2.5° +1.33 %, 48 panels −0.47 %, 12 panels +2.32 % (printed, not asserted: the
+// lattice's control stations, docs/validation.md "Open gaps"), 8 turns −2.5 % (open gap, below,
+// 10-revolution means; 8 → 12 turns +0.03 %), 8 trailers +1.53 %, near wake 60° +0.74 %, 15°
+// +0.44 %.
 #include <gtest/gtest.h>
 
 #include <algorithm>
