@@ -272,11 +272,15 @@ TEST_F(Ellenrieder, DISABLED_PhaseLagGrowsInboardWithFrequency) {
 // the integrated thrust and power", the collective one (12.5 Hz) does. Tolerance: the cyclic
 // case's first harmonic of C_T and of C_P at its frequency below a fifth of the collective case's
 // (for blades in quasi-steady flow the four blades' increments cancel exactly; what is left is the
-// wake's response). Fails if the per-blade phase lag is not applied. 5 revolutions fitted (3
-// periods at 12 Hz, 3.1 at 12.5 Hz).
+// wake's response). Fails if the per-blade phase lag is not applied. 20 revolutions fitted (12
+// periods at 12 Hz, 12.5 at 12.5 Hz): the aperiodic hover wake puts a harmonic of its own into any
+// window, which falls as the window grows (the unforced rotor's C_T harmonic at 12 Hz 3.2e-4 /
+// 1.5e-4 / 0.9e-4 with 5 / 10 / 20 revolutions fitted, the cyclic case's 5.5e-4 / 1.9e-4 / 1.3e-4,
+// the collective's 1.9e-3 / 1.9e-3 / 2.1e-3), so 5 revolutions measured the wake's noise.
+// Measured with 20: C_T 6.4 %, C_P 2.3 % of the collective case's.
 TEST_F(Ellenrieder, CyclicExcitationHardlyMovesThrustAndPower) {
-  const Response collective = RunOscillation(12.5, 5);
-  const Response cyclic = RunOscillation(12.0, 5, 90.0);
+  const Response collective = RunOscillation(12.5, 20);
+  const Response cyclic = RunOscillation(12.0, 20, 90.0);
   ASSERT_EQ(collective.stations.size(), static_cast<std::size_t>(kStations));
   ASSERT_EQ(cyclic.stations.size(), static_cast<std::size_t>(kStations));
   std::printf(
