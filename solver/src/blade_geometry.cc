@@ -5,29 +5,40 @@
 
 namespace rotorwake::solver {
 
+namespace {
+
+// Span at (real) edge index k of `panels`: eqs. 2.5–2.6 with i = k + 1, the seed's 1-based index.
+double SpanAtIndex(double k, int panels, double inner, double outer, SpanwiseSpacing spacing) {
+  const double n = panels, i = k + 1.0;
+  switch (spacing) {
+    case SpanwiseSpacing::kUniform:
+      return inner + (outer - inner) * k / n;
+    case SpanwiseSpacing::kCosine:  // seed eq. 2.5
+      return 0.5 * ((outer + inner) + (outer - inner) * std::cos(std::numbers::pi * (n + 1 - i) / n));
+    case SpanwiseSpacing::kCosineTip:  // seed eq. 2.6
+      return inner + (outer - inner) * std::cos(std::numbers::pi * (n + 1 - i) / (2.0 * n));
+  }
+  return inner;
+}
+
+}  // namespace
+
 std::vector<double> SpanwiseEdges(int panels, double inner, double outer, SpanwiseSpacing spacing) {
   std::vector<double> edges;
   if (panels < 1) return edges;
-  edges.resize(panels + 1);
-  const double n = panels;
-  for (int k = 0; k <= panels; ++k) {
-    const int i = k + 1;  // the seed's 1-based index
-    switch (spacing) {
-      case SpanwiseSpacing::kUniform:
-        edges[k] = inner + (outer - inner) * k / n;
-        break;
-      case SpanwiseSpacing::kCosine:  // seed eq. 2.5
-        edges[k] = 0.5 * ((outer + inner) +
-                          (outer - inner) * std::cos(std::numbers::pi * (n + 1 - i) / n));
-        break;
-      case SpanwiseSpacing::kCosineTip:  // seed eq. 2.6
-        edges[k] = inner + (outer - inner) * std::cos(std::numbers::pi * (n + 1 - i) / (2.0 * n));
-        break;
-    }
-  }
+  for (int k = 0; k <= panels; ++k) edges.push_back(SpanAtIndex(k, panels, inner, outer, spacing));
   edges.front() = inner;  // exact end points despite rounding in cos
   edges.back() = outer;
   return edges;
+}
+
+std::vector<double> SpanwiseControlStations(int panels, double inner, double outer,
+                                            SpanwiseSpacing spacing) {
+  std::vector<double> stations;
+  for (int k = 0; k < panels; ++k) {
+    stations.push_back(SpanAtIndex(k + 0.5, panels, inner, outer, spacing));
+  }
+  return stations;
 }
 
 double BladePlanform::area_m2() const {
@@ -51,16 +62,17 @@ bool RotorBladePlanformOptions::IsValid(std::string* error) const {
 
 namespace {
 
-// Fills chord, twist and mid-span arrays for linear chord and linear twist along the edges.
-BladePlanform FromEdges(std::vector<double> edges, double inner_chord, double outer_chord,
-                        double twist_per_span, double twist_origin) {
+// Fills chord, twist, mid-span and control-station arrays for linear chord and linear twist along
+// the edges of `spacing`.
+BladePlanform FromSpacing(int panels, double inner, double outer, SpanwiseSpacing spacing,
+                          double inner_chord, double outer_chord, double twist_per_span,
+                          double twist_origin) {
   BladePlanform p;
-  const double inner = edges.front(), outer = edges.back();
   auto chord = [&](double x) {
     return inner_chord + (outer_chord - inner_chord) * (x - inner) / (outer - inner);
   };
   auto twist = [&](double x) { return twist_per_span * (x - twist_origin); };
-  p.edge_span_m = std::move(edges);
+  p.edge_span_m = SpanwiseEdges(panels, inner, outer, spacing);
   for (double x : p.edge_span_m) {
     p.edge_chord_m.push_back(chord(x));
     p.edge_twist_rad.push_back(twist(x));
@@ -72,6 +84,11 @@ BladePlanform FromEdges(std::vector<double> edges, double inner_chord, double ou
     p.mid_twist_rad.push_back(twist(x));
     p.width_m.push_back(p.edge_span_m[j + 1] - p.edge_span_m[j]);
   }
+  p.control_span_m = SpanwiseControlStations(panels, inner, outer, spacing);
+  for (double x : p.control_span_m) {
+    p.control_chord_m.push_back(chord(x));
+    p.control_twist_rad.push_back(twist(x));
+  }
   return p;
 }
 
@@ -81,16 +98,15 @@ BladePlanform MakeRotorBladePlanform(const RotorBladePlanformOptions& o) {
   if (!o.IsValid(nullptr)) return {};
   const double root_m = o.root_cutout * o.radius_m;
   // θ_tw is per unit r/R, so per metre it is θ_tw / R; zero at the root cut-out (eq. 2.22).
-  return FromEdges(SpanwiseEdges(o.spanwise_panels, root_m, o.radius_m, o.spacing), o.root_chord_m,
-                   o.tip_chord_m, o.twist_rad / o.radius_m, root_m);
+  return FromSpacing(o.spanwise_panels, root_m, o.radius_m, o.spacing, o.root_chord_m,
+                     o.tip_chord_m, o.twist_rad / o.radius_m, root_m);
 }
 
 BladePlanform MakeRectangularWingPlanform(double aspect_ratio, double chord_m, int panels,
                                           SpanwiseSpacing spacing) {
   if (!(aspect_ratio > 0.0 && chord_m > 0.0 && panels >= 1)) return {};
   const double half_span = 0.5 * aspect_ratio * chord_m;
-  return FromEdges(SpanwiseEdges(panels, -half_span, half_span, spacing), chord_m, chord_m, 0.0,
-                   0.0);
+  return FromSpacing(panels, -half_span, half_span, spacing, chord_m, chord_m, 0.0, 0.0);
 }
 
 double BladePitchRad(const PitchControls& c, double azimuth_rad, double twist_rad) {

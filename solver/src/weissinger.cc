@@ -102,21 +102,24 @@ WeissingerBlade::WeissingerBlade(const BladePlanform& planform, const Weissinger
     lattice_.bound_start_m.push_back(lattice_.edge_polyline_m[j].front());
     lattice_.bound_end_m.push_back(lattice_.edge_polyline_m[j + 1].front());
     lattice_.bound_mid_m.push_back(0.5 * (lattice_.bound_start_m[j] + lattice_.bound_end_m[j]));
-    const double pitch = options_.reference_pitch_rad + planform_.mid_twist_rad[j];
+    const double pitch = options_.reference_pitch_rad + planform_.control_twist_rad[j];
     lattice_.control_point_pitch_rad.push_back(pitch);
-    // 3/4 chord is half a chord behind the quarter-chord pitch axis.
-    lattice_.control_point_m.push_back(
-        BladeSectionPoint(planform_.mid_span_m[j], -0.5 * planform_.mid_chord_m[j], pitch));
+    // 3/4 chord is half a chord behind the quarter-chord pitch axis, at the control station.
+    lattice_.control_point_m.push_back(BladeSectionPoint(
+        planform_.control_span_m[j], -0.5 * planform_.control_chord_m[j], pitch));
   }
 
   // Eq. 2.10: velocity at control point i per unit Γ of horseshoe j, bound plus near wake.
-  InfluenceAt(lattice_.control_point_m, true, &influence_x_, &influence_y_, &influence_z_);
+  InfluenceAt(lattice_.control_point_m, true, lattice_.edge_polyline_m, &influence_x_,
+              &influence_y_, &influence_z_);
   influence_ = NormalInfluence(influence_x_, influence_y_, influence_z_);
   lu_.compute(influence_);
-  InfluenceAt(lattice_.bound_mid_m, false, &bound_x_, &bound_y_, &bound_z_);
+  InfluenceAt(lattice_.bound_mid_m, false, lattice_.edge_polyline_m, &bound_x_, &bound_y_,
+              &bound_z_);
 }
 
 void WeissingerBlade::InfluenceAt(const std::vector<Eigen::Vector3d>& points, bool with_bound,
+                                  const std::vector<std::vector<Eigen::Vector3d>>& polylines,
                                   Eigen::MatrixXd* ax, Eigen::MatrixXd* ay,
                                   Eigen::MatrixXd* az) const {
   const int n = panels();
@@ -132,7 +135,7 @@ void WeissingerBlade::InfluenceAt(const std::vector<Eigen::Vector3d>& points, bo
     const Eigen::Vector3d& p = points[i];
     std::vector<Eigen::Vector3d> edge(n + 1);
     for (int k = 0; k <= n; ++k) {
-      edge[k] = PolylineVelocity(lattice_.edge_polyline_m[k], 1.0, rc, p, model);
+      edge[k] = PolylineVelocity(polylines[k], 1.0, rc, p, model);
     }
     for (int j = 0; j < n; ++j) {
       Eigen::Vector3d a = edge[j + 1] - edge[j];
@@ -167,17 +170,32 @@ WeissingerBlade::Compressible WeissingerBlade::AtMach(const std::vector<double>&
   // Göthert's rule: the compressible lifting surface is the incompressible one stretched
   // chordwise by 1/β, β = sqrt(1 − M²), so the 3/4-chord point sits c/(2β) behind the bound
   // vortex and the section's lift slope is 2π/β (the Prandtl–Glauert slope of the airfoil model,
-  // airfoil.h), with the trailers seen from there. The near-wake lattice itself is not moved.
+  // airfoil.h). The trailing edge and the trailers leaving it are stretched with it, so that the
+  // control points keep their place between the horseshoes' legs: with only the control points
+  // moved, a fast tip's passed behind the trailing edge and beside its own tip trailer, where its
+  // horseshoe's normal influence changes sign (docs/rotor-coupling.md "Control stations"). This
+  // is the blade's own boundary condition only: the near wake it sheds stays where the flow is.
+  const int n = panels();
+  std::vector<double> beta(n);
   Compressible out;
-  for (int j = 0; j < panels(); ++j) {
+  for (int j = 0; j < n; ++j) {
     const double m = std::clamp(mach[j], 0.0, kMaxGoethertMach);
-    const double beta = std::sqrt(1.0 - m * m);
-    out.control_point_m.push_back(BladeSectionPoint(planform_.mid_span_m[j],
-                                                    -0.5 * planform_.mid_chord_m[j] / beta,
+    beta[j] = std::sqrt(1.0 - m * m);
+    out.control_point_m.push_back(BladeSectionPoint(planform_.control_span_m[j],
+                                                    -0.5 * planform_.control_chord_m[j] / beta[j],
                                                     lattice_.control_point_pitch_rad[j]));
   }
+  // An edge's β: the mean of its panels'.
+  std::vector<std::vector<Eigen::Vector3d>> stretched(n + 1);
+  const double blade_span = planform_.edge_span_m.back() - planform_.edge_span_m.front();
+  for (int k = 0; k <= n; ++k) {
+    const double b = 0.5 * (beta[std::max(k - 1, 0)] + beta[std::min(k, n - 1)]);
+    stretched[k] = EdgePolyline(planform_.edge_span_m[k], planform_.edge_chord_m[k] / b,
+                                options_.reference_pitch_rad + planform_.edge_twist_rad[k],
+                                blade_span, options_);
+  }
   Eigen::MatrixXd ax, ay, az;
-  InfluenceAt(out.control_point_m, true, &ax, &ay, &az);
+  InfluenceAt(out.control_point_m, true, stretched, &ax, &ay, &az);
   out.lu.compute(NormalInfluence(ax, ay, az));
   return out;
 }

@@ -54,6 +54,42 @@ TEST(Weissinger, SpanwiseSpacingFollowsEquations25And26) {
   EXPECT_NEAR(cosine[1] - cosine[0], cosine[4] - cosine[3], 1e-15);  // symmetric refinement
 }
 
+TEST(Weissinger, ControlStationsAreThePanelsMidpointsInTheSpacingsAngle) {
+  // Each panel's control station is eqs. 2.5–2.6 at the half-integer index: the midpoint of the
+  // panel in the angle of the cosine spacing, the plain midpoint for uniform panels.
+  const auto cosine = SpanwiseControlStations(4, 0.2, 1.0, SpanwiseSpacing::kCosine);
+  const auto tip = SpanwiseControlStations(4, 0.2, 1.0, SpanwiseSpacing::kCosineTip);
+  const auto uniform = SpanwiseControlStations(4, 0.2, 1.0, SpanwiseSpacing::kUniform);
+  ASSERT_EQ(cosine.size(), 4u);
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_NEAR(cosine[k], 0.6 - 0.4 * std::cos(kPi * (k + 0.5) / 4.0), 1e-15);
+    EXPECT_NEAR(tip[k], 0.2 + 0.8 * std::sin(kPi * (k + 0.5) / 8.0), 1e-15);
+    EXPECT_NEAR(uniform[k], 0.3 + 0.2 * k, 1e-15);
+  }
+  // Toward the tip the station moves outboard of the mid-span, where the panels narrow.
+  const auto edges = SpanwiseEdges(4, 0.2, 1.0, SpanwiseSpacing::kCosineTip);
+  EXPECT_GT(tip[3], 0.5 * (edges[3] + edges[4]));
+}
+
+TEST(Weissinger, RectangularWingLiftSlopeConvergesInPanels) {
+  // A cosine lattice is a uniform one in the spacing's angle; with its control points at the
+  // panels' midpoints in that angle (trailers and control points alternating in the angle, as
+  // Lan 1974 places vortices and control points chordwise), the lift of a rectangular wing
+  // converges spectrally in the panel count. At the span midpoints it converges
+  // only as 1/N_s, from above (measured, A = 6: 4.475 / 4.339 / 4.222 / 4.192 with 8 / 16 / 64 /
+  // 256 panels, against 4.180 / 4.181 / 4.181 / 4.181 here). Tolerances: 8 panels within 0.3 %
+  // and 16 within 0.01 % of 256 (measured at most 0.13 % and 0.006 % for A = 4, 6, 12); the
+  // span-midpoint lattice misses both by an order of magnitude (+7.0 % and +3.8 % at A = 6).
+  for (double aspect : {4.0, 6.0, 12.0}) {
+    auto slope = [&](int n) {
+      return LiftSlope(MakeRectangularWingPlanform(aspect, 1.0, n, SpanwiseSpacing::kCosine));
+    };
+    const double fine = slope(256);
+    EXPECT_NEAR(slope(8) / fine, 1.0, 3e-3) << "AR " << aspect;
+    EXPECT_NEAR(slope(16) / fine, 1.0, 1e-4) << "AR " << aspect;
+  }
+}
+
 TEST(Weissinger, PlanformCarriesTaperAndTwist) {
   RotorBladePlanformOptions o;
   o.radius_m = 10.0;
@@ -85,8 +121,9 @@ TEST(Weissinger, RectangularWingLiftSlope) {
   // Flat rectangular wings, N_s = 64 cosine panels, straight trailers of 1000 spans. Reference:
   // R. T. Jones' chord-corrected lifting line (NACA TN 817, 1941), C_Lα = 2πA / (A E + 2) with E
   // the ratio of semi-perimeter to span, E = 1 + 1/A for a rectangle: 3.590, 4.189, 4.570,
-  // 5.027 /rad for A = 4, 6, 8, 12. Measured 3.611, 4.222, 4.598, 5.038 (+0.2 … +0.8 %; 0.1 %
-  // lower at N_s = 256); tolerance 1.5 %. The DATCOM/Helmbold formula 2πA/(2 + √(A² + 4)), an
+  // 5.027 /rad for A = 4, 6, 8, 12. Measured 3.569, 4.181, 4.559, 5.003 (−0.6 … −0.2 %, the
+  // same to 4 digits from 16 panels on: RectangularWingLiftSlopeConvergesInPanels); tolerance
+  // 1.5 %, Jones' formula being itself an approximation of that order. The DATCOM/Helmbold formula 2πA/(2 + √(A² + 4)), an
   // elliptic-loading result, is 6–8 % higher for these rectangles (3.883, 4.529, 4.906, 5.323),
   // as is Prandtl's lifting line (4.028, 4.530, 4.838, 5.199, Glauert series): docs §2.4.
   for (double aspect : {4.0, 6.0, 8.0, 12.0}) {
@@ -101,7 +138,7 @@ TEST(Weissinger, RectangularWingLiftSlope) {
 
 TEST(Weissinger, HighAspectRatioTendsToPrandtlLiftingLine) {
   // At A = 100 the 3/4-chord condition is immaterial: Prandtl's lifting line for the rectangle
-  // (Glauert's series, 60 odd terms: 6.0823 /rad) within 1 % (measured −0.2 %).
+  // (Glauert's series, 60 odd terms: 6.0823 /rad) within 1 % (measured −0.4 %).
   const double slope =
       LiftSlope(MakeRectangularWingPlanform(100.0, 1.0, 64, SpanwiseSpacing::kCosine));
   EXPECT_NEAR(slope / 6.0823, 1.0, 0.01);
@@ -109,16 +146,58 @@ TEST(Weissinger, HighAspectRatioTendsToPrandtlLiftingLine) {
 
 TEST(Weissinger, CircularWingMatchesKinnersExactLiftingSurface) {
   // Circular planform (A = 4/π, elliptic chord c = c0 √(1 − (2x/b)²)): Kinner's exact lifting-
-  // surface solution C_Lα = 1.790 /rad. Weissinger-L, N_s = 128: measured 1.774 (−0.9 %);
-  // tolerance 2 %. Lifting line (2πA/(A+2)) would give 2.44.
+  // surface solution C_Lα = 1.790 /rad. Weissinger-L, N_s = 128: measured 1.760 (−1.7 %; 1.758
+  // and 1.760 with 32 and 512 panels: the one-chordwise-panel method's own error, not the
+  // lattice's); tolerance 2 %. Lifting line (2πA/(A+2)) would give 2.44.
   const int n = 128;
   const double b = 1.0, c0 = 1.0;  // diameter: span = root chord
   BladePlanform p = MakeRectangularWingPlanform(1.0, 1.0, n, SpanwiseSpacing::kCosine);
   auto chord = [&](double x) { return c0 * std::sqrt(std::max(0.0, 1.0 - 4.0 * x * x / (b * b))); };
   for (int k = 0; k <= n; ++k) p.edge_chord_m[k] = chord(p.edge_span_m[k]);
-  for (int j = 0; j < n; ++j) p.mid_chord_m[j] = chord(p.mid_span_m[j]);
+  for (int j = 0; j < n; ++j) {
+    p.mid_chord_m[j] = chord(p.mid_span_m[j]);
+    p.control_chord_m[j] = chord(p.control_span_m[j]);
+  }
   EXPECT_NEAR(p.area_m2(), kPi / 4.0, 1e-3);
   EXPECT_NEAR(LiftSlope(p) / 1.790, 1.0, 0.02);
+}
+
+TEST(Weissinger, GoethertStretchKeepsControlPointsInsideTheirHorseshoes) {
+  // Göthert's rule: the wing at Mach M is the incompressible wing stretched chordwise by 1/β,
+  // β = sqrt(1 − M²), of the same span (aspect ratio βA), whose lift coefficient on its own area
+  // is β times the compressible one's: C_L(A, M) = C_L(βA, 0)/β. AtMach stretches the whole
+  // horseshoe system (control points c/(2β) and trailing edges 3c/(4β) behind the bound vortex,
+  // the trailers leaving from there), so on a wing pitched 6° in a level stream, whose chordwise
+  // legs and trailers are not in line, the rule holds to rounding. Tolerance 1e-9: the same
+  // linear system, built twice. With the control points moved alone it missed by +0.01 %, +0.56 %
+  // and +4.9 % at M = 0.5, 0.8 and 0.9.
+  const double aspect = 6.0, chord = 1.0, speed = 1.0;
+  auto pitched = [](const BladePlanform& planform) {
+    WeissingerOptions options;
+    options.near_wake_shape = NearWakeShape::kStraightDownstream;
+    options.reference_pitch_rad = 6.0 * kDeg;
+    std::string error;
+    auto blade = WeissingerBlade::Create(planform, options, &error);
+    EXPECT_TRUE(blade.has_value()) << error;
+    return *blade;
+  };
+  for (double mach : {0.5, 0.8, 0.9}) {
+    const double beta = std::sqrt(1.0 - mach * mach);
+    const BladePlanform planform =
+        MakeRectangularWingPlanform(aspect, chord, 16, SpanwiseSpacing::kCosine);
+    const WeissingerBlade wing = pitched(planform);
+    const Eigen::VectorXd gamma = wing.SolveCirculation(
+        wing.AtMach(std::vector<double>(wing.panels(), mach)), Stream(wing.panels(), speed, 0.0),
+        0.0);
+    const double compressible = WingLiftCoefficient(planform, gamma, speed);
+    const BladePlanform stretched =
+        MakeRectangularWingPlanform(beta * aspect, chord / beta, 16, SpanwiseSpacing::kCosine);
+    const double incompressible = WingLiftCoefficient(
+        stretched, pitched(stretched).SolveCirculation(Stream(wing.panels(), speed, 0.0)), speed);
+    EXPECT_NEAR(compressible * beta / incompressible, 1.0, 1e-9)
+        << "M " << mach << ": ratio " << compressible * beta / incompressible;
+    for (int j = 0; j < wing.panels(); ++j) EXPECT_GT(gamma(j), 0.0) << "M " << mach << " " << j;
+  }
 }
 
 TEST(Weissinger, PositiveAngleGivesPositiveCirculationAndLift) {
@@ -316,15 +395,16 @@ Eigen::VectorXd RotorBladeGamma(double core_chords) {
 
 TEST(Weissinger, ThinLatticeCutOffLetsTheLoadingFallToTheTip) {
   // Lifting-line theory: the trailed vorticity concentrated at the tip drives Γ toward zero there,
-  // so the outermost panel carries less than its neighbour. The trailers that bound the tip panel
-  // pass its control point at half the panel's width, 0.054 c here; a cut-off well inside that
-  // leaves their downwash (seed §2.5.2: the lattice needs only a numerical desingularisation) and
-  // Γ_tip / Γ_tip−1 < 1 (measured 0.61 at 0.02 c). A cut-off of r_c0 = 0.2 c, the wake core of the
-  // coarse cases, hides them and the tip panel spikes (measured 1.70: docs/rotor-coupling.md,
-  // "Known defect"). A cut-off well inside the half panel is immaterial: 0.02 c and none at all
-  // agree within 0.5 % of Γ_max on every panel (measured 0.07 %; 0.05 c already moves the tip
-  // panel by 2.4 %).
-  const Eigen::VectorXd thin = RotorBladeGamma(0.02), thick = RotorBladeGamma(0.2);
+  // so the outermost panel carries less than its neighbour. The trailer at the tip passes the tip
+  // panel's control point at 0.027 c here (the station is the panel's midpoint in eq. 2.6's angle,
+  // a quarter of its 0.108 c width from the tip); a cut-off well inside that leaves its downwash
+  // (seed §2.5.2: the lattice needs only a numerical desingularisation) and Γ_tip / Γ_tip−1 < 1
+  // (measured 0.36 at 0.005 c). A cut-off of r_c0 = 0.2 c, the wake core of the coarse cases,
+  // hides the trailers and the tip panel spikes (measured 2.14; docs/rotor-coupling.md
+  // "Decisions", three cores by role). A cut-off well inside the station's distance is
+  // immaterial: 0.005 c and none at all agree within 0.5 % of Γ_max on every panel (measured
+  // 0.01 %).
+  const Eigen::VectorXd thin = RotorBladeGamma(0.005), thick = RotorBladeGamma(0.2);
   ASSERT_EQ(thin.size(), 12);
   ASSERT_EQ(thick.size(), 12);
   EXPECT_LT(thin[11], thin[10]);
@@ -334,7 +414,7 @@ TEST(Weissinger, ThinLatticeCutOffLetsTheLoadingFallToTheTip) {
   for (int j = 0; j < 12; ++j) {
     EXPECT_NEAR(uncut[j], thin[j], 0.005 * thin.maxCoeff()) << "panel " << j;
   }
-  std::printf("tip ratio: thin %.3f thick %.3f; max |0 - 0.02c| / max %.4f\n", thin[11] / thin[10],
+  std::printf("tip ratio: thin %.3f thick %.3f; max |0 - 0.005c| / max %.4f\n", thin[11] / thin[10],
               thick[11] / thick[10], (uncut - thin).cwiseAbs().maxCoeff() / thin.maxCoeff());
 }
 

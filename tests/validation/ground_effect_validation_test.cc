@@ -120,7 +120,7 @@ Power* GroundEffect::oge_ = nullptr;
 std::map<double, Power>* GroundEffect::ige_ = nullptr;
 
 // Seed fig. 3.19 (read: P/P_OGE ≈ 1, 0.97, 0.93, 0.8 at h/R = 3, 1.5, 1, 0.5). Measured (Δψ = 10°,
-// at C_T = 0.008, 24-revolution means): 0.995, 0.975, 0.942, 0.792; the induced power carries
+// at C_T = 0.008, 24-revolution means): 0.986, 0.964, 0.933, 0.808; the induced power carries
 // the drop.
 TEST_F(GroundEffect, PowerRatioFallsTowardTheGroundAndVanishesHigh) {
   // The trims hold C_T within 4 % (one revolution scatters by about 2 %; a 4-revolution mean by 1).
@@ -146,7 +146,7 @@ TEST_F(GroundEffect, PowerRatioFallsTowardTheGroundAndVanishesHigh) {
 // Seed fig. 3.19: 0.93 at h/R = 1 (Cheeseman–Bennett: T_IGE/T_OGE = 1.067 at equal power, an
 // induced power 0.94 times OGE's at equal thrust), clearly below the 0.97 at 1.5. Tolerance: the
 // seed's value ± 0.03 (three times the ±1 % the measured ratio moves between samples of the
-// aperiodic wake that differ only in their transients). Measured: 0.942, against 0.975 at 1.5.
+// aperiodic wake that differ only in their transients). Measured: 0.933, against 0.964 at 1.5.
 TEST_F(GroundEffect, PowerAtOneRadiusIsTheSeeds) {
   EXPECT_NEAR(Ratio(1.0), 0.93, 0.03);
   EXPECT_LT(Ratio(1.0), Ratio(1.5));

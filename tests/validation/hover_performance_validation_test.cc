@@ -52,13 +52,14 @@ class HoverPerformance : public ::testing::TestWithParam<HoverPoint> {};
 // Prandtl's tip loss is not a bound: its annuli are independent and its tip loss is that of an
 // uncontracted helicoidal sheet, so a free wake may lie a few percent either side of it
 // (measured 0.97–1.07 κ_BEMT, both printed). From above, real rotors' upper end: κ ≤ 1.30 (the
-// untwisted rotor at 12° meets it with these 4 wake turns, 1.289, not with 8 or 12: 1.312 /
-// 1.317; docs/validation.md "Hover performance"). For the
+// untwisted rotor at 12°, the highest κ here, gives 1.275 with these 4 wake turns and 1.296 /
+// 1.302 with 8 / 12 (24-revolution means): a complete wake puts it at the bound;
+// docs/validation.md "Hover performance"). For the
 // −16°-twisted rotor BEMT itself gives κ = 1.05–1.07, so κ ≥ 1.10 cannot be asked of it
 // (docs/validation.md "Hover performance"). C_T between 0.70 and 1.00 of BEMT at the same
 // collective: blade-element theory ignores the wake's contraction and the previous blade's tip
 // vortex passing just below the blade, so a free wake lies somewhat below it (measured
-// 0.77–0.92); the tip-vortex-only far wake (far_wake.model: tip) fell to 0.3 on the untwisted
+// 0.77–0.90); the tip-vortex-only far wake (far_wake.model: tip) fell to 0.3 on the untwisted
 // rotor.
 TEST_P(HoverPerformance, InducedPowerAndThrustAgreeWithBladeElementMomentumTheory) {
   const HoverPoint& p = GetParam();

@@ -15,12 +15,24 @@ namespace rotorwake::solver {
 // inner, outer in place of R_c/R and 1.
 std::vector<double> SpanwiseEdges(int panels, double inner, double outer, SpanwiseSpacing spacing);
 
-// Planform of one blade as arrays over panel edges (N_s + 1) and panel mid-spans (N_s). Span is
-// the x_b coordinate [m]; for a rotor blade it is the radius r. `*_twist_rad` is the built-in
-// twist θ_tw (r̄ − R_c/R) of seed eq. 2.22 (zero at the root cut-out); control pitch comes on top.
+// The N_s stations where the lattice's boundary condition holds: each panel's midpoint in the
+// variable the spacing is uniform in (the edges' index k, eqs. 2.5–2.6 at k + ½), which for a
+// cosine spacing is its midpoint in the angle, not in span. A cosine lattice is a uniform one in
+// that angle, and a uniform lattice's control points belong at the middle of its panels: at the
+// span midpoints a coarse tip-cosine lattice over-predicts the tip's load (Caradonna & Tung at 8°,
+// thrust outboard of 0.88 R +5.7 % on 12 panels against 24, +2.3 % on 24 against 48; at the
+// angle's midpoints within 1.2 %, docs/rotor-coupling.md "Control stations").
+std::vector<double> SpanwiseControlStations(int panels, double inner, double outer,
+                                            SpanwiseSpacing spacing);
+
+// Planform of one blade as arrays over panel edges (N_s + 1), panel mid-spans (N_s: the panel's
+// section, where its loads act) and control stations (N_s: SpanwiseControlStations). Span is the
+// x_b coordinate [m]; for a rotor blade it is the radius r. `*_twist_rad` is the built-in twist
+// θ_tw (r̄ − R_c/R) of seed eq. 2.22 (zero at the root cut-out); control pitch comes on top.
 struct BladePlanform {
   std::vector<double> edge_span_m, edge_chord_m, edge_twist_rad;
   std::vector<double> mid_span_m, mid_chord_m, mid_twist_rad, width_m;
+  std::vector<double> control_span_m, control_chord_m, control_twist_rad;
 
   int panels() const { return static_cast<int>(mid_span_m.size()); }
   double area_m2() const;

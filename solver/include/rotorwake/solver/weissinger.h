@@ -1,6 +1,7 @@
 #pragma once
 // Weissinger-L lifting surface (seed §2.3, §2.3.1): N_s horseshoe vortices, bound vortex on the
-// quarter-chord line, flow tangency at 3/4 chord of each panel's mid-span, rigid near-wake
+// quarter-chord line, flow tangency at 3/4 chord of each panel's control station (its midpoint in
+// the spacing's angle, blade_geometry.h; the seed's mid-span on a uniform lattice), rigid near-wake
 // trailers. Everything lives in the blade frame (frames.h), where the lattice is rigid, so the
 // influence matrix [A_ij · n_i] (eqs. 2.10–2.11) is built and LU-factorised once.
 //
@@ -51,8 +52,8 @@ struct BladeLattice {
   std::vector<Eigen::Vector3d> bound_start_m, bound_end_m;    // per panel, root → tip
   std::vector<Eigen::Vector3d> bound_mid_m;                   // mid-span of each bound vortex
   std::vector<std::vector<Eigen::Vector3d>> edge_polyline_m;  // per edge
-  std::vector<Eigen::Vector3d> control_point_m;               // 3/4 chord, mid-span
-  std::vector<double> control_point_pitch_rad;                // reference pitch + twist
+  std::vector<Eigen::Vector3d> control_point_m;               // 3/4 chord, control station
+  std::vector<double> control_point_pitch_rad;                // reference pitch + its twist
 };
 
 class WeissingerBlade {
@@ -80,8 +81,9 @@ class WeissingerBlade {
                                    double pitch_offset_rad = 0.0) const;
 
   // The boundary condition of sections at Mach numbers M_j (Göthert's rule, weissinger.cc): the
-  // control points c/(2β_j) behind the bound vortex, β = sqrt(1 − M²), and the factorised [A·n]
-  // there. All M = 0 is the lattice above.
+  // lattice stretched chordwise by 1/β, β = sqrt(1 − M²) — control points c/(2β_j) and trailing
+  // edges 3c/(4β) behind the bound vortex, the trailers leaving from there — and the factorised
+  // [A·n] at those points. All M = 0 is the lattice above.
   struct Compressible {
     std::vector<Eigen::Vector3d> control_point_m;
     Eigen::PartialPivLU<Eigen::MatrixXd> lu;
@@ -112,10 +114,12 @@ class WeissingerBlade {
 
  private:
   WeissingerBlade(const BladePlanform& planform, const WeissingerOptions& options);
-  // Velocity components at `points` per unit Γ of each horseshoe (trailers, and the bound
-  // vortices when `with_bound`), and their projection on the control-point normals.
+  // Velocity components at `points` per unit Γ of each horseshoe whose edges follow `polylines`
+  // (the lattice's, or Göthert's stretch of it): its trailers, and its bound vortex when
+  // `with_bound`; and their projection on the control-point normals.
   void InfluenceAt(const std::vector<Eigen::Vector3d>& points, bool with_bound,
-                   Eigen::MatrixXd* ax, Eigen::MatrixXd* ay, Eigen::MatrixXd* az) const;
+                   const std::vector<std::vector<Eigen::Vector3d>>& polylines, Eigen::MatrixXd* ax,
+                   Eigen::MatrixXd* ay, Eigen::MatrixXd* az) const;
   Eigen::MatrixXd NormalInfluence(const Eigen::MatrixXd& ax, const Eigen::MatrixXd& ay,
                                   const Eigen::MatrixXd& az) const;
   // −V·n at each control point: the right-hand side of eq. 2.11.
