@@ -40,9 +40,12 @@ nlohmann::json TrimJson(const solver::Case& c, const solver::TrimSummary& t) {
     e["iteration"] = it.iteration;
     e["thrust_residual"] = it.thrust_residual;
     e["flapping_residual_deg"] = it.flapping_residual_rad * kRadToDeg;
-    // The per-revolution scatter with fixed controls and the revolutions the means took.
+    // The per-revolution scatter with fixed controls, the revolutions the means took and the
+    // s.d. of such a mean, within twice which the trim stops (trim.h).
     e["thrust_scatter"] = it.thrust_scatter;
     e["flapping_scatter_deg"] = it.flapping_scatter_rad * kRadToDeg;
+    e["thrust_mean_sd"] = it.thrust_mean_sd;
+    e["flapping_mean_sd_deg"] = it.flapping_mean_sd_rad * kRadToDeg;
     e["measured_revolutions"] = it.measured_revolutions;
     e["within_scatter"] = it.within_scatter;
     // ΣC_T, ΣC_Q (signed by rotation sense, trim.h); ΣC_Q → 0 with torque balance.
@@ -138,11 +141,11 @@ int RunRun(const RunOptions& options) {
           }
           spdlog::info(
               "trim {:2d}: |dCT| {:.2e}{}  max|beta1| {:.4f} deg  theta0 {} deg  (mean of {} "
-              "rev; scatter CT {:.1e}, beta1 {:.3f} deg){}",
+              "rev, s.d. CT {:.1e}, beta1 {:.3f} deg){}",
               it.iteration, it.thrust_residual,
               balance ? fmt::format("  |sum CQ| {:.2e}", it.torque_residual) : "",
               it.flapping_residual_rad * kRadToDeg, theta0, it.measured_revolutions,
-              it.thrust_scatter, it.flapping_scatter_rad * kRadToDeg,
+              it.thrust_mean_sd, it.flapping_mean_sd_rad * kRadToDeg,
               it.jacobian_rebuilt ? "  (Jacobian rebuilt)" : "");
         });
     summary["trim"] = TrimJson(c, trim);

@@ -22,6 +22,11 @@ constexpr int kMaxMeasuredRevolutions = 6;
 // itself (χ² with n degrees of freedom), 70 % from one, 40 % from three. Fewer, and the start-up
 // transient of the first iteration could pass for scatter.
 constexpr int kMinScatterDifferences = 3;
+// The same for the scatter of means measured from the Newton steps' prediction errors, and how
+// large a step's predicted change may be, in units of the band the trim then allowed, for its
+// prediction error to be taken as the means' noise rather than the Jacobian's error.
+constexpr int kMinPredictionErrors = 3;
+constexpr double kNoiseSizedStep = 3.0;
 // Revolution-to-revolution scatter beyond which a case has no periodic state: 5 % of the target
 // thrust or half a degree of flapping.
 constexpr double kAperiodicThrustScatter = 0.05;
@@ -99,15 +104,16 @@ class TrimResidual {
     }
   }
 
-  // The scatter fields of `rec` from the per-revolution s.d. of each row.
-  void SummariseScatter(const Eigen::VectorXd& sigma, TrimIteration* rec) const {
-    for (Eigen::Index i = 0; i < sigma.size(); ++i) {
+  // Thrust, torque and flapping fields from a per-row s.d.: the largest of each kind of row.
+  void SummariseSd(const Eigen::VectorXd& sd, double* thrust, double* torque,
+                   double* flapping) const {
+    for (Eigen::Index i = 0; i < sd.size(); ++i) {
       if (IsThrustRow(i)) {
-        rec->thrust_scatter = std::max(rec->thrust_scatter, sigma[i]);
+        *thrust = std::max(*thrust, sd[i]);
       } else if (torque_balance() && i == 1) {
-        rec->torque_scatter = sigma[i];
+        *torque = sd[i];
       } else {
-        rec->flapping_scatter_rad = std::max(rec->flapping_scatter_rad, sigma[i]);
+        *flapping = std::max(*flapping, sd[i]);
       }
     }
   }
@@ -195,6 +201,30 @@ class ScatterEstimate {
   int count_ = 0;
 };
 
+// Scatter of a mean as the Newton iteration sees it. A step predicted to move the rows by J Δx
+// leaves a prediction error e = y − (y' + J Δx); where that predicted change was noise-sized
+// (kNoiseSizedStep), e is the difference of the two means' noise and not the Jacobian's error,
+// so σ_mean² = Σ e² / (2n) pooled. Revolutions are correlated over several (the wake wanders
+// slowly), so their means scatter by more than σ/√m: UH-60-like rotor, μ = 0.1, 4° descent,
+// 6-revolution means at nearly fixed controls 1.75 (C_T) and 3.5 (β1c) times σ/√6.
+class MeanScatterEstimate {
+ public:
+  void Add(const Eigen::VectorXd& prediction_error) {
+    if (sum_sq_.size() == 0) sum_sq_ = Eigen::VectorXd::Zero(prediction_error.size());
+    sum_sq_ += prediction_error.cwiseAbs2();
+    ++count_;
+  }
+  // Zero until kMinPredictionErrors have been seen.
+  Eigen::VectorXd Sigma(Eigen::Index rows) const {
+    if (count_ < kMinPredictionErrors) return Eigen::VectorXd::Zero(rows);
+    return (sum_sq_ / (2.0 * count_)).cwiseSqrt();
+  }
+
+ private:
+  Eigen::VectorXd sum_sq_;
+  int count_ = 0;
+};
+
 // Broyden's rank-one update J += (Δy − J Δx) Δxᵀ / ΔxᵀΔx, from a step actually taken: the
 // Jacobian learns from the iteration instead of new finite-difference runs on noisy means. A
 // block-diagonal Jacobian (rotor r's rows on its own controls) stays block-diagonal.
@@ -214,12 +244,12 @@ void BroydenUpdate(const Eigen::VectorXd& dx, const Eigen::VectorXd& dy, bool bl
 }
 
 std::string ScatterNote(const TrimIteration& rec) {
-  char note[200];
+  char note[256];
   std::snprintf(note, sizeof note,
-                " to the wake's revolution-to-revolution scatter (C_T s.d. %.2g, β1 s.d. %.3g° "
-                "per revolution; means of %d revolutions)",
-                rec.thrust_scatter, rec.flapping_scatter_rad / kDegToRad,
-                rec.measured_revolutions);
+                " to the scatter of its means (s.d. of a mean of %d revolutions: C_T %.2g, β1 "
+                "%.3g°; per revolution %.2g, %.3g°)",
+                rec.measured_revolutions, rec.thrust_mean_sd, rec.flapping_mean_sd_rad / kDegToRad,
+                rec.thrust_scatter, rec.flapping_scatter_rad / kDegToRad);
   return note;
 }
 
@@ -388,12 +418,11 @@ Eigen::VectorXd NewtonStep(const Eigen::MatrixXd& jacobian, const Eigen::VectorX
 }
 
 // Whether the last step's predicted change stands above the scatter of a difference of two
-// m-revolution means (2√2 σ/√m), so that a Broyden update from it is not made of noise.
+// means (2√2 σ_mean), so that a Broyden update from it is not made of noise.
 bool StepAboveScatter(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& dx,
-                      const Eigen::VectorXd& sigma, int measured_revolutions) {
-  return dx.size() > 0 && ((jacobian * dx).cwiseAbs().array() >
-                           (2.0 * std::sqrt(2.0) * sigma / std::sqrt(measured_revolutions)).array())
-                              .any();
+                      const Eigen::VectorXd& mean_sd) {
+  return dx.size() > 0 &&
+         ((jacobian * dx).cwiseAbs().array() > (2.0 * std::sqrt(2.0) * mean_sd).array()).any();
 }
 
 // Average more revolutions while the scatter of a mean (noise, of m revolutions) exceeds a
@@ -425,8 +454,10 @@ TrimSummary Trim(Simulation* sim, const TrimOptions& options,
   TrimOptions run = options;  // its measured_revolutions grow with the scatter seen
   run.revolutions_per_iteration = std::max(options.revolutions_per_iteration, 1);
   ScatterEstimate scatter;
+  MeanScatterEstimate mean_scatter;
   Eigen::MatrixXd jacobian;
-  Eigen::VectorXd previous_y, previous_dx;
+  Eigen::VectorXd previous_y, previous_dx, previous_change, previous_allowed;
+  bool previous_rebuilt = false;
   int growing = 0;
   double previous_norm = std::numeric_limits<double>::infinity();
   const int settled = SettleTheStart(sim, &error);
@@ -458,10 +489,19 @@ TrimSummary Trim(Simulation* sim, const TrimOptions& options,
     rec.measured_revolutions = std::min<int>(run.measured_revolutions, revs.size());
     const Eigen::VectorXd y = residual(rec.measured);
     residual.Summarise(y, &rec);
+    if (previous_dx.size() > 0 && !previous_rebuilt &&
+        (previous_change.cwiseAbs().array() <= kNoiseSizedStep * previous_allowed.array()).all()) {
+      mean_scatter.Add(y - previous_y - previous_change);
+    }
     const Eigen::VectorXd sigma = scatter.Sigma(y.size());
-    residual.SummariseScatter(sigma, &rec);
-    // A mean of m revolutions is known to 2σ/√m: the trim stops there if the tolerance is finer.
-    const Eigen::VectorXd noise = 2.0 * sigma / std::sqrt(rec.measured_revolutions);
+    const Eigen::VectorXd independent = sigma / std::sqrt(rec.measured_revolutions);
+    const Eigen::VectorXd mean_sd = independent.cwiseMax(mean_scatter.Sigma(y.size()));
+    residual.SummariseSd(sigma, &rec.thrust_scatter, &rec.torque_scatter,
+                         &rec.flapping_scatter_rad);
+    residual.SummariseSd(mean_sd, &rec.thrust_mean_sd, &rec.torque_mean_sd,
+                         &rec.flapping_mean_sd_rad);
+    // A mean is known to twice its s.d.: the trim stops there if the tolerance is finer.
+    const Eigen::VectorXd noise = 2.0 * mean_sd;
     const Eigen::VectorXd allowed =
         scatter.differences() >= kMinScatterDifferences ? tolerance.cwiseMax(noise) : tolerance;
     const double norm = (y.cwiseAbs().array() / allowed.array()).maxCoeff();
@@ -480,7 +520,7 @@ TrimSummary Trim(Simulation* sim, const TrimOptions& options,
           summary.message = "trim Jacobian: " + error;
           return summary;
         }
-      } else if (StepAboveScatter(jacobian, previous_dx, sigma, rec.measured_revolutions)) {
+      } else if (StepAboveScatter(jacobian, previous_dx, mean_sd)) {
         BroydenUpdate(previous_dx, y - previous_y, residual.block_diagonal(), &jacobian);
       }
     }
@@ -493,9 +533,12 @@ TrimSummary Trim(Simulation* sim, const TrimOptions& options,
       return summary;
     }
     previous_dx = NewtonStep(jacobian, y, sim);
+    previous_change = jacobian * previous_dx;
     previous_y = y;
+    previous_allowed = allowed;
+    previous_rebuilt = rec.jacobian_rebuilt;
     previous_norm = norm;
-    AverageMoreWhileNoisy(noise, tolerance, rec.measured_revolutions, &run);
+    AverageMoreWhileNoisy(2.0 * independent, tolerance, rec.measured_revolutions, &run);
   }
   summary.termination = TrimSummary::Termination::kNoConvergence;
   summary.message = NoConvergenceMessage(options, summary.iterations.back());

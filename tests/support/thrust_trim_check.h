@@ -24,13 +24,14 @@ inline constexpr double kTrimRadToDeg = 180.0 / std::numbers::pi;
 inline std::string TrimLog(const TrimSummary& summary) {
   std::string log;
   for (const TrimIteration& it : summary.iterations) {
-    char line[200];
+    char line[256];
     std::snprintf(line, sizeof line,
                   "\n  %2d: CT %.6f beta1c %+.4f beta1s %+.4f deg (mean of %d, scatter %.1e, "
-                  "%.3f deg)%s",
+                  "%.3f deg; of the mean %.1e, %.3f deg)%s",
                   it.iteration, it.measured[0].ct, it.measured[0].beta1c_rad * kTrimRadToDeg,
                   it.measured[0].beta1s_rad * kTrimRadToDeg, it.measured_revolutions,
-                  it.thrust_scatter, it.flapping_scatter_rad * kTrimRadToDeg,
+                  it.thrust_scatter, it.flapping_scatter_rad * kTrimRadToDeg, it.thrust_mean_sd,
+                  it.flapping_mean_sd_rad * kTrimRadToDeg,
                   it.jacobian_rebuilt ? " (Jacobian)" : "");
     log += line;
   }
@@ -44,11 +45,10 @@ inline TrimSummary TrimAndCheckThrust(Simulation* sim) {
   EXPECT_TRUE(summary.converged()) << summary.message << TrimLog(summary);
   if (summary.iterations.empty()) return summary;
   const TrimIteration& last = summary.iterations.back();
-  const double noise = 2.0 / std::sqrt(last.measured_revolutions);
   EXPECT_LE(std::abs(last.measured[0].ct - options.thrust_coefficient),
-            std::max(options.thrust_tolerance, noise * last.thrust_scatter));
+            std::max(options.thrust_tolerance, 2.0 * last.thrust_mean_sd));
   const double beta_limit =
-      std::max(options.flapping_tolerance_rad, noise * last.flapping_scatter_rad) * kTrimRadToDeg;
+      std::max(options.flapping_tolerance_rad, 2.0 * last.flapping_mean_sd_rad) * kTrimRadToDeg;
   EXPECT_LE(std::abs(last.measured[0].beta1c_rad) * kTrimRadToDeg, beta_limit);
   EXPECT_LE(std::abs(last.measured[0].beta1s_rad) * kTrimRadToDeg, beta_limit);
   return summary;
@@ -90,11 +90,12 @@ inline void ExpectEnvelopePointTrims(const EnvelopePoint& p) {
   const TrimIteration& last = summary.iterations.back();
   std::printf(
       "%s: %s in %zu iterations, %.0f revolutions; |dCT| %.1e, |beta1| %.3f deg "
-      "(scatter %.1e, %.3f deg)%s\n",
+      "(scatter %.1e, %.3f deg; of a mean %.1e, %.3f deg)%s\n",
       p.name.c_str(), summary.converged() ? "converged" : "not converged",
       summary.iterations.size(), summary.revolutions_run, last.thrust_residual,
       last.flapping_residual_rad * kTrimRadToDeg, last.thrust_scatter,
-      last.flapping_scatter_rad * kTrimRadToDeg, TrimLog(summary).c_str());
+      last.flapping_scatter_rad * kTrimRadToDeg, last.thrust_mean_sd,
+      last.flapping_mean_sd_rad * kTrimRadToDeg, TrimLog(summary).c_str());
 }
 
 }  // namespace rotorwake::solver::testing

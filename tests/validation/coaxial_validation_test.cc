@@ -91,10 +91,9 @@ TEST(CoaxialValidation, TorqueBalanceShiftsThrustToTheUpperRotor) {
     ASSERT_FALSE(r.summary.iterations.empty()) << r.summary.message;
     // Each row within its tolerance or twice the s.d. of its mean (trim.h), the larger.
     const TrimIteration& last = r.last;
-    const double noise = 2.0 / std::sqrt(last.measured_revolutions);
-    EXPECT_LE(std::abs(last.system.cq), std::max(1e-6, noise * last.torque_scatter));
-    EXPECT_LE(std::abs(last.system.ct - kSystemCt), std::max(5e-5, noise * last.thrust_scatter));
-    const double beta_limit = std::max(0.1, noise * last.flapping_scatter_rad * kRadToDeg);
+    EXPECT_LE(std::abs(last.system.cq), std::max(1e-6, 2.0 * last.torque_mean_sd));
+    EXPECT_LE(std::abs(last.system.ct - kSystemCt), std::max(5e-5, 2.0 * last.thrust_mean_sd));
+    const double beta_limit = std::max(0.1, 2.0 * last.flapping_mean_sd_rad * kRadToDeg);
     for (const TrimMeasurement& m : last.measured) {
       EXPECT_LE(std::abs(m.beta1c_rad) * kRadToDeg, beta_limit);
       EXPECT_LE(std::abs(m.beta1s_rad) * kRadToDeg, beta_limit);

@@ -41,11 +41,11 @@ TEST(Trim, TorqueBalanceConvergesOnACoaxialPairInForwardFlight) {
   ASSERT_TRUE(summary.converged()) << summary.message;
   const TrimIteration& last = summary.iterations.back();
   ASSERT_EQ(last.measured.size(), 2u);
-  const double scale = 2.0 / std::sqrt(last.measured_revolutions);  // 2σ of an m-revolution mean
-  EXPECT_LE(std::abs(last.system.ct - 0.01), std::max(1.5e-4, scale * last.thrust_scatter));
-  EXPECT_LE(std::abs(last.system.cq), std::max(1e-5, scale * last.torque_scatter));
+  // Each row within its tolerance or twice the s.d. of its mean (trim.h), the larger.
+  EXPECT_LE(std::abs(last.system.ct - 0.01), std::max(1.5e-4, 2.0 * last.thrust_mean_sd));
+  EXPECT_LE(std::abs(last.system.cq), std::max(1e-5, 2.0 * last.torque_mean_sd));
   EXPECT_NEAR(last.system.cq, last.measured[0].cq - last.measured[1].cq, 1e-15);
-  const double beta_limit = std::max(0.1, scale * last.flapping_scatter_rad * kRadToDeg);
+  const double beta_limit = std::max(0.1, 2.0 * last.flapping_mean_sd_rad * kRadToDeg);
   for (const TrimMeasurement& m : last.measured) {
     EXPECT_GT(m.cq, 0.0);  // both rotors absorb power, whatever their sense
     EXPECT_LE(std::abs(m.beta1c_rad) * kRadToDeg, beta_limit);

@@ -77,6 +77,11 @@ struct TrimIteration {
   // many revolutions this iteration's means took.
   double thrust_scatter = 0.0, torque_scatter = 0.0, flapping_scatter_rad = 0.0;
   int measured_revolutions = 1;
+  // S.d. of this iteration's means of the same rows: the larger of σ/√m and what the Newton
+  // steps' prediction errors show once the steps are noise-sized (the wake's wander is
+  // correlated over several revolutions, so means scatter by more than σ/√m). The trim stops
+  // within twice it.
+  double thrust_mean_sd = 0.0, torque_mean_sd = 0.0, flapping_mean_sd_rad = 0.0;
   // Converged with a residual above the tolerance but within twice the s.d. of its mean.
   bool within_scatter = false;
   bool jacobian_rebuilt = false;
