@@ -209,10 +209,23 @@ class ScatterEstimate {
 // 6-revolution means at nearly fixed controls 1.75 (C_T) and 3.5 (β1c) times σ/√6.
 class MeanScatterEstimate {
  public:
-  void Add(const Eigen::VectorXd& prediction_error) {
-    if (sum_sq_.size() == 0) sum_sq_ = Eigen::VectorXd::Zero(prediction_error.size());
-    sum_sq_ += prediction_error.cwiseAbs2();
+  // The mean y measured after the step last noted.
+  void AddMean(const Eigen::VectorXd& y) {
+    if (!step_pending_) return;
+    step_pending_ = false;
+    const Eigen::VectorXd e = y - last_y_ - last_change_;
+    if (sum_sq_.size() == 0) sum_sq_ = Eigen::VectorXd::Zero(e.size());
+    sum_sq_ += e.cwiseAbs2();
     ++count_;
+  }
+  // A Newton step from the mean y, predicted to change it by `change` while the trim allowed
+  // `allowed`; one made right after a Jacobian rebuild (whose runs disturb the wake) is not used.
+  void NoteStep(const Eigen::VectorXd& y, const Eigen::VectorXd& change,
+                const Eigen::VectorXd& allowed, bool after_rebuild) {
+    step_pending_ = !after_rebuild &&
+                    (change.cwiseAbs().array() <= kNoiseSizedStep * allowed.array()).all();
+    last_y_ = y;
+    last_change_ = change;
   }
   // Zero until kMinPredictionErrors have been seen.
   Eigen::VectorXd Sigma(Eigen::Index rows) const {
@@ -221,7 +234,8 @@ class MeanScatterEstimate {
   }
 
  private:
-  Eigen::VectorXd sum_sq_;
+  Eigen::VectorXd sum_sq_, last_y_, last_change_;
+  bool step_pending_ = false;
   int count_ = 0;
 };
 
@@ -441,6 +455,23 @@ void AverageMoreWhileNoisy(const Eigen::VectorXd& noise, const Eigen::VectorXd& 
   }
 }
 
+// One iteration's measurement with fixed controls: `run.revolutions_per_iteration` revolutions,
+// the mean of their last `run.measured_revolutions` into `rec`, and the settled ones' scatter.
+bool MeasureIteration(Simulation* sim, const TrimOptions& run, const TrimResidual& residual,
+                      ScatterEstimate* scatter, TrimIteration* rec, std::string* error) {
+  std::vector<std::vector<TrimMeasurement>> revs;
+  if (!RunAndSample(sim, run.revolutions_per_iteration, &revs, error)) return false;
+  // The first revolution after a control update still settles; the rest show the scatter.
+  std::vector<Eigen::VectorXd> settled;
+  for (std::size_t k = revs.size() > 1 ? 1 : 0; k < revs.size(); ++k) {
+    settled.push_back(residual(revs[k]));
+  }
+  scatter->Add(settled);
+  rec->measured = MeanOfLast(revs, run.measured_revolutions);
+  rec->measured_revolutions = std::min<int>(run.measured_revolutions, revs.size());
+  return true;
+}
+
 }  // namespace
 
 TrimSummary Trim(Simulation* sim, const TrimOptions& options,
@@ -456,8 +487,7 @@ TrimSummary Trim(Simulation* sim, const TrimOptions& options,
   ScatterEstimate scatter;
   MeanScatterEstimate mean_scatter;
   Eigen::MatrixXd jacobian;
-  Eigen::VectorXd previous_y, previous_dx, previous_change, previous_allowed;
-  bool previous_rebuilt = false;
+  Eigen::VectorXd previous_y, previous_dx;
   int growing = 0;
   double previous_norm = std::numeric_limits<double>::infinity();
   const int settled = SettleTheStart(sim, &error);
@@ -473,26 +503,14 @@ TrimSummary Trim(Simulation* sim, const TrimOptions& options,
     for (std::size_t r = 0; r < sim->rotors().size(); ++r) {
       rec.controls.push_back(sim->base_controls(static_cast<int>(r)));
     }
-    std::vector<std::vector<TrimMeasurement>> revs;
-    if (!RunAndSample(sim, run.revolutions_per_iteration, &revs, &error)) {
+    if (!MeasureIteration(sim, run, residual, &scatter, &rec, &error)) {
       summary.message = "trim iteration " + std::to_string(it) + ": " + error;
       return summary;
     }
     summary.revolutions_run += run.revolutions_per_iteration;
-    // The first revolution after a control update still settles; the rest show the scatter.
-    std::vector<Eigen::VectorXd> settled;
-    for (std::size_t k = revs.size() > 1 ? 1 : 0; k < revs.size(); ++k) {
-      settled.push_back(residual(revs[k]));
-    }
-    scatter.Add(settled);
-    rec.measured = MeanOfLast(revs, run.measured_revolutions);
-    rec.measured_revolutions = std::min<int>(run.measured_revolutions, revs.size());
     const Eigen::VectorXd y = residual(rec.measured);
     residual.Summarise(y, &rec);
-    if (previous_dx.size() > 0 && !previous_rebuilt &&
-        (previous_change.cwiseAbs().array() <= kNoiseSizedStep * previous_allowed.array()).all()) {
-      mean_scatter.Add(y - previous_y - previous_change);
-    }
+    mean_scatter.AddMean(y);
     const Eigen::VectorXd sigma = scatter.Sigma(y.size());
     const Eigen::VectorXd independent = sigma / std::sqrt(rec.measured_revolutions);
     const Eigen::VectorXd mean_sd = independent.cwiseMax(mean_scatter.Sigma(y.size()));
@@ -533,10 +551,8 @@ TrimSummary Trim(Simulation* sim, const TrimOptions& options,
       return summary;
     }
     previous_dx = NewtonStep(jacobian, y, sim);
-    previous_change = jacobian * previous_dx;
+    mean_scatter.NoteStep(y, jacobian * previous_dx, allowed, rec.jacobian_rebuilt);
     previous_y = y;
-    previous_allowed = allowed;
-    previous_rebuilt = rec.jacobian_rebuilt;
     previous_norm = norm;
     AverageMoreWhileNoisy(2.0 * independent, tolerance, rec.measured_revolutions, &run);
   }
