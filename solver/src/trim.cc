@@ -1,4 +1,5 @@
 #include "rotorwake/solver/trim.h"
+#include "rotorwake/solver/trim_scatter.h"
 
 #include <algorithm>
 #include <cmath>
@@ -17,16 +18,6 @@ namespace {
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 // Longest mean a trim iteration takes when the scatter exceeds the tolerance.
 constexpr int kMaxMeasuredRevolutions = 6;
-// Revolution-to-revolution differences a scatter estimate needs before the trim may stop within
-// it rather than within the tolerance: σ from n differences is known to about 1/sqrt(2n) of
-// itself (χ² with n degrees of freedom), 70 % from one, 40 % from three. Fewer, and the start-up
-// transient of the first iteration could pass for scatter.
-constexpr int kMinScatterDifferences = 3;
-// The same for the scatter of means measured from the Newton steps' prediction errors, and how
-// large a step's predicted change may be, in units of the band the trim then allowed, for its
-// prediction error to be taken as the means' noise rather than the Jacobian's error.
-constexpr int kMinPredictionErrors = 3;
-constexpr double kNoiseSizedStep = 3.0;
 // Revolution-to-revolution scatter beyond which a case has no periodic state: 5 % of the target
 // thrust or half a degree of flapping.
 constexpr double kAperiodicThrustScatter = 0.05;
@@ -175,69 +166,6 @@ bool BuildJacobian(const Simulation& sim, const TrimResidual& residual, const Tr
   }
   return true;
 }
-
-// Revolution-to-revolution scatter of each residual row: successive differences of the
-// per-revolution residuals within an iteration, pooled over the iterations, σ² = Σ Δy² / (2n).
-// Differences across a control update are not taken, and a slow drift hardly enters.
-class ScatterEstimate {
- public:
-  void Add(const std::vector<Eigen::VectorXd>& per_revolution) {
-    for (std::size_t k = 1; k < per_revolution.size(); ++k) {
-      const Eigen::VectorXd d = per_revolution[k] - per_revolution[k - 1];
-      if (sum_sq_.size() == 0) sum_sq_ = Eigen::VectorXd::Zero(d.size());
-      sum_sq_ += d.cwiseAbs2();
-      ++count_;
-    }
-  }
-  int differences() const { return count_; }
-  // Zero until a difference has been seen.
-  Eigen::VectorXd Sigma(Eigen::Index rows) const {
-    if (count_ == 0) return Eigen::VectorXd::Zero(rows);
-    return (sum_sq_ / (2.0 * count_)).cwiseSqrt();
-  }
-
- private:
-  Eigen::VectorXd sum_sq_;
-  int count_ = 0;
-};
-
-// Scatter of a mean as the Newton iteration sees it. A step predicted to move the rows by J Δx
-// leaves a prediction error e = y − (y' + J Δx); where that predicted change was noise-sized
-// (kNoiseSizedStep), e is the difference of the two means' noise and not the Jacobian's error,
-// so σ_mean² = Σ e² / (2n) pooled. Revolutions are correlated over several (the wake wanders
-// slowly), so their means scatter by more than σ/√m: UH-60-like rotor, μ = 0.1, 4° descent,
-// 6-revolution means at nearly fixed controls 1.75 (C_T) and 3.5 (β1c) times σ/√6.
-class MeanScatterEstimate {
- public:
-  // The mean y measured after the step last noted.
-  void AddMean(const Eigen::VectorXd& y) {
-    if (!step_pending_) return;
-    step_pending_ = false;
-    const Eigen::VectorXd e = y - last_y_ - last_change_;
-    if (sum_sq_.size() == 0) sum_sq_ = Eigen::VectorXd::Zero(e.size());
-    sum_sq_ += e.cwiseAbs2();
-    ++count_;
-  }
-  // A Newton step from the mean y, predicted to change it by `change` while the trim allowed
-  // `allowed`; one made right after a Jacobian rebuild (whose runs disturb the wake) is not used.
-  void NoteStep(const Eigen::VectorXd& y, const Eigen::VectorXd& change,
-                const Eigen::VectorXd& allowed, bool after_rebuild) {
-    step_pending_ = !after_rebuild &&
-                    (change.cwiseAbs().array() <= kNoiseSizedStep * allowed.array()).all();
-    last_y_ = y;
-    last_change_ = change;
-  }
-  // Zero until kMinPredictionErrors have been seen.
-  Eigen::VectorXd Sigma(Eigen::Index rows) const {
-    if (count_ < kMinPredictionErrors) return Eigen::VectorXd::Zero(rows);
-    return (sum_sq_ / (2.0 * count_)).cwiseSqrt();
-  }
-
- private:
-  Eigen::VectorXd sum_sq_, last_y_, last_change_;
-  bool step_pending_ = false;
-  int count_ = 0;
-};
 
 // Broyden's rank-one update J += (Δy − J Δx) Δxᵀ / ΔxᵀΔx, from a step actually taken: the
 // Jacobian learns from the iteration instead of new finite-difference runs on noisy means. A
@@ -521,7 +449,7 @@ TrimSummary Trim(Simulation* sim, const TrimOptions& options,
     // A mean is known to twice its s.d.: the trim stops there if the tolerance is finer.
     const Eigen::VectorXd noise = 2.0 * mean_sd;
     const Eigen::VectorXd allowed =
-        scatter.differences() >= kMinScatterDifferences ? tolerance.cwiseMax(noise) : tolerance;
+        scatter.differences() >= ScatterEstimate::kMinDifferences ? tolerance.cwiseMax(noise) : tolerance;
     const double norm = (y.cwiseAbs().array() / allowed.array()).maxCoeff();
     const bool converged = norm <= 1.0;
     rec.within_scatter = converged && (y.cwiseAbs().array() > tolerance.array()).any();
