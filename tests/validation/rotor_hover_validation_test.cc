@@ -89,9 +89,9 @@ TipPath Hover::path_;
 // A = 0.78, Λ = 0.145 + 27 C_T, and axial descent z/R = k1 ζ (ζ ≤ 2π/N_b), then
 // k1 2π/N_b + k2 (ζ − 2π/N_b), against the revolution-averaged tip path (TipPath). Band:
 // Landgrebe's fits scatter about ±0.02 R in contraction and the 5° wake adds its own error, so
-// ±0.05 R over the first 360° of age. Measured (revolutions 11–16): max |dz| 0.024 R (z/R −0.395
-// at 360° against −0.370; the young vortex descends slowly, −0.018 against −0.029 at 90°), max
-// |dr| 0.046 R. One instant instead of the mean leaves the band from about
+// ±0.05 R over the first 360° of age. Measured (revolutions 11–16): max |dz| 0.027 R (z/R −0.394
+// at 360° against −0.367; the young vortex descends slowly, −0.017 against −0.029 at 90°), max
+// |dr| 0.044 R. One instant instead of the mean leaves the band from about
 // 210°, where neighbouring tip vortices start to pair: the hover wake's physical instability
 // (seed §3.1.1; hover_wake_stability_validation_test.cc). z is measured from the tip-path plane
 // (the ζ = 0 marker: coning). The mean path is printed every 30° of age.
@@ -127,8 +127,8 @@ TEST_F(Hover, TipVortexDescendsAsLandgrebe) {
   EXPECT_LE(CompareWithLandgrebe(*sim_, path_, ct_, 360.0).max_dz, 0.05);
 }
 
-// Landgrebe's contraction, ±0.05 R over the first 360° of age: r/R 0.851 at 360° against 0.805
-// (max |dr| 0.046 R; 0.043–0.048 R in samples at θ0 19.9° / 20.1° and over revolutions 13–18 /
+// Landgrebe's contraction, ±0.05 R over the first 360° of age: r/R 0.849 at 360° against 0.805
+// (max |dr| 0.044 R; before the lattice's control stations 0.046 R, and 0.043–0.048 R in samples at θ0 19.9° / 20.1° and over revolutions 13–18 /
 // 15–20). With the inboard trailers' markers on their centre lines (no spread,
 // spread_induction.h) 0.856 (0.052 R): the outermost one, flung down by the previous blade's tip
 // vortex, travelled beside its own as an opposite-sign pair and held it out (docs/validation.md
