@@ -92,12 +92,7 @@ std::optional<WeissingerBlade> WeissingerBlade::Create(const BladePlanform& plan
 WeissingerBlade::WeissingerBlade(const BladePlanform& planform, const WeissingerOptions& options)
     : planform_(planform), options_(options) {
   const int n = planform_.panels();
-  const double blade_span = planform_.edge_span_m.back() - planform_.edge_span_m.front();
-  for (int k = 0; k <= n; ++k) {
-    const double pitch = options_.reference_pitch_rad + planform_.edge_twist_rad[k];
-    lattice_.edge_polyline_m.push_back(EdgePolyline(
-        planform_.edge_span_m[k], planform_.edge_chord_m[k], pitch, blade_span, options_));
-  }
+  lattice_.edge_polyline_m = EdgePolylines(std::vector<double>(n + 1, 1.0));
   for (int j = 0; j < n; ++j) {
     lattice_.bound_start_m.push_back(lattice_.edge_polyline_m[j].front());
     lattice_.bound_end_m.push_back(lattice_.edge_polyline_m[j + 1].front());
@@ -116,6 +111,19 @@ WeissingerBlade::WeissingerBlade(const BladePlanform& planform, const Weissinger
   lu_.compute(influence_);
   InfluenceAt(lattice_.bound_mid_m, false, lattice_.edge_polyline_m, &bound_x_, &bound_y_,
               &bound_z_);
+}
+
+std::vector<std::vector<Eigen::Vector3d>> WeissingerBlade::EdgePolylines(
+    const std::vector<double>& beta) const {
+  const double blade_span = planform_.edge_span_m.back() - planform_.edge_span_m.front();
+  std::vector<std::vector<Eigen::Vector3d>> lines;
+  for (int k = 0; k <= panels(); ++k) {
+    lines.push_back(EdgePolyline(planform_.edge_span_m[k],
+                                 planform_.edge_chord_m[k] / beta[k],
+                                 options_.reference_pitch_rad + planform_.edge_twist_rad[k],
+                                 blade_span, options_));
+  }
+  return lines;
 }
 
 void WeissingerBlade::InfluenceAt(const std::vector<Eigen::Vector3d>& points, bool with_bound,
@@ -186,16 +194,12 @@ WeissingerBlade::Compressible WeissingerBlade::AtMach(const std::vector<double>&
                                                     lattice_.control_point_pitch_rad[j]));
   }
   // An edge's β: the mean of its panels'.
-  std::vector<std::vector<Eigen::Vector3d>> stretched(n + 1);
-  const double blade_span = planform_.edge_span_m.back() - planform_.edge_span_m.front();
+  std::vector<double> edge_beta(n + 1);
   for (int k = 0; k <= n; ++k) {
-    const double b = 0.5 * (beta[std::max(k - 1, 0)] + beta[std::min(k, n - 1)]);
-    stretched[k] = EdgePolyline(planform_.edge_span_m[k], planform_.edge_chord_m[k] / b,
-                                options_.reference_pitch_rad + planform_.edge_twist_rad[k],
-                                blade_span, options_);
+    edge_beta[k] = 0.5 * (beta[std::max(k - 1, 0)] + beta[std::min(k, n - 1)]);
   }
   Eigen::MatrixXd ax, ay, az;
-  InfluenceAt(out.control_point_m, true, stretched, &ax, &ay, &az);
+  InfluenceAt(out.control_point_m, true, EdgePolylines(edge_beta), &ax, &ay, &az);
   out.lu.compute(NormalInfluence(ax, ay, az));
   return out;
 }

@@ -114,6 +114,9 @@ class WeissingerBlade {
 
  private:
   WeissingerBlade(const BladePlanform& planform, const WeissingerOptions& options);
+  // Each edge's polyline (bound-vortex end → trailing edge → trailer) with its chord over
+  // `beta[k]`: 1 for the lattice, the edge's β for Göthert's stretch.
+  std::vector<std::vector<Eigen::Vector3d>> EdgePolylines(const std::vector<double>& beta) const;
   // Velocity components at `points` per unit Γ of each horseshoe whose edges follow `polylines`
   // (the lattice's, or Göthert's stretch of it): its trailers, and its bound vortex when
   // `with_bound`; and their projection on the control-point normals.
