@@ -31,6 +31,8 @@ nlohmann::json TrimJson(const solver::Case& c, const solver::TrimSummary& t) {
   nlohmann::json j;
   j["mode"] = c.trim.mode == solver::TrimMode::kTorqueBalance ? "torque_balance" : "thrust";
   j["converged"] = t.converged();
+  // Converged in the mean while single revolutions scatter beyond a periodic state's (trim.h).
+  j["aperiodic"] = t.aperiodic;
   j["message"] = t.message;
   j["iterations"] = t.iterations.size();
   j["revolutions_run"] = t.revolutions_run;
@@ -151,7 +153,11 @@ int RunRun(const RunOptions& options) {
     summary["trim"] = TrimJson(c, trim);
     if (InterruptSignal()) return InterruptTrim(dir, summary);
     if (!trim.converged()) return FailRun(dir, nullptr, "trim: " + trim.message, summary);
-    spdlog::info("trim {} ({} revolutions)", trim.message, trim.revolutions_run);
+    if (trim.aperiodic) {
+      spdlog::warn("trim {} ({} revolutions)", trim.message, trim.revolutions_run);
+    } else {
+      spdlog::info("trim {} ({} revolutions)", trim.message, trim.revolutions_run);
+    }
   }
 
   sim->StartManeuver();

@@ -18,10 +18,6 @@ namespace {
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 // Longest mean a trim iteration takes when the scatter exceeds the tolerance.
 constexpr int kMaxMeasuredRevolutions = 6;
-// Revolution-to-revolution scatter beyond which a case has no periodic state: 5 % of the target
-// thrust or half a degree of flapping.
-constexpr double kAperiodicThrustScatter = 0.05;
-constexpr double kAperiodicFlappingScatterDeg = 0.5;
 
 // All rotors' controls as the vector x of eq. 2.83 (2.87 for two rotors) and back.
 Eigen::VectorXd ControlVector(const Simulation& sim) {
@@ -195,18 +191,19 @@ std::string ScatterNote(const TrimIteration& rec) {
   return note;
 }
 
+// What single revolutions do with fixed controls, for a case without a periodic state.
+std::string AperiodicNote(const TrimOptions& o, const TrimIteration& rec) {
+  char m[200];
+  std::snprintf(m, sizeof m,
+                "from one revolution to the next C_T scatters by s.d. %.2g (%.0f %% of the "
+                "target) and β1 by %.2g°, with fixed controls",
+                rec.thrust_scatter, 100.0 * rec.thrust_scatter / o.thrust_coefficient,
+                rec.flapping_scatter_rad / kDegToRad);
+  return m;
+}
+
 std::string NoConvergenceMessage(const TrimOptions& o, const TrimIteration& last) {
-  // A wake whose revolutions differ by more than this has no periodic state to trim to.
-  if (last.thrust_scatter > kAperiodicThrustScatter * o.thrust_coefficient ||
-      last.flapping_scatter_rad > kAperiodicFlappingScatterDeg * kDegToRad) {
-    char m[240];
-    std::snprintf(m, sizeof m,
-                  "no periodic state to trim to: from one revolution to the next C_T scatters by "
-                  "s.d. %.2g (%.0f %% of the target) and β1 by %.2g°, with fixed controls",
-                  last.thrust_scatter, 100.0 * last.thrust_scatter / o.thrust_coefficient,
-                  last.flapping_scatter_rad / kDegToRad);
-    return m;
-  }
+  if (HasNoPeriodicState(o, last)) return "no periodic state to trim to: " + AperiodicNote(o, last);
   std::string m = "no convergence in " + std::to_string(o.max_iterations) + " iterations: |" +
                   std::string(o.mode == TrimMode::kTorqueBalance ? "ΣC_T" : "C_T") +
                   " − target| = " + std::to_string(last.thrust_residual);
@@ -215,6 +212,11 @@ std::string NoConvergenceMessage(const TrimOptions& o, const TrimIteration& last
 }
 
 }  // namespace
+
+bool HasNoPeriodicState(const TrimOptions& o, const TrimIteration& rec) {
+  return rec.thrust_scatter > kAperiodicThrustScatter * o.thrust_coefficient ||
+         rec.flapping_scatter_rad > kAperiodicFlappingScatterDeg * kDegToRad;
+}
 
 TrimOptions TrimOptions::FromCase(const TrimCase& c) {
   TrimOptions o;
@@ -476,6 +478,12 @@ TrimSummary Trim(Simulation* sim, const TrimOptions& options,
       summary.termination = TrimSummary::Termination::kConverged;
       summary.message = "converged in " + std::to_string(it) + " iterations" +
                         (rec.within_scatter ? ScatterNote(rec) : std::string());
+      // Trimmed in the mean, but no single revolution is the trimmed state: say so.
+      summary.aperiodic = HasNoPeriodicState(options, rec);
+      if (summary.aperiodic) {
+        summary.message += "; in the mean only, there is no periodic state: " +
+                           AperiodicNote(options, rec);
+      }
       return summary;
     }
     previous_dx = NewtonStep(jacobian, y, sim);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "coaxial_cases.h"
 #include "rotorwake/solver/simulation.h"
@@ -87,6 +88,24 @@ TEST(Trim, TorqueBalanceRefusesOtherRotorSystems) {
   s = Trim(&*co, o);
   EXPECT_EQ(s.termination, TrimSummary::Termination::kFailed);
   EXPECT_NE(s.message.find("opposite senses"), std::string::npos) << s.message;
+}
+
+// A periodic state is one whose revolutions repeat: with fixed controls a pooled per-revolution
+// s.d. of C_T above 5 % of the target (ΣC_T's for the torque balance), or of β1 above 0.5°, has
+// none (trim.h; the bounds are the rule's own, so the test sits on either side of each).
+TEST(Trim, NoPeriodicStateBeyondFivePercentOfTheThrustOrHalfADegreeOfFlapping) {
+  TrimOptions o;
+  o.thrust_coefficient = 0.016;
+  TrimIteration rec;
+  rec.thrust_scatter = 0.99 * kAperiodicThrustScatter * 0.016;
+  rec.flapping_scatter_rad = 0.99 * kAperiodicFlappingScatterDeg * std::numbers::pi / 180.0;
+  EXPECT_FALSE(HasNoPeriodicState(o, rec));
+  TrimIteration thrust = rec;
+  thrust.thrust_scatter = 1.01 * kAperiodicThrustScatter * 0.016;
+  EXPECT_TRUE(HasNoPeriodicState(o, thrust));
+  TrimIteration flapping = rec;
+  flapping.flapping_scatter_rad = 1.01 * kAperiodicFlappingScatterDeg * std::numbers::pi / 180.0;
+  EXPECT_TRUE(HasNoPeriodicState(o, flapping));
 }
 
 }  // namespace

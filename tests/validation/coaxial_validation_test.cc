@@ -103,11 +103,11 @@ TEST(CoaxialValidation, TorqueBalanceShiftsThrustToTheUpperRotor) {
     difference[i] = upper - lower;
     std::printf(
         "h/R %.1f: C_Tu %.4f C_Tl %.4f (seed table 3.1: %.4f %.4f); C_Qu %.7f C_Ql %.7f; "
-        "theta0 u %.2f l %.2f deg; %zu iterations, %.0f revolutions\n",
+        "theta0 u %.2f l %.2f deg; %zu iterations, %.0f revolutions; %s\n",
         spacings[i], upper, lower, seed_upper[i], seed_lower[i], last.measured[0].cq,
         last.measured[1].cq, last.controls[0].collective_rad * kRadToDeg,
         last.controls[1].collective_rad * kRadToDeg, r.summary.iterations.size(),
-        r.summary.revolutions_run);
+        r.summary.revolutions_run, r.summary.message.c_str());
   }
   EXPECT_GT(difference[1], difference[0]);
 }

@@ -596,6 +596,13 @@ TEST_F(RunCommandTest, ThrustTrimConvergesAndTheMarchUsesTheTrimmedCollective) {
   const nlohmann::json& trim = m["summary"]["trim"];
   ASSERT_TRUE(trim.is_object()) << m["summary"].dump();
   EXPECT_EQ(trim["converged"], true) << trim.dump();  // docs/design.md §5: run trims, then marches
+  // Converged means with single revolutions beyond a periodic state's scatter (5 % of the
+  // target C_T, 0.5° of flapping; solver trim.h) are flagged as such.
+  const nlohmann::json& final_iteration = trim["history"].back();
+  EXPECT_EQ(trim["aperiodic"].get<bool>(),
+            final_iteration["thrust_scatter"].get<double>() > 0.05 * 0.004 ||
+                final_iteration["flapping_scatter_deg"].get<double>() > 0.5)
+      << trim.dump();
   const nlohmann::json& last = trim["history"].back()["rotors"][0];
   EXPECT_NEAR(last["CT"].get<double>(), 0.004, 2e-4);  // the trim's own criterion
   // C_T at 10° is 0.0036 < 0.004, and dC_T/dθ0 > 0: the trim must raise the collective.

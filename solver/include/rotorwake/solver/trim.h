@@ -91,10 +91,21 @@ struct TrimSummary {
   enum class Termination { kConverged, kNoConvergence, kFailed };
   Termination termination = Termination::kFailed;
   std::string message;
+  // Converged in the mean, with single revolutions scattering beyond a periodic state's
+  // (HasNoPeriodicState): the loads of any one revolution are not the trimmed ones.
+  bool aperiodic = false;
   std::vector<TrimIteration> iterations;
   double revolutions_run = 0.0;
   bool converged() const { return termination == Termination::kConverged; }
 };
+
+// Revolution-to-revolution scatter beyond which a case has no periodic state: 5 % of the target
+// thrust (ΣC_T for the torque balance) or half a degree of flapping, with fixed controls. A trim
+// that does not converge with such scatter ends with "no periodic state to trim to"; one that
+// converges in the mean says so in its message and TrimSummary::aperiodic.
+constexpr double kAperiodicThrustScatter = 0.05;
+constexpr double kAperiodicFlappingScatterDeg = 0.5;
+bool HasNoPeriodicState(const TrimOptions& options, const TrimIteration& iteration);
 
 // Runs the trim problem options.mode on `sim` (which keeps the trimmed, periodic state).
 // `on_iteration` (optional) sees every iteration, e.g. for logging. Torque balance needs exactly
