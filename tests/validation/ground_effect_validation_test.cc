@@ -157,7 +157,9 @@ TEST_F(GroundEffect, PowerAtOneRadiusIsTheSeeds) {
 // inboard trailers on their centre lines 0.942 / 1.006, and 0.971 in another sample; with 3
 // inboard trailers 0.977 / 1.008, and 0.987 / 1.023 with 6 / 12): the wake's old vortices stay
 // beside the ground near the rotor and each turn kept adds their downwash at the disk
-// (docs/validation.md "Open gaps").
+// (docs/validation.md "Open gaps"): at θ0 21° the tip vortices spread along the ground to r/R
+// 1.56 after 4 turns and 3.45 after 8, and κ rises from 1.096 to 1.175; the image model keeps
+// the wall jet's vortices, which a real one dissipates.
 TEST_F(GroundEffect, DISABLED_PowerAtOneRadiusDoesNotDependOnTheWakeLength) {
   const double longer =
       PowerAtTarget(TrimmedPower(1.0, 8.0)) / PowerAtTarget(TrimmedPower(std::nullopt, 8.0));
