@@ -402,6 +402,72 @@ bool MeasureIteration(Simulation* sim, const TrimOptions& run, const TrimResidua
   return true;
 }
 
+// The Jacobian the Newton loop keeps: finite differences at the start and when the residual grows
+// twice in a row, Broyden's rank-one update from each Newton step otherwise, taken only where the
+// step's predicted change stands above the scatter of a difference of two means.
+struct JacobianMemory {
+  Eigen::MatrixXd jacobian;
+  Eigen::VectorXd previous_y, previous_dx;
+  int growing = 0;
+  double previous_norm = std::numeric_limits<double>::infinity();
+
+  // Brings the Jacobian up to date with residual y (scaled norm `norm`); false (with *error) when
+  // the finite differences fail. Sets rec->jacobian_rebuilt.
+  bool Update(const Simulation& sim, const TrimResidual& residual, const TrimOptions& run,
+              const Eigen::VectorXd& y, double norm, const Eigen::VectorXd& mean_sd,
+              double* revolutions_run, TrimIteration* rec, std::string* error) {
+    growing = norm > previous_norm ? growing + 1 : 0;
+    if (jacobian.size() == 0 || growing >= 2) {
+      rec->jacobian_rebuilt = true;
+      growing = 0;
+      return BuildJacobian(sim, residual, run, &jacobian, revolutions_run, error);
+    }
+    if (StepAboveScatter(jacobian, previous_dx, mean_sd)) {
+      BroydenUpdate(previous_dx, y - previous_y, residual.block_diagonal(), &jacobian);
+    }
+    return true;
+  }
+  // Remembers the step taken from residual y.
+  void Stepped(const Eigen::VectorXd& y, const Eigen::VectorXd& dx, double norm) {
+    previous_dx = dx;
+    previous_y = y;
+    previous_norm = norm;
+  }
+};
+
+// An iteration's noise per residual row: σ/√m of independent revolutions, and the s.d. of a mean,
+// the larger of that and what the Newton steps' prediction errors show (trim_scatter.h); both
+// summarised into `rec`.
+struct IterationNoise {
+  Eigen::VectorXd independent, mean_sd;
+};
+IterationNoise MeasureNoise(const TrimResidual& residual, const ScatterEstimate& scatter,
+                            const MeanScatterEstimate& mean_scatter, Eigen::Index rows,
+                            TrimIteration* rec) {
+  const Eigen::VectorXd sigma = scatter.Sigma(rows);
+  IterationNoise n;
+  n.independent = sigma / std::sqrt(rec->measured_revolutions);
+  n.mean_sd = n.independent.cwiseMax(mean_scatter.Sigma(rows));
+  residual.SummariseSd(sigma, &rec->thrust_scatter, &rec->torque_scatter,
+                       &rec->flapping_scatter_rad);
+  residual.SummariseSd(n.mean_sd, &rec->thrust_mean_sd, &rec->torque_mean_sd,
+                       &rec->flapping_mean_sd_rad);
+  return n;
+}
+
+// The summary of a trim that converged at iteration `rec`.
+void Converged(const TrimOptions& options, const TrimIteration& rec, TrimSummary* summary) {
+  summary->termination = TrimSummary::Termination::kConverged;
+  summary->message = "converged in " + std::to_string(rec.iteration) + " iterations" +
+                     (rec.within_scatter ? ScatterNote(rec) : std::string());
+  // Trimmed in the mean, but no single revolution is the trimmed state: say so.
+  summary->aperiodic = HasNoPeriodicState(options, rec);
+  if (summary->aperiodic) {
+    summary->message += "; in the mean only, there is no periodic state: " +
+                        AperiodicNote(options, rec);
+  }
+}
+
 }  // namespace
 
 TrimSummary Trim(Simulation* sim, const TrimOptions& options,
@@ -416,10 +482,7 @@ TrimSummary Trim(Simulation* sim, const TrimOptions& options,
   run.revolutions_per_iteration = std::max(options.revolutions_per_iteration, 1);
   ScatterEstimate scatter;
   MeanScatterEstimate mean_scatter;
-  Eigen::MatrixXd jacobian;
-  Eigen::VectorXd previous_y, previous_dx;
-  int growing = 0;
-  double previous_norm = std::numeric_limits<double>::infinity();
+  JacobianMemory jacobian;
   const int settled = SettleTheStart(sim, &error);
   if (settled < 0) {
     summary.message = "trim, settling the starting wake: " + error;
@@ -441,56 +504,29 @@ TrimSummary Trim(Simulation* sim, const TrimOptions& options,
     const Eigen::VectorXd y = residual(rec.measured);
     residual.Summarise(y, &rec);
     mean_scatter.AddMean(y);
-    const Eigen::VectorXd sigma = scatter.Sigma(y.size());
-    const Eigen::VectorXd independent = sigma / std::sqrt(rec.measured_revolutions);
-    const Eigen::VectorXd mean_sd = independent.cwiseMax(mean_scatter.Sigma(y.size()));
-    residual.SummariseSd(sigma, &rec.thrust_scatter, &rec.torque_scatter,
-                         &rec.flapping_scatter_rad);
-    residual.SummariseSd(mean_sd, &rec.thrust_mean_sd, &rec.torque_mean_sd,
-                         &rec.flapping_mean_sd_rad);
+    const IterationNoise noise = MeasureNoise(residual, scatter, mean_scatter, y.size(), &rec);
     // A mean is known to twice its s.d.: the trim stops there if the tolerance is finer.
-    const Eigen::VectorXd noise = 2.0 * mean_sd;
-    const Eigen::VectorXd allowed =
-        scatter.differences() >= ScatterEstimate::kMinDifferences ? tolerance.cwiseMax(noise) : tolerance;
+    const Eigen::VectorXd allowed = scatter.differences() >= ScatterEstimate::kMinDifferences
+                                        ? tolerance.cwiseMax(2.0 * noise.mean_sd)
+                                        : tolerance;
     const double norm = (y.cwiseAbs().array() / allowed.array()).maxCoeff();
     const bool converged = norm <= 1.0;
     rec.within_scatter = converged && (y.cwiseAbs().array() > tolerance.array()).any();
-
-    if (!converged) {
-      // The Jacobian: finite differences at the start (and when the residual keeps growing),
-      // Broyden's rank-one update from each Newton step otherwise, taken only where the step's
-      // predicted change stands above the scatter of a difference of two means.
-      growing = norm > previous_norm ? growing + 1 : 0;
-      if (jacobian.size() == 0 || growing >= 2) {
-        rec.jacobian_rebuilt = true;
-        growing = 0;
-        if (!BuildJacobian(*sim, residual, run, &jacobian, &summary.revolutions_run, &error)) {
-          summary.message = "trim Jacobian: " + error;
-          return summary;
-        }
-      } else if (StepAboveScatter(jacobian, previous_dx, mean_sd)) {
-        BroydenUpdate(previous_dx, y - previous_y, residual.block_diagonal(), &jacobian);
-      }
+    if (!converged && !jacobian.Update(*sim, residual, run, y, norm, noise.mean_sd,
+                                       &summary.revolutions_run, &rec, &error)) {
+      summary.message = "trim Jacobian: " + error;
+      return summary;
     }
     summary.iterations.push_back(rec);
     if (on_iteration) on_iteration(rec);
     if (converged) {
-      summary.termination = TrimSummary::Termination::kConverged;
-      summary.message = "converged in " + std::to_string(it) + " iterations" +
-                        (rec.within_scatter ? ScatterNote(rec) : std::string());
-      // Trimmed in the mean, but no single revolution is the trimmed state: say so.
-      summary.aperiodic = HasNoPeriodicState(options, rec);
-      if (summary.aperiodic) {
-        summary.message += "; in the mean only, there is no periodic state: " +
-                           AperiodicNote(options, rec);
-      }
+      Converged(options, rec, &summary);
       return summary;
     }
-    previous_dx = NewtonStep(jacobian, y, sim);
-    mean_scatter.NoteStep(y, jacobian * previous_dx, allowed, rec.jacobian_rebuilt);
-    previous_y = y;
-    previous_norm = norm;
-    AverageMoreWhileNoisy(2.0 * independent, tolerance, rec.measured_revolutions, &run);
+    const Eigen::VectorXd dx = NewtonStep(jacobian.jacobian, y, sim);
+    mean_scatter.NoteStep(y, jacobian.jacobian * dx, allowed, rec.jacobian_rebuilt);
+    jacobian.Stepped(y, dx, norm);
+    AverageMoreWhileNoisy(2.0 * noise.independent, tolerance, rec.measured_revolutions, &run);
   }
   summary.termination = TrimSummary::Termination::kNoConvergence;
   summary.message = NoConvergenceMessage(options, summary.iterations.back());
