@@ -153,11 +153,9 @@ int RunRun(const RunOptions& options) {
     summary["trim"] = TrimJson(c, trim);
     if (InterruptSignal()) return InterruptTrim(dir, summary);
     if (!trim.converged()) return FailRun(dir, nullptr, "trim: " + trim.message, summary);
-    if (trim.aperiodic) {
-      spdlog::warn("trim {} ({} revolutions)", trim.message, trim.revolutions_run);
-    } else {
-      spdlog::info("trim {} ({} revolutions)", trim.message, trim.revolutions_run);
-    }
+    // Converged means without a periodic state are worth a warning (trim.h).
+    spdlog::log(trim.aperiodic ? spdlog::level::warn : spdlog::level::info,
+                "trim {} ({} revolutions)", trim.message, trim.revolutions_run);
   }
 
   sim->StartManeuver();

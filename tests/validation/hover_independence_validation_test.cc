@@ -97,8 +97,8 @@ const testing::HoverMean& WithTurns(double turns) {
 // with 4 turns they widen to r/R 0.92–0.97 and enclose the young tip vortex. Two more free turns
 // behind the user's (collocated every 30°, a prototype) closed it (−1.7 % / +0.4 % at 8° / 8.1°)
 // but put the untwisted rotor's κ at 12° at 1.307: a complete wake's κ there is about 1.31
-// (docs/validation.md "Open gaps"). On today's default, 2 or 4 coarse turns (chords every 30°)
-// behind the 4 give −0.6 % / +0.6 % of the 8-turn thrust, but beside a ground plane the longer
+// (docs/validation.md "Open gaps"). On today's default, 2 / 4 coarse turns (chords every 30°)
+// behind the 4 give +0.6 % / −0.6 % of the 8-turn thrust, but beside a ground plane the longer
 // wake loses the ground effect (P/P_OGE at h/R 1 0.980 against the seed's 0.93).
 TEST(HoverIndependence, DISABLED_WakeTurns4To8) {
   const testing::HoverMean& m = WithTurns(8.0);

@@ -33,6 +33,7 @@
 #include "python_interpreter.h"
 #include "rotorwake/cli/version.h"
 #include "rotorwake/solver/far_wake.h"
+#include "rotorwake/solver/trim.h"
 #include "scratch_dir.h"
 #include "shell_quote.h"
 
@@ -596,12 +597,14 @@ TEST_F(RunCommandTest, ThrustTrimConvergesAndTheMarchUsesTheTrimmedCollective) {
   const nlohmann::json& trim = m["summary"]["trim"];
   ASSERT_TRUE(trim.is_object()) << m["summary"].dump();
   EXPECT_EQ(trim["converged"], true) << trim.dump();  // docs/design.md §5: run trims, then marches
-  // Converged means with single revolutions beyond a periodic state's scatter (5 % of the
-  // target C_T, 0.5° of flapping; solver trim.h) are flagged as such.
+  // Converged means with single revolutions beyond a periodic state's scatter (solver trim.h:
+  // 5 % of the target C_T, 0.5° of flapping) are flagged as such.
   const nlohmann::json& final_iteration = trim["history"].back();
   EXPECT_EQ(trim["aperiodic"].get<bool>(),
-            final_iteration["thrust_scatter"].get<double>() > 0.05 * 0.004 ||
-                final_iteration["flapping_scatter_deg"].get<double>() > 0.5)
+            final_iteration["thrust_scatter"].get<double>() >
+                    solver::kAperiodicThrustScatter * 0.004 ||
+                final_iteration["flapping_scatter_deg"].get<double>() >
+                    solver::kAperiodicFlappingScatterDeg)
       << trim.dump();
   const nlohmann::json& last = trim["history"].back()["rotors"][0];
   EXPECT_NEAR(last["CT"].get<double>(), 0.004, 2e-4);  // the trim's own criterion
